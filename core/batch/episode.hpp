@@ -1,0 +1,30 @@
+// One episode: builds the simulated world and the robot's software from the scenario, runs the
+// control loop between them, and scores the stack's beliefs against ground truth.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/batch/episode_row.hpp"
+#include "core/geom/pose2.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ab {
+
+// What --trace writes: ground truth and odometry at each control step, and mission events.
+struct EpisodeTrace {
+  std::vector<StampedPose2> truth;
+  std::vector<StampedPose2> odometry;  // in the world frame via the true start pose
+  std::vector<std::string> events;     // "t_s event" lines
+};
+
+struct EpisodeOutput {
+  EpisodeRow row;
+  EpisodeTrace trace;  // filled only when asked for
+};
+
+// Never throws: a failure becomes row.status = Error with the message.
+EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
+                         bool keep_trace);
+
+}  // namespace ab

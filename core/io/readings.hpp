@@ -1,0 +1,36 @@
+// Plain data the simulated robot hands to the robot's software: sensor readings.
+// The stack sees only these, never the simulator's ground truth.
+#pragma once
+
+#include <vector>
+
+namespace ab {
+
+// Cumulative wheel angles as the position sensors report them (quantised, maybe noisy).
+struct EncoderReading {
+  double t_s = 0.0;
+  double left_rad = 0.0;
+  double right_rad = 0.0;
+};
+
+// Heading from the compass, in the world frame (yaw 0 = +x), maybe noisy.
+struct CompassReading {
+  double t_s = 0.0;
+  double yaw_rad = 0.0;
+};
+
+// One lidar sweep. Ray i points at angle_min_rad + i * angle_increment_rad in the robot frame
+// (counter-clockwise from the robot's forward axis); a ray that hits nothing within range, or
+// is masked as seeing the robot's own body, reads +infinity.
+struct LidarScan {
+  double t_s = 0.0;
+  double angle_min_rad = 0.0;
+  double angle_increment_rad = 0.0;
+  double range_min_m = 0.0;
+  double range_max_m = 0.0;
+  double mount_x_m = 0.0;  // sensor origin in the base frame
+  double mount_y_m = 0.0;
+  std::vector<double> ranges_m;
+};
+
+}  // namespace ab

@@ -1,0 +1,76 @@
+// The simulated robot's true physical and sensor parameters (what the world does), as opposed
+// to the nominal values the robot's software believes (stack_params.hpp).
+#pragma once
+
+#include "core/geom/pose2.hpp"
+
+namespace ab {
+
+struct BaseParams {
+  double wheel_radius_m = 0.0985;         // nominal (mean) wheel radius
+  double track_m = 0.4044;                // nominal wheel separation
+  double wheel_diameter_ratio = 1.0;      // true D_R / D_L; mean diameter kept (UMBmark E_d)
+  double track_scale = 1.0;               // true track / nominal track (UMBmark E_b)
+  double footprint_radius_m = 0.272;      // bumper radius
+  double mass_kg = 60.0;                  // base + everything that does not sway
+  double yaw_inertia_kg_m2 = 2.2;         // about the wheel-axle centre
+  double max_wheel_speed_rad_s = 10.1523;
+  double max_wheel_accel_rad_s2 = 5.0762;
+  double friction_mu = 0.8;               // wheel/floor Coulomb coefficient
+  double slip_stiffness_n_per_m_s = 2.0e4;  // linear creep force per m/s of slip, per wheel
+  double normal_force_share = 0.5;        // share of the weight on the two drive wheels
+};
+
+struct WheelLagParams {
+  double tau_left_s = 0.05;  // first-order lag from command to wheel speed
+  double tau_right_s = 0.05;
+};
+
+// The lifted torso as a planar damped oscillator about the base (fore-aft and lateral).
+struct SwayParams {
+  bool enabled = true;
+  double mass_kg = 15.0;        // swaying mass
+  double offset_x_m = -0.054;   // torso attachment in the base frame
+  double frequency_hz = 1.5;    // undamped natural frequency
+  double damping_ratio = 0.08;
+  double forcing_std_n = 2.0;   // random forcing, piecewise constant per forcing interval
+  double forcing_interval_s = 0.1;
+};
+
+struct EncoderParams {
+  int ticks_per_rev = 4096;  // quantisation; an injected error source (off with noise)
+  double noise_std_rad = 0.0;
+};
+
+struct CompassParams {
+  double noise_std_rad = 0.002;
+};
+
+// Hokuyo URG-04LX-UG01 (facts.md).
+struct LidarParams {
+  bool enabled = true;
+  int rays = 667;
+  double fov_rad = 4.18879020478639;  // 240°
+  double range_min_m = 0.02;
+  double range_max_m = 5.6;
+  double rate_hz = 10.0;
+  double noise_std_m = 0.01;
+  double mount_x_m = 0.202;
+  double mount_y_m = 0.0;
+  bool body_mask = false;  // the seed's mask: keep rays mask_first..mask_last only
+  int mask_first = 83;
+  int mask_last = 583;
+};
+
+struct RobotParams {
+  Pose2 start;                 // true start pose in the world
+  bool noise_enabled = true;   // master switch: false turns off every injected noise source
+  BaseParams base;
+  WheelLagParams wheels;
+  SwayParams sway;
+  EncoderParams encoders;
+  CompassParams compass;
+  LidarParams lidar;
+};
+
+}  // namespace ab

@@ -1,0 +1,73 @@
+// Parameters of the robot's software: what it believes about the robot (nominal kinematics)
+// and how it drives. None of these change the simulated world.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ab {
+
+enum class OdometrySource { Encoders, Commands };  // commands = the seed's first, drifting version
+enum class HeadingSource { Encoders, Compass };
+
+struct OdometryParams {
+  OdometrySource source = OdometrySource::Encoders;
+  HeadingSource heading = HeadingSource::Encoders;
+  double wheel_radius_m = 0.0985;  // believed; the seed's MAX_SPEED_MS / MAX_SPEED = 0.0904
+  double track_m = 0.4044;         // believed AXLE_LENGTH
+  double left_gain = 1.0;          // per-wheel distance corrections (UMBmark c_L, c_R)
+  double right_gain = 1.0;
+};
+
+enum class ControllerKind { Bearing, PurePursuit };
+
+struct ControlParams {
+  ControllerKind controller = ControllerKind::Bearing;
+  bool velocity_matching = false;          // the seed's wheel-speed matching fix
+  double matching_tolerance_rad_s = 0.5;   // the seed's TOLERANCE
+  double matching_offset_rad_s = 0.1;      // the seed's "+ 0.1"
+  double drive_speed_rad_s = 5.0;          // wheel speed when driving straight
+  double turn_speed_rad_s = 2.0;           // wheel speed magnitude when turning on the spot
+  double bearing_tolerance_rad = 0.05;     // the seed's turn-then-drive threshold
+  double bearing_gain = 4.0;               // wheel-speed difference per rad of bearing error
+  double goal_tolerance_m = 0.05;          // a waypoint counts as reached within this
+  double lookahead_m = 0.4;                // pure pursuit
+  double heading_kp = 3.0;                 // pure pursuit / PI heading loop
+  double heading_ki = 0.5;
+  double max_accel_m_s2 = 0.4;             // the better controller's speed ramp
+};
+
+enum class MissionKind { Waypoints, Square };
+
+// Waypoint actions from the seed: -1 turn only, 1 grab the high block, 0 grab the low block.
+struct Waypoint {
+  double x_m = 0.0;  // odometry frame: origin = start pose, x forward
+  double y_m = 0.0;
+  int action = -1;
+};
+
+struct SquareParams {
+  double side_m = 4.0;
+  int runs_per_direction = 5;
+};
+
+struct MissionParams {
+  MissionKind strategy = MissionKind::Waypoints;
+  std::vector<Waypoint> waypoints;
+  SquareParams square;
+};
+
+struct SimParams {
+  double physics_step_s = 0.016;
+  double control_step_s = 0.032;  // must be a whole multiple of physics_step_s
+  double max_time_s = 900.0;      // the watchdog: an episode ends here whatever it is doing
+};
+
+struct ScoreParams {
+  // RPE segment lengths along the true path. KITTI uses 100..800 m; a store episode drives tens
+  // of metres, so the default is the same eight lengths at 1/100 scale.
+  std::vector<double> rpe_segment_lengths_m{1, 2, 3, 4, 5, 6, 7, 8};
+  int rpe_start_stride = 10;  // KITTI starts a segment at every 10th pose
+};
+
+}  // namespace ab

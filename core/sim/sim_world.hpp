@@ -1,0 +1,59 @@
+// The simulated robot in its store for one episode: Box2D rigid-body physics for the base and
+// the static world, SUNDIALS CVODE for wheel motors and torso sway, and the sensors. It owns all
+// mutable simulation state of the episode (MuJoCo's mjData); the Scenario is read-only.
+#pragma once
+
+#include <memory>
+
+#include "core/geom/pose2.hpp"
+#include "core/io/commands.hpp"
+#include "core/io/sensor_port.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ab {
+
+// Ground truth that only the scorer and the trace may see.
+struct TrueBaseState {
+  Pose2 pose;
+  double vx_m_s = 0.0;      // body-frame velocity of the axle centre
+  double vy_m_s = 0.0;
+  double yaw_rate_rad_s = 0.0;
+  double wheel_left_rad_s = 0.0;   // wheel speeds (motor state)
+  double wheel_right_rad_s = 0.0;
+  double wheel_left_rad = 0.0;     // cumulative wheel angles (exact)
+  double wheel_right_rad = 0.0;
+  double sway_x_m = 0.0;           // torso displacement from rest, body frame
+  double sway_y_m = 0.0;
+};
+
+class SimWorld final : public SensorPort {
+ public:
+  SimWorld(const Scenario& scenario, const EpisodeSetup& setup);
+  ~SimWorld() override;
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  // Wheel speed set-points, held until the next call (the motors then follow with their lag).
+  void command(const WheelCommand& cmd);
+  // Advances one physics step of scenario.sim.physics_step_s.
+  void step();
+
+  TrueBaseState truth() const;
+  // Number of times the base started touching a wall, shelf or table.
+  int collisions() const;
+  // Puts the robot at rest at `pose` (wheels stopped, torso at rest), e.g. between UMBmark runs.
+  // Encoder counts continue from where they were, as on a real robot that is carried.
+  void placeRobot(const Pose2& pose);
+
+  // SensorPort
+  double time_s() const override;
+  EncoderReading encoders() override;
+  CompassReading compass() override;
+  const LidarScan* lidar() override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ab

@@ -1,0 +1,17 @@
+# Tests: one GoogleTest executable per tests/<module>_<topic>_test.cpp, linked against the
+# module it tests (the part before the first underscore), registered with CTest.
+include(GoogleTest)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${test_sources})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX MATCH "^[a-z]+" module ${name})
+  add_executable(${name} ${src})
+  if(TARGET ab_${module})
+    target_link_libraries(${name} PRIVATE ab_${module} GTest::gtest_main)
+  else()
+    target_link_libraries(${name} PRIVATE aislebench_core GTest::gtest_main)
+  endif()
+  target_compile_definitions(${name} PRIVATE
+    AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AB_TOOL="$<TARGET_FILE:aislebench>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
