@@ -1,0 +1,39 @@
+// The seed's turn-then-drive bearing controller; see bearing_controller.hpp.
+#include "core/stack/bearing_controller.hpp"
+
+#include <cmath>
+
+namespace ab {
+
+WheelCommand BearingController::step(const ControlInput& in) {
+  const double bearing_rad = std::atan2(in.target.y_m - in.pose.y_m, in.target.x_m - in.pose.x_m);
+  // wrapAngle picks the nearer of e and e ± 2π, which is what the seed's angle_check did.
+  const double error_rad = wrapAngle(bearing_rad - in.pose.yaw_rad);
+  driving_ = std::abs(error_rad) < params_.bearing_tolerance_rad;
+  if (!driving_) {
+    const double s = error_rad > 0.0 ? params_.turn_speed_rad_s : -params_.turn_speed_rad_s;
+    return {-s, s};
+  }
+  const WheelCommand equal{params_.drive_speed_rad_s, params_.drive_speed_rad_s};
+  return params_.velocity_matching ? matchWheelSpeeds(equal, in.measured, params_) : equal;
+}
+
+WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measured,
+                              const ControlParams& control) {
+  // The seed applied this only to straight driving (equal, non-zero commands). Its code tested
+  // the same condition twice and so only ever slowed the right wheel; this does what the report
+  // describes: the faster wheel waits for the slower one.
+  if (cmd.left_rad_s != cmd.right_rad_s || cmd.left_rad_s == 0.0) return cmd;
+  const double left = std::abs(measured.left_rad_s), right = std::abs(measured.right_rad_s);
+  if (std::abs(left - right) <= control.matching_tolerance_rad_s) return cmd;
+  const double sign = cmd.left_rad_s > 0.0 ? 1.0 : -1.0;
+  const double matched = sign * (std::min(left, right) + control.matching_offset_rad_s);
+  WheelCommand out = cmd;
+  if (left > right)
+    out.left_rad_s = matched;
+  else
+    out.right_rad_s = matched;
+  return out;
+}
+
+}  // namespace ab
