@@ -19,7 +19,7 @@ constexpr std::array kMetrics = {
     MetricInfo{"drift_per_100m_m", "m", Better::Lower, 6,
                "drift_final_m per 100 m of distance_m"},
     MetricInfo{"heading_error_final_deg", "deg", Better::Lower, 4,
-               "|true final yaw - odometry final yaw|"},
+               "|true final yaw - odometry final yaw|, the angle wrapped to [0, 180]"},
     MetricInfo{"ate_rmse_m", "m", Better::Lower, 6,
                "absolute trajectory error: RMSE of position after the closed-form 2D rigid "
                "alignment (Horn/Umeyama, no scale) of odometry to ground truth, at control steps"},
