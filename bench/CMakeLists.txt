@@ -1,8 +1,38 @@
 # bench/: the aislebench command line tool (bench/cli/) and the speed benchmarks (bench_*.cpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(aislebench ${cli_sources})
-target_link_libraries(aislebench PRIVATE aislebench_core CLI11::CLI11)
-target_compile_definitions(aislebench PRIVATE AB_VERSION="${PROJECT_VERSION}")
+# The libraries are linked here too so their version headers are visible to build_info.cpp.
+target_link_libraries(aislebench PRIVATE aislebench_core CLI11::CLI11 box2d::box2d
+                      SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core TBB::tbb
+                      nlohmann_json::nlohmann_json)
+target_include_directories(aislebench PRIVATE ${OMPL_INCLUDE_DIRS})
+
+# The commit the build was configured from, for the run manifest (captured at configure time:
+# re-run cmake after committing to refresh it; "-dirty" when the tree had changes then).
+set(AB_GIT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _ab_commit RESULT_VARIABLE _ab_rc
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_ab_rc EQUAL 0)
+    set(AB_GIT_COMMIT ${_ab_commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE _ab_status
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_ab_status)
+      string(APPEND AB_GIT_COMMIT "-dirty")
+    endif()
+  endif()
+endif()
+target_compile_definitions(aislebench PRIVATE
+  AB_VERSION="${PROJECT_VERSION}"
+  AB_GIT_COMMIT="${AB_GIT_COMMIT}"
+  AB_BOX2D_VERSION="${box2d_VERSION}"
+  AB_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
+  AB_OMPL_VERSION="${OMPL_VERSION}"
+  AB_OPENCV_VERSION="${OpenCVModules_VERSION}"
+  AB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src ${bench_sources})

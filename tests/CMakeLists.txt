@@ -15,3 +15,6 @@ foreach(src ${test_sources})
     AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AB_TOOL="$<TARGET_FILE:aislebench>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The e2e tests run the built tool (AB_TOOL), so it must be built first.
+add_dependencies(e2e_determinism_test aislebench)

@@ -1,2 +1,50 @@
-// aislebench: the command line tool (placeholder entry until the CLI lands).
-int main() { return 0; }
+// aislebench: the command line tool's entry point. Parses with CLI11, dispatches to the
+// subcommand and maps every failure to the contract's exit codes (never a crash).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "bench/cli/build_info.hpp"
+#include "bench/cli/commands.hpp"
+#include "core/scenario/input_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ab::cli;
+  try {
+    const Context context{std::vector<std::string>(argv, argv + argc)};
+    CLI::App app{
+        "aislebench: deterministic batch benchmark of a mobile manipulator shopping a "
+        "grocery store",
+        "aislebench"};
+    // At most one; "none" is reported below, so that an unknown word is named as such.
+    app.require_subcommand(0, 1);
+    const ab::BuildInfo build = buildInfo();
+    app.set_version_flag("--version",
+                         "aislebench " + build.tool_version + " (" + build.git_commit + ")");
+    const std::vector<Command> commands = {
+        addRunCommand(app, context), addMergeCommand(app, context), addListCommand(app, context)};
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+      std::cerr << "aislebench: " << e.what() << "\nRun 'aislebench --help' for usage.\n";
+      return kExitBadInput;
+    }
+    for (const Command& command : commands)
+      if (command.app->parsed()) return command.run();
+    std::cerr << "aislebench: a subcommand is required (run, merge or list)\n" << app.help();
+    return kExitBadInput;
+  } catch (const ab::InputError& e) {
+    std::cerr << "aislebench: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    // Not a known kind of bad input, but still no crash: report and exit like bad input.
+    std::cerr << "aislebench: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (...) {
+    std::cerr << "aislebench: error of unknown type\n";
+    return kExitBadInput;
+  }
+}

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/batch/episode_scoring.hpp"
+#include "core/score/metrics.hpp"
 #include "core/sim/sim_world.hpp"
 #include "core/stack/robot_stack.hpp"
 

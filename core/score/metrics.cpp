@@ -15,14 +15,16 @@ constexpr std::array kMetrics = {
                "waypoints the controller reached (by its own odometry) before the episode ended"},
     MetricInfo{"drift_final_m", "m", Better::Lower, 6,
                "distance between the true final position and the odometry's final position, "
-               "odometry mapped into the world through the true start pose (no alignment)"},
+               "odometry mapped into the world through the true start pose (no alignment); for the "
+               "square mission the mean over its runs"},
     MetricInfo{"drift_per_100m_m", "m", Better::Lower, 6,
-               "drift_final_m per 100 m of distance_m"},
+               "100 m x (sum of the runs' final drifts) / distance_m"},
     MetricInfo{"heading_error_final_deg", "deg", Better::Lower, 4,
                "|true final yaw - odometry final yaw|, the angle wrapped to [0, 180]"},
     MetricInfo{"ate_rmse_m", "m", Better::Lower, 6,
                "absolute trajectory error: RMSE of position after the closed-form 2D rigid "
-               "alignment (Horn/Umeyama, no scale) of odometry to ground truth, at control steps"},
+               "alignment (Horn/Umeyama, no scale) of odometry to ground truth, at control steps; "
+               "square mission: mean over runs"},
     MetricInfo{"rpe_trans_pct", "%", Better::Lower, 4,
                "KITTI-style relative error: mean translation error / segment length over all "
                "segments of score.rpe_segment_lengths_m (default 1..8 m) along the true path, "
@@ -42,7 +44,7 @@ constexpr std::array kMetrics = {
                "its sensor saw it)"},
     MetricInfo{"umbmark_ed", "ratio", Better::Neither, 6,
                "UMBmark wheel-diameter ratio estimate E_d = D_R/D_L (Borenstein & Feng 1996) "
-               "from the square runs"},
+               "from one pass of the square runs"},
     MetricInfo{"umbmark_eb", "ratio", Better::Neither, 6,
                "UMBmark wheelbase error estimate E_b = true track / nominal track"},
     MetricInfo{"umbmark_emax_syst_m", "m", Better::Lower, 6,

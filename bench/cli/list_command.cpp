@@ -1,0 +1,99 @@
+// `aislebench list metrics|scenarios`: the CSV's metric columns with unit, better direction and
+// definition; the built-in scenario and the scenario files shipped in the source tree.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/cli/build_info.hpp"
+#include "bench/cli/commands.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/scenario/load.hpp"
+#include "core/score/metrics.hpp"
+
+namespace ab::cli {
+namespace {
+
+std::string betterName(Better better) {
+  switch (better) {
+    case Better::Higher:
+      return "higher";
+    case Better::Lower:
+      return "lower";
+    case Better::Neither:
+      return "-";
+  }
+  return "-";
+}
+
+void printTable(const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> width;
+  for (const auto& row : rows)
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (width.size() <= i) width.push_back(0);
+      width[i] = std::max(width[i], row[i].size());
+    }
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      line += row[i];
+      if (i + 1 < row.size()) line += std::string(width[i] - row[i].size() + 2, ' ');
+    }
+    std::cout << line << "\n";
+  }
+}
+
+int listMetrics() {
+  std::vector<std::vector<std::string>> rows = {{"NAME", "UNIT", "BETTER", "DEFINITION"}};
+  for (const MetricInfo& m : metricRegistry())
+    rows.push_back({std::string(m.name), std::string(m.unit), betterName(m.better),
+                    std::string(m.definition)});
+  printTable(rows);
+  return kExitOk;
+}
+
+// One line per scenario: name, configs x episodes, where it comes from. A file that does not
+// load is listed with its error instead (listing should not fail because of one bad file).
+std::vector<std::string> describe(const std::string& path, const std::string& shown) {
+  try {
+    const ScenarioSet set = loadScenario(path);
+    const std::string name = set.configs.empty() ? "" : set.configs.front().name;
+    const int episodes = set.configs.empty() ? 0 : set.configs.front().episodes;
+    return {name, std::to_string(set.configs.size()) + " x " + std::to_string(episodes), shown};
+  } catch (const std::exception& e) {
+    return {"(invalid)", "-", shown + "  " + e.what()};
+  }
+}
+
+int listScenarios() {
+  std::vector<std::vector<std::string>> rows = {{"NAME", "CONFIGS x EPISODES", "SOURCE"}};
+  rows.push_back(describe("", "built-in (aislebench run with no SCENARIO)"));
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(scenarioDir(), ec)) {
+    const std::string ext = entry.path().extension().string();
+    if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml"))
+      files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());  // directory order is not stable across systems
+  for (const std::string& file : files) rows.push_back(describe(file, file));
+  printTable(rows);
+  if (ec) std::cerr << "aislebench: cannot read " << scenarioDir() << ": " << ec.message() << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addListCommand(CLI::App& app, const Context&) {
+  auto what = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("list", "List the metric columns or the shipped scenarios");
+  sub->add_option("what", *what, "metrics | scenarios")
+      ->required()
+      ->check(CLI::IsMember({"metrics", "scenarios"}));
+  return {sub, [what] { return *what == "metrics" ? listMetrics() : listScenarios(); }};
+}
+
+}  // namespace ab::cli

@@ -1,0 +1,155 @@
+// `aislebench run`: loads the scenario, runs its episodes on the worker pool and writes the
+// result CSV, its manifest, the timing file and (with --trace) per-episode trajectories.
+#include <charconv>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <system_error>
+
+#include "bench/cli/build_info.hpp"
+#include "bench/cli/commands.hpp"
+#include "core/batch/batch_runner.hpp"
+#include "core/batch/episode.hpp"
+#include "core/batch/file_io.hpp"
+#include "core/batch/manifest.hpp"
+#include "core/batch/progress.hpp"
+#include "core/batch/result_csv.hpp"
+#include "core/batch/trace_writer.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/scenario/load.hpp"
+
+namespace ab::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;  // empty = the built-in grocery store
+  int episodes = 0;
+  std::string seed;
+  int jobs = 0;
+  std::string shard;
+  std::string output = "results.csv";
+  std::vector<std::string> sets;
+  std::string trace_dir;
+  int episode = 0;
+  // Which options were given (CLI11 fills the values only then).
+  CLI::Option* episodes_opt = nullptr;
+  CLI::Option* seed_opt = nullptr;
+  CLI::Option* jobs_opt = nullptr;
+  CLI::Option* shard_opt = nullptr;
+  CLI::Option* episode_opt = nullptr;
+};
+
+std::uint64_t parseSeed(const std::string& text) {
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+    throw InputError("--seed", 0, "",
+                     "expected a whole number 0..18446744073709551615, got '" + text + "'");
+  return value;
+}
+
+int runCommand(const RunArgs& args, const Context& context) {
+  LoadOptions load;
+  for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
+  if (*args.seed_opt) load.seed = parseSeed(args.seed);
+  if (*args.episodes_opt) load.episodes = args.episodes;
+  if (!args.scenario.empty()) {
+    // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
+    (void)readTextFile(args.scenario);
+  }
+  const ScenarioSet set = loadScenario(args.scenario, load);
+
+  BatchOptions options;
+  options.jobs = *args.jobs_opt ? args.jobs : 0;
+  if (*args.shard_opt) options.selection.shard = parseShard(args.shard);
+  if (*args.episode_opt) options.selection.episode = args.episode;
+  const std::size_t total = selectRows(set, options.selection).size();
+
+  if (!args.trace_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.trace_dir, ec);
+    if (ec || !std::filesystem::is_directory(args.trace_dir))
+      throw InputError(
+          args.trace_dir, 0, "--trace",
+          "cannot create the trace directory" + (ec ? ": " + ec.message() : std::string()));
+    options.trace_sink = [dir = args.trace_dir](const EpisodeRow& row, const EpisodeTrace& t) {
+      writeEpisodeTrace(dir, row.config, row.episode, t);
+    };
+  }
+  ProgressMeter meter(total, ProgressMeter::stderrIsTerminal());
+  options.progress = [&meter](std::size_t done, std::size_t) { meter.update(done); };
+
+  // Wall clock for the timing file and progress only; it never reaches the CSV or manifest.
+  const auto start = std::chrono::steady_clock::now();
+  const BatchResult result = runBatch(set, runEpisode, options);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  meter.finish();
+
+  writeFileAtomically(args.output, resultCsv(set, result.rows));
+  RunManifest manifest;
+  manifest.build = buildInfo();
+  manifest.command_line = context.command_line;
+  manifest.selection = options.selection;
+  manifest.rows = result.rows.size();
+  writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
+  writeFileAtomically(timingPath(args.output),
+                      timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));
+
+  std::size_t errors = 0;
+  for (const EpisodeRow& row : result.rows) errors += row.status == EpisodeStatus::Error;
+  if (errors > 0) {
+    std::cerr << "aislebench: " << errors << " of " << result.rows.size()
+              << " episodes ended with status=error (see the message column of " << args.output
+              << ")\n";
+    return kExitEpisodeErrors;
+  }
+  if (ProgressMeter::stderrIsTerminal())
+    std::cerr << "aislebench: wrote " << result.rows.size() << " rows to " << args.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app, const Context& context) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "Run a scenario's seeded episodes and write a CSV");
+  sub->add_option("scenario", args->scenario,
+                  "Scenario YAML file (default: the built-in grocery store)");
+  args->episodes_opt = sub->add_option("-n,--episodes", args->episodes,
+                                       "Episodes per configuration (overrides the file)")
+                           ->check(CLI::PositiveNumber);
+  args->seed_opt = sub->add_option("--seed", args->seed,
+                                   "Scenario seed (overrides the file); episode seeds derive "
+                                   "from it")
+                       ->type_name("UINT64");
+  args->jobs_opt = sub->add_option("-j,--jobs", args->jobs,
+                                   "Worker threads (default: the number of cores); results do "
+                                   "not depend on it")
+                       ->check(CLI::PositiveNumber);
+  args->shard_opt = sub->add_option("--shard", args->shard,
+                                    "Run only shard K of N (rows whose index % N == K-1); "
+                                    "join shards with 'aislebench merge'")
+                        ->type_name("K/N");
+  sub->add_option("-o,--output", args->output,
+                  "Result CSV; beside it the manifest OUT.csv.json and OUT.csv.timing.json")
+      ->capture_default_str();
+  // One value per --set, so a following positional is never taken for another override.
+  sub->add_option("--set", args->sets,
+                  "Override a scenario key, e.g. --set robot.sway.enabled=false")
+      ->type_name("KEY.PATH=VALUE")
+      ->allow_extra_args(false);
+  sub->add_option("--trace", args->trace_dir,
+                  "Write TUM trajectories (truth, odometry) and events per episode to DIR")
+      ->type_name("DIR");
+  args->episode_opt = sub->add_option("--episode", args->episode,
+                                      "Run only episode K (0-based, as in the CSV) of every "
+                                      "config; its rows equal the full batch's")
+                          ->check(CLI::NonNegativeNumber);
+  return {sub, [args, &context] { return runCommand(*args, context); }};
+}
+
+}  // namespace ab::cli

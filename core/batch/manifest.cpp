@@ -1,0 +1,82 @@
+// Manifest and timing JSON; see manifest.hpp. ordered_json keeps the keys in writing order.
+#include "core/batch/manifest.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/score/metrics.hpp"
+
+namespace ab {
+
+std::string manifestPath(const std::string& csv_path) { return csv_path + ".json"; }
+std::string timingPath(const std::string& csv_path) { return csv_path + ".timing.json"; }
+
+std::string manifestText(const RunManifest& run, const ScenarioSet& set) {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["tool"] = "aislebench";
+  j["version"] = run.build.tool_version;
+  j["git_commit"] = run.build.git_commit;
+  j["compiler"] = run.build.compiler;
+  ordered_json libs = ordered_json::object();
+  for (const auto& [name, version] : run.build.libraries) libs[name] = version;
+  j["libraries"] = libs;
+  j["scenario"] = {{"source", set.source}, {"digest", set.digest}};
+
+  // seed and episodes are the file's (or -n/--seed's); a matrix may still sweep them per
+  // config, so every config also records its own.
+  if (!set.configs.empty()) {
+    j["seed"] = set.configs.front().seed;
+    j["episodes"] = set.configs.front().episodes;
+  }
+  j["swept_keys"] = set.swept_keys;
+  ordered_json configs = ordered_json::array();
+  for (std::size_t c = 0; c < set.configs.size(); ++c) {
+    const Scenario& config = set.configs[c];
+    ordered_json swept = ordered_json::object();
+    for (const auto& [key, value] : config.swept) swept[key] = value;
+    configs.push_back({{"config", c},
+                       {"name", config.name},
+                       {"seed", config.seed},
+                       {"episodes", config.episodes},
+                       {"swept", swept}});
+  }
+  j["configs"] = configs;
+  ordered_json metrics = ordered_json::array();
+  for (const MetricInfo& m : metricRegistry()) metrics.push_back(std::string(m.name));
+  j["metrics"] = metrics;
+  j["command_line"] = run.command_line;
+  if (run.selection.shard.count > 1)
+    j["shard"] = {{"index", run.selection.shard.index}, {"count", run.selection.shard.count}};
+  else
+    j["shard"] = nullptr;
+  if (run.selection.episode)
+    j["episode"] = *run.selection.episode;
+  else
+    j["episode"] = nullptr;
+  j["rows"] = run.rows;
+  return j.dump(2) + "\n";
+}
+
+double totalSimTime(const std::vector<EpisodeRow>& rows) {
+  const int i = metricIndex("sim_time_s");
+  double sum = 0.0;
+  if (i < 0) return sum;
+  for (const EpisodeRow& row : rows)
+    if (static_cast<std::size_t>(i) < row.metrics.size() && std::isfinite(row.metrics[i]))
+      sum += row.metrics[i];
+  return sum;
+}
+
+std::string timingText(const RunTiming& timing) {
+  nlohmann::ordered_json j;
+  j["wall_s"] = timing.wall_s;
+  j["episodes"] = timing.episodes;
+  j["sim_s"] = timing.sim_s;
+  const bool any = timing.wall_s > 0.0;
+  j["episodes_per_s"] = any ? timing.episodes / timing.wall_s : 0.0;
+  j["sim_s_per_wall_s"] = any ? timing.sim_s / timing.wall_s : 0.0;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace ab

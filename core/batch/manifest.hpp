@@ -1,0 +1,52 @@
+// The run manifest OUT.csv.json (what produced the CSV: tool, build, libraries, scenario,
+// seeds, configs, command line, shard) and the separate wall-clock timing file
+// OUT.csv.timing.json. The manifest holds nothing that changes from run to run of one command.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/batch/episode_row.hpp"
+#include "core/batch/row_plan.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ab {
+
+// Facts about the tool build, gathered by the command line tool (compile definitions).
+struct BuildInfo {
+  std::string tool_version;
+  std::string git_commit;
+  std::string compiler;
+  std::vector<std::pair<std::string, std::string>> libraries;  // name, version
+};
+
+struct RunManifest {
+  BuildInfo build;
+  std::vector<std::string> command_line;  // argv as given
+  RowSelection selection;                 // shard and --episode
+  std::size_t rows = 0;                   // rows written
+};
+
+// The manifest file name for a result CSV: OUT.csv -> OUT.csv.json.
+std::string manifestPath(const std::string& csv_path);
+// The timing file name: OUT.csv -> OUT.csv.timing.json.
+std::string timingPath(const std::string& csv_path);
+
+// The manifest as pretty-printed JSON text (keys in a fixed order), ending in "\n".
+std::string manifestText(const RunManifest& run, const ScenarioSet& set);
+
+struct RunTiming {
+  double wall_s = 0.0;  // whole batch, wall clock
+  std::size_t episodes = 0;
+  double sim_s = 0.0;  // sum of the rows' sim_time_s
+};
+
+// Sums sim_time_s over rows (non-finite values skipped).
+double totalSimTime(const std::vector<EpisodeRow>& rows);
+
+// Wall seconds, episodes per second, simulated seconds per wall second, as JSON text.
+std::string timingText(const RunTiming& timing);
+
+}  // namespace ab
