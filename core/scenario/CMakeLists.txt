@@ -1,2 +1,18 @@
 # core/scenario: YAML schema, defaults, validation, matrix, seeded randomisation.
-ab_module(scenario SOURCES placeholder.cpp DEPS ab_rng ab_geom yaml-cpp)
+# scenarios/grocery.yaml is compiled in (builtinGroceryYaml): the build turns it into a C++ array
+# and regenerates that source whenever the YAML file changes.
+set(grocery_yaml ${PROJECT_SOURCE_DIR}/scenarios/grocery.yaml)
+set(grocery_cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_grocery.cpp)
+add_custom_command(
+  OUTPUT ${grocery_cpp}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${grocery_yaml} -DOUTPUT=${grocery_cpp}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${grocery_yaml} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "Embedding scenarios/grocery.yaml"
+  VERBATIM)
+
+ab_module(scenario
+  SOURCES yaml_reader.cpp fields_common.cpp fields_robot.cpp fields_world.cpp fields_scenario.cpp
+          walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
+          ${grocery_cpp}
+  DEPS ab_rng ab_geom yaml-cpp)

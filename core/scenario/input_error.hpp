@@ -21,10 +21,19 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
+    // Appended piece by piece: one a + b + c chain trips GCC 12's false -Wrestrict warning.
     std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (!key.empty()) s += ": " + key;
-    return s + ": " + message;
+    if (line > 0) {
+      s += ':';
+      s += std::to_string(line);
+    }
+    if (!key.empty()) {
+      s += ": ";
+      s += key;
+    }
+    s += ": ";
+    s += message;
+    return s;
   }
   std::string file_;
   int line_;

@@ -22,12 +22,26 @@ struct Override {
 Override parseOverride(const std::string& text);
 
 struct LoadOptions {
-  std::vector<Override> overrides;        // applied in order, after the file, before the matrix
-  std::optional<std::uint64_t> seed;      // --seed wins over the file's seed
-  std::optional<int> episodes;            // -n wins over the file's episodes
+  std::vector<Override> overrides;    // applied in order, after the file, before the matrix
+  std::optional<std::uint64_t> seed;  // --seed wins over the file's seed
+  std::optional<int> episodes;        // -n wins over the file's episodes
 };
 
 // path empty = the built-in grocery store (scenarios/grocery.yaml compiled into the tool).
+//
+// Order of resolution: the file (with its `base: other.yaml` chain merged in: keys the file does
+// not set come from the base, maps merge key by key, lists and `matrix` are replaced whole; a
+// relative base path is relative to the including file), then the --set overrides in order, then
+// each matrix combination (configurations in the cartesian product in file order, last key
+// fastest), then --seed / -n. Each configuration is then parsed and validated on its own.
+//
+// ScenarioSet::digest identifies the TASK being measured, not the robot: 16 hex digits of 64-bit
+// FNV-1a over the canonical "key=value" text (core/scenario/digest.hpp) of each configuration's
+// seed and its world, mission, sim, score and randomize keys (block layout and start jitter;
+// the per-episode robot draws are robot settings and excluded), distinct texts only, in order.
+// So runs that differ only in robot, control or odometry settings, episode count or a sweep
+// over those keys share a digest; any change to the store, the route, the steps or the scoring
+// changes it.
 ScenarioSet loadScenario(const std::string& path, const LoadOptions& options = {});
 
 // Parses YAML text as if read from `source_name` (tests, the built-in store).

@@ -1,0 +1,48 @@
+// Canonical task text and its FNV-1a digest; see digest.hpp and load.hpp.
+#include "core/scenario/digest.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/scenario/fields.hpp"
+#include "core/scenario/walk.hpp"
+
+namespace ab {
+
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
+  for (const unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 0x100000001b3ull;
+  }
+  return hash;
+}
+
+std::string taskText(const Scenario& scenario) {
+  Scenario copy = scenario;  // the tables bind to mutable structs; text() only reads them
+  Table task;
+  for (Field& f : scenarioFields(copy)) {
+    const std::string& k = f.key;
+    const bool keep = k == "seed" || k.rfind("world.", 0) == 0 || k.rfind("mission.", 0) == 0 ||
+                      k.rfind("sim.", 0) == 0 || k.rfind("score.", 0) == 0 ||
+                      k.rfind("randomize.", 0) == 0;
+    if (keep) task.push_back(std::move(f));
+  }
+  return tableText(task);
+}
+
+std::string scenarioDigest(const std::vector<Scenario>& configs) {
+  // A sweep over robot or control keys repeats the same task; hashing distinct tasks makes such
+  // a sweep digest like a single run of the same task.
+  std::vector<std::string> tasks;
+  for (const Scenario& s : configs) {
+    std::string t = taskText(s);
+    if (std::find(tasks.begin(), tasks.end(), t) == tasks.end()) tasks.push_back(std::move(t));
+  }
+  std::uint64_t h = fnv1a64("aislebench-scenario-v1\n");
+  for (const std::string& t : tasks) h = fnv1a64(t + "--\n", h);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace ab

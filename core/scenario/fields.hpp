@@ -1,0 +1,106 @@
+// The scenario schema as tables of fields: one entry per YAML key, bound to the struct member it
+// fills. The same tables parse files, check --set and matrix keys, apply per-episode draws and
+// write the canonical text behind the digest, so no key is described twice.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/scenario/scenario.hpp"
+#include "core/scenario/yaml_reader.hpp"
+
+namespace ab {
+
+struct Field {
+  std::string key;  // full dotted key, e.g. "robot.wheels.tau_left_s" or "world.walls[2].size_m"
+  std::function<void(const YAML::Node&, const Reader&)> read;  // parse, check, store
+  std::function<std::string()> text;                           // canonical text of the value
+  bool required = false;   // only inside list entries (a wall needs its size)
+  double* real = nullptr;  // numeric robot keys: where a per-episode draw lands
+  int* integer = nullptr;
+  Check check;  // the range for numbers, for reads and draws alike
+};
+using Table = std::vector<Field>;
+
+// Leaf builders. `drawable`: the key may be given as {uniform: [lo, hi]} (robot keys).
+Field realField(std::string key, double& ref, Check check, bool drawable = false);
+Field intField(std::string key, int& ref, Check check, bool drawable = false);
+Field boolField(std::string key, bool& ref);
+Field seedField(std::string key, std::uint64_t& ref);
+Field textField(std::string key, std::string& ref);
+Field realsField(std::string key, std::vector<double>& ref, Check check);  // non-empty list
+template <std::size_t N>
+Field arrayField(std::string key, std::array<double, N>& ref, Check check);
+// An enum spelled as text. `reserved`: names the design knows but this build does not implement.
+template <class E>
+Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names,
+                std::vector<std::string> reserved = {});
+
+// Section tables, bound to `s`.
+Table robotFields(RobotParams& robot);  // keys "robot.*"
+Table worldFields(World& world);        // keys "world.*"
+Table scenarioFields(Scenario& s);      // every key of a scenario file, robot and world included
+
+// Entries of one list in world: (bound to one element, keys prefixed by e.g. "world.walls[0]").
+Table boxFields(BoxObstacle& b, const std::string& prefix);
+Table shelfFields(ShelfUnit& u, const std::string& prefix);
+Table blockFields(Block& b, const std::string& prefix);
+Table itemFields(Item& it, const std::string& prefix);
+
+const Field* findField(const Table& table, const std::string& key);
+// True when `key` names a group of keys (a prefix of some key followed by '.').
+bool isGroup(const Table& table, const std::string& key);
+// The names directly under `prefix` ("" = top level), for suggestions.
+std::vector<std::string> childNames(const Table& table, const std::string& prefix);
+
+// ---- template definitions ----
+
+template <std::size_t N>
+Field arrayField(std::string key, std::array<double, N>& ref, Check check) {
+  Field f;
+  f.key = key;
+  f.check = check;
+  f.read = [&ref, key, check](const YAML::Node& n, const Reader& r) {
+    const std::vector<double> v = r.reals(n, key, check, N);
+    for (std::size_t i = 0; i < N; ++i) ref[i] = v[i];
+  };
+  f.text = [&ref] {
+    std::string s = "[";
+    for (std::size_t i = 0; i < N; ++i) s += (i ? "," : "") + numberText(ref[i]);
+    return s + "]";
+  };
+  return f;
+}
+
+template <class E>
+Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names,
+                std::vector<std::string> reserved) {
+  Field f;
+  f.key = key;
+  f.read = [&ref, key, names, reserved](const YAML::Node& n, const Reader& r) {
+    const std::string s = r.text(n, key);
+    std::string allowed;
+    for (const auto& [name, value] : names) {
+      if (name == s) {
+        ref = value;
+        return;
+      }
+      allowed += (allowed.empty() ? "" : ", ") + name;
+    }
+    for (const std::string& name : reserved) {
+      if (name == s) r.fail(n, key, "'" + s + "' is not implemented yet; allowed: " + allowed);
+    }
+    r.fail(n, key, "unknown value '" + s + "'; allowed: " + allowed);
+  };
+  f.text = [&ref, names] {
+    for (const auto& [name, value] : names) {
+      if (value == ref) return name;
+    }
+    return std::string("?");
+  };
+  return f;
+}
+
+}  // namespace ab

@@ -1,0 +1,120 @@
+// The whole schema: top-level keys and the sim, odometry, control, mission, score and randomize
+// sections, joined with the robot and world tables into the one table of a scenario file.
+#include "core/scenario/fields.hpp"
+
+namespace ab {
+namespace {
+
+Field waypointsField(std::vector<Waypoint>& ref) {
+  const std::string key = "mission.waypoints";
+  Field f;
+  f.key = key;
+  f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
+    ref.clear();
+    if (n.IsNull()) return;
+    if (!n.IsSequence()) r.fail(n, key, "expected a list of [x, y] or [x, y, action]");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const YAML::Node e = n[i];
+      const Reader er = r.child(e);
+      const std::string k = key + "[" + std::to_string(i) + "]";
+      if (!e.IsSequence() || e.size() < 2 || e.size() > 3) {
+        er.fail(e, k, "a waypoint is [x_m, y_m] or [x_m, y_m, action]");
+      }
+      Waypoint w;
+      w.x_m = er.child(e[0]).real(e[0], k, anyValue());
+      w.y_m = er.child(e[1]).real(e[1], k, anyValue());
+      if (e.size() == 3) {
+        const Reader ar = er.child(e[2]);
+        w.action = ar.integer(e[2], k, closed(-1, 1));  // -1 turn only, 1 high block, 0 low block
+      }
+      ref.push_back(w);
+    }
+  };
+  f.text = [&ref] {
+    std::string s;
+    for (const Waypoint& w : ref) {
+      s += "[" + numberText(w.x_m) + "," + numberText(w.y_m) + "," + std::to_string(w.action) + "]";
+    }
+    return s;
+  };
+  return f;
+}
+
+// `matrix` and `base` are resolved on the YAML tree before a configuration is read (load.cpp);
+// here they are only known keys.
+Field treeField(std::string key) {
+  Field f;
+  f.key = std::move(key);
+  f.read = [](const YAML::Node&, const Reader&) {};
+  f.text = [] { return std::string(); };
+  return f;
+}
+
+}  // namespace
+
+Table scenarioFields(Scenario& s) {
+  const Check pos = positive(), nonneg = nonNegative();
+  SimParams& sim = s.sim;
+  OdometryParams& o = s.odometry;
+  ControlParams& c = s.control;
+  MissionParams& m = s.mission;
+  ScoreParams& sc = s.score;
+  Randomization& rz = s.randomize;
+  Table t = {
+      textField("name", s.name),
+      seedField("seed", s.seed),
+      intField("episodes", s.episodes, closed(1, 10000000)),
+      treeField("base"),
+      treeField("matrix"),
+
+      realField("sim.physics_step_s", sim.physics_step_s, {0.0, 1.0, true, false}),
+      realField("sim.control_step_s", sim.control_step_s, pos),
+      realField("sim.max_time_s", sim.max_time_s, pos),
+
+      enumField("odometry.source", o.source,
+                {{"encoders", OdometrySource::Encoders}, {"commands", OdometrySource::Commands}}),
+      enumField("odometry.heading", o.heading,
+                {{"encoders", HeadingSource::Encoders}, {"compass", HeadingSource::Compass}}),
+      realField("odometry.wheel_radius_m", o.wheel_radius_m, pos),
+      realField("odometry.track_m", o.track_m, pos),
+      realField("odometry.left_gain", o.left_gain, pos),
+      realField("odometry.right_gain", o.right_gain, pos),
+
+      enumField(
+          "control.controller", c.controller,
+          {{"bearing", ControllerKind::Bearing}, {"pure_pursuit", ControllerKind::PurePursuit}}),
+      boolField("control.velocity_matching", c.velocity_matching),
+      realField("control.matching_tolerance_rad_s", c.matching_tolerance_rad_s, pos),
+      realField("control.matching_offset_rad_s", c.matching_offset_rad_s, nonneg),
+      realField("control.drive_speed_rad_s", c.drive_speed_rad_s, pos),
+      realField("control.turn_speed_rad_s", c.turn_speed_rad_s, pos),
+      realField("control.bearing_tolerance_rad", c.bearing_tolerance_rad, pos),
+      realField("control.bearing_gain", c.bearing_gain, nonneg),
+      realField("control.goal_tolerance_m", c.goal_tolerance_m, pos),
+      realField("control.lookahead_m", c.lookahead_m, pos),
+      realField("control.heading_kp", c.heading_kp, nonneg),
+      realField("control.heading_ki", c.heading_ki, nonneg),
+      realField("control.max_accel_m_s2", c.max_accel_m_s2, pos),
+
+      enumField("mission.strategy", m.strategy,
+                {{"waypoints", MissionKind::Waypoints}, {"square", MissionKind::Square}},
+                {"autonomous"}),
+      waypointsField(m.waypoints),
+      realField("mission.square.side_m", m.square.side_m, pos),
+      intField("mission.square.runs_per_direction", m.square.runs_per_direction, closed(1, 1000)),
+
+      realsField("score.rpe_segment_lengths_m", sc.rpe_segment_lengths_m, pos),
+      intField("score.rpe_start_stride", sc.rpe_start_stride, atLeast(1)),
+
+      boolField("randomize.blocks", rz.blocks),
+      intField("randomize.block_count", rz.block_count, closed(0, 100000)),
+      realField("randomize.start_xy_m", rz.start_xy_m, nonneg),
+      realField("randomize.start_yaw_rad", rz.start_yaw_rad, closed(0.0, 3.141592653589793)),
+  };
+  for (Table part : {robotFields(s.robot), worldFields(s.world)}) {
+    for (Field& f : part) t.push_back(std::move(f));
+  }
+  return t;
+}
+
+}  // namespace ab

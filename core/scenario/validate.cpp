@@ -1,0 +1,77 @@
+// Cross-key validation of one parsed configuration; see validate.hpp.
+#include "core/scenario/validate.hpp"
+
+#include <cmath>
+
+#include "core/scenario/input_error.hpp"
+#include "core/scenario/shelf_slots.hpp"
+
+namespace ab {
+
+std::optional<Problem> robotProblem(const RobotParams& r) {
+  const LidarParams& l = r.lidar;
+  if (l.range_min_m >= l.range_max_m) {
+    return Problem{"robot.sensors.lidar.range_min_m", "range_min_m (" + numberText(l.range_min_m) +
+                                                          ") must be below range_max_m (" +
+                                                          numberText(l.range_max_m) + ")"};
+  }
+  if (l.mask_first > l.mask_last) {
+    return Problem{"robot.sensors.lidar.mask_first", "mask_first must not exceed mask_last"};
+  }
+  if (l.mask_last >= l.rays) {
+    return Problem{"robot.sensors.lidar.mask_last", "mask_last (" + std::to_string(l.mask_last) +
+                                                        ") must be a ray index below rays (" +
+                                                        std::to_string(l.rays) + ")"};
+  }
+  return std::nullopt;
+}
+
+double layoutBlockSize(const World& world) {
+  return world.blocks.empty() ? Block{}.size_m : world.blocks.front().size_m;
+}
+
+void validateScenario(const Scenario& s, const ParseState& state) {
+  const auto fail = [&state](const std::string& key, const std::string& message) {
+    const Location at = state.where(key);
+    throw InputError(at.file, at.line, key, message);
+  };
+
+  // The controller runs every k physics steps, so the ratio must be a whole number.
+  const double ratio = s.sim.control_step_s / s.sim.physics_step_s;
+  if (std::round(ratio) < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    fail("sim.control_step_s", "control_step_s (" + numberText(s.sim.control_step_s) +
+                                   ") must be a whole multiple of physics_step_s (" +
+                                   numberText(s.sim.physics_step_s) + ")");
+  }
+  if (s.sim.max_time_s < s.sim.control_step_s) {
+    fail("sim.max_time_s", "max_time_s must be at least one control step");
+  }
+
+  if (const auto p = robotProblem(s.robot)) fail(p->key, p->message);
+
+  const World& w = s.world;
+  const Pose2& start = s.robot.start;
+  if (std::abs(start.x_m - w.floor_center_m[0]) > 0.5 * w.floor_size_m[0] ||
+      std::abs(start.y_m - w.floor_center_m[1]) > 0.5 * w.floor_size_m[1]) {
+    fail("robot.start.x_m", "the start pose lies outside the floor");
+  }
+  for (std::size_t i = 0; i < w.shelves.size(); ++i) {
+    for (double h : w.shelves[i].board_heights_m) {
+      if (h >= w.shelves[i].height_m) {
+        const std::string key = "world.shelves[" + std::to_string(i) + "].board_heights_m";
+        fail(key, "board height " + numberText(h) + " is not below the shelf's height_m");
+      }
+    }
+  }
+
+  if (s.randomize.blocks) {
+    const std::size_t slots = shelfSlots(w, layoutBlockSize(w)).size();
+    if (static_cast<std::size_t>(s.randomize.block_count) > slots) {
+      fail("randomize.block_count", "block_count " + std::to_string(s.randomize.block_count) +
+                                        " exceeds the " + std::to_string(slots) +
+                                        " free shelf slots");
+    }
+  }
+}
+
+}  // namespace ab

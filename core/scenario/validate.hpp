@@ -1,0 +1,27 @@
+// Checks that involve more than one key (step multiples, lidar mask inside the rays, boards
+// inside their shelf, enough slots for the blocks), made after a configuration is parsed.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/scenario/scenario.hpp"
+#include "core/scenario/yaml_reader.hpp"
+
+namespace ab {
+
+struct Problem {
+  std::string key;
+  std::string message;
+};
+
+// The robot's own consistency; also used after per-episode draws.
+std::optional<Problem> robotProblem(const RobotParams& robot);
+
+// Throws InputError at the line where the offending key was written.
+void validateScenario(const Scenario& s, const ParseState& state);
+
+// The side of the cubes a randomised layout places: the world's blocks', else the default.
+double layoutBlockSize(const World& world);
+
+}  // namespace ab
