@@ -11,7 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # -ffp-contract=off: no fused multiply-add, so results do not depend on what the optimiser fuses.
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -fno-tree-slp-vectorize: GCC 12.2 at -O2 drops the rounding of (double)(float)x when it pairs
+# scalar operations (seen in the lidar), so Release and Debug results would differ.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-tree-slp-vectorize)
 
 option(AISLEBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(AISLEBENCH_SANITIZE)

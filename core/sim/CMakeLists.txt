@@ -1,2 +1,11 @@
-# core/sim: Box2D world, wheel/sway dynamics (CVODE), sensors.
-ab_module(sim SOURCES placeholder.cpp DEPS ab_scenario ab_io ab_rng box2d::box2d SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+# core/sim: Box2D world, wheel/sway dynamics (CVODE), traction, sensors and the static ray caster.
+ab_module(sim
+  SOURCES sim_world.cpp drive_ode.cpp traction.cpp static_geometry.cpp ray_caster.cpp lidar_model.cpp
+  DEPS ab_scenario ab_io ab_rng box2d::box2d Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+# GCC 12.2's SLP vectorizer drops the rounding of (double)(float)x when it pairs x/y lanes (seen
+# in the lidar's float ray end points: -O2 and -O0 differed by float ulps; minimal repro in the
+# sim report). Box2D-exact ranges and build-independent results need that rounding, so the SLP
+# pass stays off for this module.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(ab_sim PRIVATE -fno-tree-slp-vectorize)
+endif()

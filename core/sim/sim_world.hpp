@@ -15,15 +15,19 @@ namespace ab {
 // Ground truth that only the scorer and the trace may see.
 struct TrueBaseState {
   Pose2 pose;
-  double vx_m_s = 0.0;      // body-frame velocity of the axle centre
+  double vx_m_s = 0.0;  // body-frame velocity of the axle centre
   double vy_m_s = 0.0;
   double yaw_rate_rad_s = 0.0;
-  double wheel_left_rad_s = 0.0;   // wheel speeds (motor state)
+  double wheel_left_rad_s = 0.0;  // wheel speeds (motor state)
   double wheel_right_rad_s = 0.0;
-  double wheel_left_rad = 0.0;     // cumulative wheel angles (exact)
+  double wheel_left_rad = 0.0;  // cumulative wheel angles (exact)
   double wheel_right_rad = 0.0;
-  double sway_x_m = 0.0;           // torso displacement from rest, body frame
+  double sway_x_m = 0.0;  // torso displacement from rest, body frame
   double sway_y_m = 0.0;
+  // Longitudinal wheel slip after the last step: contact-point velocity minus wheel surface
+  // speed (m/s; 0 = pure rolling). Large when a wheel slides on its friction limit.
+  double slip_left_m_s = 0.0;
+  double slip_right_m_s = 0.0;
 };
 
 class SimWorld final : public SensorPort {

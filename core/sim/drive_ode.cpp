@@ -1,0 +1,181 @@
+// CVODE integration of the wheel motors and torso sway; see drive_ode.hpp.
+#include "core/sim/drive_ode.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace ab {
+
+// Integrator choice. The system is small (8 states) and not stiff: the fastest modes are the
+// wheel lags (1/tau ~ 20 1/s for tau = 50 ms) and the sway (~9 rad/s), against a 16 ms step, so
+// h*lambda < 1. Adams-Moulton with fixed-point iteration needs no Jacobian and no linear solve,
+// which makes each internal step a handful of vector operations. The inputs are piecewise
+// constant (command, forcing, base acceleration); CVODE restarts (CVodeReInit) only where they
+// jump (a new command or forcing draw, a teleport), and every step ends exactly on the physics
+// step through CVodeSetStopTime, so the integrator never looks past an input change. The base
+// acceleration changes a little every step as the motion evolves; that is left to the error
+// control rather than restarting every step, which would double the cost.
+// Tolerances (DriveOdeSettings defaults): relative 1e-5; 1e-5 rad/s on the wheel speeds, 1e-6 rad
+// on the angles, 1e-6 m on the sway. Measured against a 1e-11 reference on a hard input sequence
+// (commands changing every control step, forcing every 0.1 s): errors stay below 6e-4 rad/s,
+// 2e-4 rad of wheel angle (20 um of travel) and 0.2 mm of sway, at ~4 internal steps per
+// physics step; 1e-6 costs ~1.7x as much for accuracy nothing downstream can see (the body
+// moves by the integrated wheel angles themselves, so encoders and motion stay consistent).
+// Restarting at jumps matters: stepping the Adams history across a kink instead is both
+// slower (error-test failures) and 10-100x less accurate in the wheel angles.
+namespace {
+// The integrated wheel angles are folded into an offset at each restart and whenever they
+// exceed this, so the relative tolerance never loosens with the distance driven.
+constexpr double kMaxIntegratedAngle_rad = 64.0;
+
+int cvRhs(sunrealtype, N_Vector y, N_Vector ydot, void* user) {
+  static_cast<const DriveOde*>(user)->derivatives(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE: ") + what + " failed, flag " +
+                             std::to_string(flag));
+}
+}  // namespace
+
+struct DriveOde::Cvode {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  SUNNonlinearSolver nls = nullptr;
+  void* mem = nullptr;
+  ~Cvode() {
+    if (mem != nullptr) CVodeFree(&mem);
+    if (nls != nullptr) SUNNonlinSolFree(nls);
+    if (abstol != nullptr) N_VDestroy(abstol);
+    if (y != nullptr) N_VDestroy(y);
+    if (ctx != nullptr) SUNContext_Free(&ctx);
+  }
+};
+
+DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
+    : restart_on_jumps_(settings.restart_on_jumps) {
+  tau_s_[0] = robot.wheels.tau_left_s;
+  tau_s_[1] = robot.wheels.tau_right_s;
+  if (!(tau_s_[0] > 0.0) || !(tau_s_[1] > 0.0))
+    throw std::invalid_argument("wheel tau must be > 0");
+  max_speed_rad_s_ = robot.base.max_wheel_speed_rad_s;
+  max_accel_rad_s2_ = robot.base.max_wheel_accel_rad_s2;
+  sway_ = robot.sway.enabled;
+  mass_kg_ = robot.sway.mass_kg;
+  const double wn = 2.0 * std::numbers::pi * robot.sway.frequency_hz;
+  k_ = mass_kg_ * wn * wn;
+  c_ = 2.0 * robot.sway.damping_ratio * std::sqrt(k_ * mass_kg_);
+  if (sway_ && !(mass_kg_ > 0.0)) throw std::invalid_argument("sway mass must be > 0");
+
+  cv_ = std::make_unique<Cvode>();
+  {
+    check(SUNContext_Create(nullptr, &cv_->ctx), "SUNContext_Create");
+    cv_->y = N_VNew_Serial(kSize, cv_->ctx);
+    cv_->abstol = N_VNew_Serial(kSize, cv_->ctx);
+    if (cv_->y == nullptr || cv_->abstol == nullptr)
+      throw std::runtime_error("CVODE: N_VNew_Serial failed");
+    N_VConst(0.0, cv_->y);
+    double* tol = N_VGetArrayPointer(cv_->abstol);
+    tol[kOmegaL] = tol[kOmegaR] = settings.abs_tol_speed_rad_s;
+    tol[kThetaL] = tol[kThetaR] = settings.abs_tol_angle_rad;
+    tol[kDx] = tol[kDy] = settings.abs_tol_sway_m;
+    tol[kDvx] = tol[kDvy] = settings.abs_tol_sway_rate_m_s;
+    cv_->mem = CVodeCreate(CV_ADAMS, cv_->ctx);
+    if (cv_->mem == nullptr) throw std::runtime_error("CVODE: CVodeCreate failed");
+    check(CVodeInit(cv_->mem, cvRhs, 0.0, cv_->y), "CVodeInit");
+    check(CVodeSetUserData(cv_->mem, this), "CVodeSetUserData");
+    check(CVodeSVtolerances(cv_->mem, settings.rel_tol, cv_->abstol), "CVodeSVtolerances");
+    cv_->nls = SUNNonlinSol_FixedPoint(cv_->y, 0, cv_->ctx);
+    if (cv_->nls == nullptr) throw std::runtime_error("CVODE: SUNNonlinSol_FixedPoint failed");
+    check(CVodeSetNonlinearSolver(cv_->mem, cv_->nls), "CVodeSetNonlinearSolver");
+    check(CVodeSetMaxNumSteps(cv_->mem, 20000), "CVodeSetMaxNumSteps");
+    if (settings.init_step_s > 0.0)
+      check(CVodeSetInitStep(cv_->mem, settings.init_step_s), "CVodeSetInitStep");
+  }
+}
+
+DriveOde::~DriveOde() = default;
+
+void DriveOde::derivatives(const double* y, double* ydot) const {
+  for (int w = 0; w < 2; ++w) {
+    const double cmd = std::clamp(w == 0 ? in_.cmd_left_rad_s : in_.cmd_right_rad_s,
+                                  -max_speed_rad_s_, max_speed_rad_s_);
+    ydot[kOmegaL + w] =
+        std::clamp((cmd - y[kOmegaL + w]) / tau_s_[w], -max_accel_rad_s2_, max_accel_rad_s2_);
+    ydot[kThetaL + w] = y[kOmegaL + w];
+  }
+  if (sway_) {
+    // m (d'' + a_base) = -k d - c d' + F_r, in the base frame.
+    ydot[kDx] = y[kDvx];
+    ydot[kDy] = y[kDvy];
+    ydot[kDvx] = (-k_ * y[kDx] - c_ * y[kDvx] + in_.force_x_n) / mass_kg_ - in_.base_accel_x_m_s2;
+    ydot[kDvy] = (-k_ * y[kDy] - c_ * y[kDvy] + in_.force_y_n) / mass_kg_ - in_.base_accel_y_m_s2;
+  } else {
+    ydot[kDx] = ydot[kDy] = ydot[kDvx] = ydot[kDvy] = 0.0;
+  }
+}
+
+void DriveOde::setInputs(const DriveInputs& inputs, bool jump) {
+  in_ = inputs;
+  need_restart_ = need_restart_ || (jump && restart_on_jumps_);
+}
+
+void DriveOde::restart() {
+  for (int w = 0; w < 2; ++w) {
+    angle_offset_[w] += y_[kThetaL + w];
+    y_[kThetaL + w] = 0.0;
+  }
+  std::copy(y_.begin(), y_.end(), N_VGetArrayPointer(cv_->y));
+  const DriveOdeStats before = stats();
+  steps_before_ = before.steps;
+  rhs_before_ = before.rhs_evals;
+  check(CVodeReInit(cv_->mem, t_s_, cv_->y), "CVodeReInit");
+  need_restart_ = false;
+  ++reinits_;
+}
+
+void DriveOde::advance(double t_end_s) {
+  if (std::abs(y_[kThetaL]) > kMaxIntegratedAngle_rad ||
+      std::abs(y_[kThetaR]) > kMaxIntegratedAngle_rad) {
+    need_restart_ = true;
+  }
+  if (need_restart_) restart();
+  check(CVodeSetStopTime(cv_->mem, t_end_s), "CVodeSetStopTime");
+  sunrealtype t_reached = t_s_;
+  check(CVode(cv_->mem, t_end_s, cv_->y, &t_reached, CV_NORMAL), "CVode");
+  const double* y = N_VGetArrayPointer(cv_->y);
+  std::copy(y, y + kSize, y_.begin());
+  t_s_ = t_end_s;
+}
+
+void DriveOde::stopAt(double t_s) {
+  y_[kOmegaL] = y_[kOmegaR] = 0.0;
+  y_[kDx] = y_[kDy] = y_[kDvx] = y_[kDvy] = 0.0;
+  in_ = DriveInputs{};
+  t_s_ = t_s;
+  need_restart_ = true;
+}
+
+DriveOdeStats DriveOde::stats() const {
+  DriveOdeStats s;
+  long steps = 0, rhs = 0;
+  CVodeGetNumSteps(cv_->mem, &steps);
+  CVodeGetNumRhsEvals(cv_->mem, &rhs);
+  s.steps = steps_before_ + steps;
+  s.rhs_evals = rhs_before_ + rhs;
+  s.reinits = reinits_;
+  return s;
+}
+
+}  // namespace ab

@@ -1,0 +1,93 @@
+// The robot's continuous internal dynamics as one ODE system integrated by SUNDIALS CVODE:
+// both wheel motors (lag + acceleration limit) with their angles, and the torso sway oscillator.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "core/scenario/robot_params.hpp"
+
+namespace ab {
+
+// Inputs held constant over one physics step.
+struct DriveInputs {
+  double cmd_left_rad_s = 0.0;  // already clamped to the maximum wheel speed
+  double cmd_right_rad_s = 0.0;
+  double base_accel_x_m_s2 = 0.0;  // body-frame acceleration of the torso attachment point
+  double base_accel_y_m_s2 = 0.0;
+  double force_x_n = 0.0;  // random forcing between base and torso (body frame)
+  double force_y_n = 0.0;
+};
+
+// CVODE statistics, for the benchmark.
+struct DriveOdeStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long reinits = 0;
+};
+
+// Integrator settings; the defaults are what the simulator uses (see drive_ode.cpp for why).
+struct DriveOdeSettings {
+  double rel_tol = 1e-5;
+  double abs_tol_speed_rad_s = 1e-5;
+  double abs_tol_angle_rad = 1e-6;
+  double abs_tol_sway_m = 1e-6;
+  double abs_tol_sway_rate_m_s = 1e-5;
+  bool restart_on_jumps = true;  // CVodeReInit where an input jumps
+  double init_step_s = 0.0;      // first internal step after a restart; 0 = CVODE's estimate
+};
+
+class DriveOde {
+ public:
+  explicit DriveOde(const RobotParams& robot, const DriveOdeSettings& settings = {});
+  ~DriveOde();
+  DriveOde(const DriveOde&) = delete;
+  DriveOde& operator=(const DriveOde&) = delete;
+
+  // New inputs for the coming step. `jump` = they changed discontinuously (a new command, a new
+  // forcing draw): the integrator restarts there instead of stepping its history across a kink.
+  void setInputs(const DriveInputs& inputs, bool jump);
+  // Integrates from the current time to exactly t_end_s (a stop time: never past it).
+  void advance(double t_end_s);
+  // Wheels stopped and torso at rest at time t_s; wheel angles are kept.
+  void stopAt(double t_s);
+
+  double wheelSpeed(int wheel) const { return y_[kOmegaL + wheel]; }
+  // Cumulative wheel angle: the restart offset plus the integrated part.
+  double wheelAngle(int wheel) const { return angle_offset_[wheel] + y_[kThetaL + wheel]; }
+  double swayX() const { return y_[kDx]; }
+  double swayY() const { return y_[kDy]; }
+  double swayVx() const { return y_[kDvx]; }
+  double swayVy() const { return y_[kDvy]; }
+  // Sway stiffness and damping (k, c), for the reaction force on the base.
+  double swayStiffness() const { return k_; }
+  double swayDamping() const { return c_; }
+  DriveOdeStats stats() const;
+  // The right-hand side f(y) for the held inputs (CVODE calls it through a C callback).
+  void derivatives(const double* y, double* ydot) const;
+
+  // Indices into the state vector.
+  static constexpr int kOmegaL = 0, kOmegaR = 1, kThetaL = 2, kThetaR = 3, kDx = 4, kDy = 5,
+                       kDvx = 6, kDvy = 7, kSize = 8;
+
+ private:
+  void restart();
+
+  struct Cvode;  // SUNDIALS handles
+  std::unique_ptr<Cvode> cv_;
+  DriveInputs in_;
+  std::array<double, kSize> y_{};
+  std::array<double, 2> angle_offset_{};
+  double t_s_ = 0.0;
+  bool need_restart_ = false;
+  bool restart_on_jumps_ = true;
+  // Parameters.
+  double tau_s_[2] = {0.05, 0.05};
+  double max_speed_rad_s_ = 0.0, max_accel_rad_s2_ = 0.0;
+  bool sway_ = false;
+  double mass_kg_ = 1.0, k_ = 0.0, c_ = 0.0;
+  long reinits_ = 0;
+  long steps_before_ = 0, rhs_before_ = 0;  // CVODE's counters restart with each ReInit
+};
+
+}  // namespace ab

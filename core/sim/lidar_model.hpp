@@ -1,0 +1,37 @@
+// The Hokuyo-like 2D lidar: sweep schedule, ray fan from the mount, Box2D-exact ranges from the
+// static ray caster, Gaussian range noise, range limits and the optional body mask.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geom/pose2.hpp"
+#include "core/io/readings.hpp"
+#include "core/rng/rng.hpp"
+#include "core/scenario/robot_params.hpp"
+#include "core/sim/ray_caster.hpp"
+
+namespace ab {
+
+class LidarModel {
+ public:
+  // noise_enabled = the robot's master noise switch; noise draws come from (seed, Stream::Lidar).
+  LidarModel(const LidarParams& params, bool noise_enabled, std::uint64_t episode_seed);
+
+  // A new sweep is due at time t_s (sweeps are on the fixed grid k / rate_hz).
+  bool due(double t_s) const;
+  // Takes the sweep now, instantaneously at `base_pose`, and schedules the next one.
+  const LidarScan& sweep(double t_s, const Pose2& base_pose, StaticRayCaster& caster);
+
+ private:
+  LidarParams p_;
+  bool noise_;
+  Rng rng_;
+  std::int64_t next_index_ = 0;        // the next sweep is due at next_index_ / rate_hz
+  std::vector<double> dir_x_, dir_y_;  // ray directions in the base frame
+  std::vector<b2Vec2> ends_;
+  std::vector<float> fractions_;
+  LidarScan scan_;
+};
+
+}  // namespace ab

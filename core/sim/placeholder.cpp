@@ -1,1 +1,0 @@
-// Placeholder so the module builds before its sources land; delete when the module has sources.
