@@ -34,11 +34,16 @@ robot:
 sim:
   physics_step_s: 0.016
   control_step_s: 0.032
-  max_time_s: 900
+  max_time_s: 1800
 
 odometry:
   source: encoders
   heading: encoders
+
+# UMBmark wants squares driven as exactly as the odometry allows: turn on the spot whenever the
+# bearing error passes the seed's 0.05 rad tolerance, so the legs stay straight.
+control:
+  bearing_retry_rad: 0.05
 
 mission:
   strategy: square

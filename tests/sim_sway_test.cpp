@@ -21,7 +21,9 @@ Scenario swayScenario() {
 
 TEST(SimSway, OscillatesAtItsNaturalFrequencyAfterAStop) {
   Scenario s = swayScenario();
-  s.robot.noise_enabled = false;
+  // Sway on without its random forcing: the oscillation after the stop is then free.
+  // (robot.noise.enabled = false would switch sway off altogether.)
+  s.robot.sway.forcing_std_n = 0.0;
   SimWorld sim(s, fixtureSetup(s, 3));
   sim.command({5.0, 5.0});
   for (int i = 0; i < 190; ++i) sim.step();  // ~3 s

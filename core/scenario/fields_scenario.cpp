@@ -89,11 +89,10 @@ Table scenarioFields(Scenario& s) {
       realField("control.drive_speed_rad_s", c.drive_speed_rad_s, pos),
       realField("control.turn_speed_rad_s", c.turn_speed_rad_s, pos),
       realField("control.bearing_tolerance_rad", c.bearing_tolerance_rad, pos),
-      realField("control.bearing_gain", c.bearing_gain, nonneg),
+      realField("control.bearing_retry_rad", c.bearing_retry_rad, pos),
       realField("control.goal_tolerance_m", c.goal_tolerance_m, pos),
       realField("control.lookahead_m", c.lookahead_m, pos),
       realField("control.heading_kp", c.heading_kp, nonneg),
-      realField("control.heading_ki", c.heading_ki, nonneg),
       realField("control.max_accel_m_s2", c.max_accel_m_s2, pos),
 
       enumField("mission.strategy", m.strategy,

@@ -71,6 +71,10 @@ struct RobotParams {
   EncoderParams encoders;
   CompassParams compass;
   LidarParams lidar;
+
+  // Sway is one of the injected error sources (a force the encoders cannot see), so the master
+  // noise switch turns it off along with sensor noise and quantisation.
+  bool swayActive() const { return noise_enabled && sway.enabled; }
 };
 
 }  // namespace ab

@@ -29,11 +29,10 @@ struct ControlParams {
   double drive_speed_rad_s = 5.0;          // wheel speed when driving straight
   double turn_speed_rad_s = 2.0;           // wheel speed magnitude when turning on the spot
   double bearing_tolerance_rad = 0.05;     // the seed's turn-then-drive threshold
-  double bearing_gain = 4.0;               // wheel-speed difference per rad of bearing error
+  double bearing_retry_rad = 0.3;          // while driving, turn on the spot again above this
   double goal_tolerance_m = 0.05;          // a waypoint counts as reached within this
   double lookahead_m = 0.4;                // pure pursuit
-  double heading_kp = 3.0;                 // pure pursuit / PI heading loop
-  double heading_ki = 0.5;
+  double heading_kp = 3.0;                 // pure pursuit: turn rate per rad of heading error on the spot
   double max_accel_m_s2 = 0.4;             // the better controller's speed ramp
 };
 

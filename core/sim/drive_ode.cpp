@@ -71,7 +71,7 @@ DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
     throw std::invalid_argument("wheel tau must be > 0");
   max_speed_rad_s_ = robot.base.max_wheel_speed_rad_s;
   max_accel_rad_s2_ = robot.base.max_wheel_accel_rad_s2;
-  sway_ = robot.sway.enabled;
+  sway_ = robot.swayActive();
   mass_kg_ = robot.sway.mass_kg;
   const double wn = 2.0 * std::numbers::pi * robot.sway.frequency_hz;
   k_ = mass_kg_ * wn * wn;

@@ -130,7 +130,7 @@ SimWorld::Impl::Impl(const Scenario& scenario, const EpisodeSetup& setup)
   radius_m[0] = b.wheel_radius_m * 2.0 / (1.0 + ed);
   radius_m[1] = b.wheel_radius_m * 2.0 * ed / (1.0 + ed);
   half_track_m = 0.5 * b.track_m * b.track_scale;
-  sway_on = robot.sway.enabled;
+  sway_on = robot.swayActive();
   noise = robot.noise_enabled;
   // With sway off the torso is rigid: its mass rides on the body (taken at the axle centre,
   // its small offset adding only to the yaw inertia).

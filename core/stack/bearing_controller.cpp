@@ -1,6 +1,7 @@
 // The seed's turn-then-drive bearing controller; see bearing_controller.hpp.
 #include "core/stack/bearing_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ab {
@@ -9,7 +10,12 @@ WheelCommand BearingController::step(const ControlInput& in) {
   const double bearing_rad = std::atan2(in.target.y_m - in.pose.y_m, in.target.x_m - in.pose.x_m);
   // wrapAngle picks the nearer of e and e ± 2π, which is what the seed's angle_check did.
   const double error_rad = wrapAngle(bearing_rad - in.pose.yaw_rad);
-  driving_ = std::abs(error_rad) < params_.bearing_tolerance_rad;
+  // Turn until the error is below the tolerance; while driving, keep both wheels equal and turn
+  // again only once the error has grown past the re-turn threshold. Between the two the path
+  // bends freely with whatever the wheels do, which is how unequal wheel lag took the seed's
+  // robot off its line.
+  if (std::abs(error_rad) < params_.bearing_tolerance_rad) driving_ = true;
+  if (std::abs(error_rad) > params_.bearing_retry_rad) driving_ = false;
   if (!driving_) {
     const double s = error_rad > 0.0 ? params_.turn_speed_rad_s : -params_.turn_speed_rad_s;
     return {-s, s};
@@ -24,9 +30,13 @@ WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measur
   // the same condition twice and so only ever slowed the right wheel; this does what the report
   // describes: the faster wheel waits for the slower one.
   if (cmd.left_rad_s != cmd.right_rad_s || cmd.left_rad_s == 0.0) return cmd;
-  const double left = std::abs(measured.left_rad_s), right = std::abs(measured.right_rad_s);
-  if (std::abs(left - right) <= control.matching_tolerance_rad_s) return cmd;
+  // Progress of each wheel in the commanded direction. The seed compared absolute speeds, which
+  // counts a wheel still spinning backwards after a turn as "fast"; a wheel going the wrong way
+  // has made no progress, so it is taken as 0.
   const double sign = cmd.left_rad_s > 0.0 ? 1.0 : -1.0;
+  const double left = std::max(0.0, sign * measured.left_rad_s);
+  const double right = std::max(0.0, sign * measured.right_rad_s);
+  if (std::abs(left - right) <= control.matching_tolerance_rad_s) return cmd;
   const double matched = sign * (std::min(left, right) + control.matching_offset_rad_s);
   WheelCommand out = cmd;
   if (left > right)
