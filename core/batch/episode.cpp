@@ -15,16 +15,6 @@
 namespace ab {
 namespace {
 
-// One route driven from a known true start: what the scorer needs of it.
-struct RunRecord {
-  Pose2 true_start;
-  std::vector<Point2> route_world;  // the commanded polyline, world frame
-  std::vector<StampedPose2> truth;
-  std::vector<StampedPose2> odometry_world;
-  Pose2 odometry_end;  // in the run's own odometry frame
-  Pose2 truth_end;     // the true end seen from the run's true start
-};
-
 class EpisodeLoop {
  public:
   EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, bool keep_trace)
@@ -34,21 +24,21 @@ class EpisodeLoop {
   }
 
   // Drives `route` (odometry frame) from where the robot is; false when time ran out.
-  bool drive(std::vector<RoutePoint> route, RunRecord& run) {
-    run.true_start = sim_.truth().pose;
-    run.route_world.push_back({run.true_start.x_m, run.true_start.y_m});
+  bool drive(std::vector<RoutePoint> route, RunTrajectories& run) {
+    const Pose2 true_start = sim_.truth().pose;
+    run.route_world.emplace_back(true_start.x_m, true_start.y_m);
     for (const RoutePoint& p : route) {
-      const Pose2 w = run.true_start.compose({p.at.x_m, p.at.y_m, 0.0});
-      run.route_world.push_back({w.x_m, w.y_m});
+      const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
+      run.route_world.emplace_back(w.x_m, w.y_m);
     }
     stack_.startRoute(sim_, std::move(route));
-    Pose2 last = run.true_start;
+    Pose2 last = true_start;
     bool finished = false;
     for (;;) {
       if (sim_.time_s() >= scenario_.sim.max_time_s - 1e-9) break;
       std::string event;
       const WheelCommand cmd = stack_.step(sim_, &event);
-      record(run);
+      record(true_start, run);
       if (!event.empty()) addEvent(event);
       if (stack_.routeDone()) {
         finished = true;
@@ -65,7 +55,7 @@ class EpisodeLoop {
       }
     }
     run.odometry_end = stack_.odometryPose();
-    run.truth_end = run.true_start.between(sim_.truth().pose);
+    run.truth_end = true_start.between(sim_.truth().pose);
     return finished;
   }
 
@@ -82,10 +72,10 @@ class EpisodeLoop {
   EpisodeTrace& trace() { return trace_; }
 
  private:
-  void record(RunRecord& run) {
+  void record(const Pose2& true_start, RunTrajectories& run) {
     const double t = sim_.time_s();
     const StampedPose2 truth{t, sim_.truth().pose};
-    const StampedPose2 odom{t, run.true_start.compose(stack_.odometryPose())};
+    const StampedPose2 odom{t, true_start.compose(stack_.odometryPose())};
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
     if (keep_trace_) {
@@ -127,7 +117,8 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
   try {
     const EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
     EpisodeLoop loop(scenario, setup, keep_trace);
-    std::vector<RunRecord> runs;
+    EpisodeScoreInput in;
+    std::vector<RunTrajectories>& runs = in.runs;
     bool finished = true;
     int reached = 0;
     if (scenario.mission.strategy == MissionKind::Square) {
@@ -151,7 +142,6 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
       reached = loop.stack().pointsReached();
     }
 
-    EpisodeScoreInput in;
     in.sim_time_s = loop.sim().time_s();
     in.distance_m = loop.distance_m();
     in.collisions = loop.sim().collisions();
@@ -162,8 +152,6 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     in.runs_per_direction = scenario.mission.square.runs_per_direction;
     in.nominal_track_m = scenario.odometry.track_m;
     in.score = &scenario.score;
-    for (const RunRecord& r : runs)
-      in.runs.push_back({r.route_world, r.truth, r.odometry_world, r.odometry_end, r.truth_end});
     fill(row, scoreEpisode(in));
     row.status = finished ? EpisodeStatus::Ok : EpisodeStatus::Timeout;
     if (!finished) row.message = "mission unfinished at sim.max_time_s";

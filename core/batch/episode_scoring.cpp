@@ -55,9 +55,7 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
       rpe_r_weighted += rpe.rot_deg_per_m * static_cast<double>(rpe.segments);
       rpe_segments += rpe.segments;
     }
-    std::vector<Eigen::Vector2d> route;
-    for (const Point2& p : run.route_world) route.emplace_back(p.x_m, p.y_m);
-    const CrossTrackResult ct = crossTrack(truth, route);
+    const CrossTrackResult ct = crossTrack(truth, run.route_world);
     if (ct.count > 0) {
       ct_sq += ct.rmse_m * ct.rmse_m * static_cast<double>(ct.count);
       ct_count += ct.count;

@@ -6,14 +6,15 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/geom/pose2.hpp"
 #include "core/scenario/stack_params.hpp"
-#include "core/stack/controller.hpp"
 
 namespace ab {
 
 struct RunTrajectories {
-  std::vector<Point2> route_world;          // commanded polyline, world frame
+  std::vector<Eigen::Vector2d> route_world; // commanded polyline, world frame
   std::vector<StampedPose2> truth;          // at control steps
   std::vector<StampedPose2> odometry_world; // same instants, via the run's true start
   Pose2 odometry_end;                       // run's own odometry frame

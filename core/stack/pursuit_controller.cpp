@@ -49,20 +49,20 @@ WheelCommand PursuitController::step(const ControlInput& in) {
     yaw_rate_rad_s = speed_m_s_ * 2.0 * std::sin(alpha_rad) / d;
   }
 
-  desired_ = {(speed_m_s_ - 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_,
+  const WheelSpeeds desired{(speed_m_s_ - 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_,
               (speed_m_s_ + 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_};
   // PI on each wheel's measured speed: a wheel that lags gets a larger command until it has
   // caught up, so both follow the desired speeds at the same pace whatever their time constants.
   // The integrators are clamped so the loop cannot wind up while a wheel is at its limits.
-  const double err_left = desired_.left_rad_s - in.measured.left_rad_s;
-  const double err_right = desired_.right_rad_s - in.measured.right_rad_s;
+  const double err_left = desired.left_rad_s - in.measured.left_rad_s;
+  const double err_right = desired.right_rad_s - in.measured.right_rad_s;
   const double limit_rad = 0.5;
   integral_left_rad_ = std::clamp(integral_left_rad_ + err_left * in.dt_s, -limit_rad, limit_rad);
   integral_right_rad_ =
       std::clamp(integral_right_rad_ + err_right * in.dt_s, -limit_rad, limit_rad);
   constexpr double kp = 0.8, ki = 4.0;
-  return {desired_.left_rad_s + kp * err_left + ki * integral_left_rad_,
-          desired_.right_rad_s + kp * err_right + ki * integral_right_rad_};
+  return {desired.left_rad_s + kp * err_left + ki * integral_left_rad_,
+          desired.right_rad_s + kp * err_right + ki * integral_right_rad_};
 }
 
 }  // namespace ab

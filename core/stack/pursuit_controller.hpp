@@ -22,7 +22,6 @@ class PursuitController final : public Controller {
   bool spinning_ = false;
   double integral_left_rad_ = 0.0;  // PI wheel loops: ∫(desired − measured) dt
   double integral_right_rad_ = 0.0;
-  WheelSpeeds desired_;
 };
 
 }  // namespace ab

@@ -10,16 +10,21 @@ RobotStack::RobotStack(const Scenario& scenario)
       odometry_(scenario.odometry),
       follower_(scenario.control, scenario.odometry) {}
 
+// The compass is read only when odometry takes its heading from it: an unused sensor costs
+// nothing and draws nothing from its noise stream.
+CompassReading RobotStack::readCompass(SensorPort& sensors) const {
+  return scenario_.odometry.heading == HeadingSource::Compass ? sensors.compass()
+                                                              : CompassReading{};
+}
+
 void RobotStack::startRoute(SensorPort& sensors, std::vector<RoutePoint> route) {
-  odometry_.reset(sensors.encoders(), sensors.compass());
+  odometry_.reset(sensors.encoders(), readCompass(sensors));
   applied_ = {};
   follower_.start(std::move(route), {0.0, 0.0});
 }
 
 WheelCommand RobotStack::step(SensorPort& sensors, std::string* event) {
-  const CompassReading compass =
-      scenario_.odometry.heading == HeadingSource::Compass ? sensors.compass() : CompassReading{};
-  odometry_.update(sensors.encoders(), compass, applied_);
+  odometry_.update(sensors.encoders(), readCompass(sensors), applied_);
   if (scenario_.robot.lidar.enabled) {
     if (const LidarScan* scan = sensors.lidar())
       for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);

@@ -29,6 +29,8 @@ class RobotStack {
   double lidarMinRange_m() const { return lidar_min_range_m_; }
 
  private:
+  CompassReading readCompass(SensorPort& sensors) const;
+
   const Scenario& scenario_;
   Odometry odometry_;
   RouteFollower follower_;
