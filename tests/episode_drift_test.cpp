@@ -1,6 +1,6 @@
 // End-to-end episode tests on the real simulator: odometry with all noise off drifts < 1 mm per
-// 100 m; UMBmark recovers injected kinematic errors; unequal wheel lag bends the seed
-// controller's path and its velocity-matching fix stops the re-turning that causes.
+// 100 m; UMBmark recovers injected kinematic errors; sixfold wheel lag bends the seed
+// controller's path, the pursuit controller tracks, and what the seed's matching fix changes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,13 +38,14 @@ TEST(EpisodeDrift, NoiseOffSquaresDriftUnderOneMillimetrePer100m) {
   EXPECT_NEAR(metric(out, "umbmark_eb"), 1.0, 1e-4);
 }
 
-TEST(EpisodeDrift, NoiseOffStoreRouteDriftsUnderTwoMillimetres) {
-  // The seed's route (about 20 m, with the store's unequal wheel lag): wheel lag alone, with
-  // exact encoders, bends the path but must not make odometry drift (facts.md).
+TEST(EpisodeDrift, NoiseOffStoreRouteDriftsUnderOneMillimetrePer100m) {
+  // The seed's route (about 20 m, with the store's unequal wheel lag bending the path): wheel lag
+  // alone, with exact encoders, must not make odometry drift (facts.md).
   const EpisodeOutput out = runWith("", {{"robot.noise.enabled", "false"}});
   ASSERT_GT(metric(out, "distance_m"), 15.0);
   EXPECT_EQ(metric(out, "waypoints_reached"), 9.0);
-  EXPECT_LT(metric(out, "drift_final_m"), 0.002);
+  EXPECT_LT(metric(out, "drift_per_100m_m"), 0.001)
+      << "drift " << metric(out, "drift_final_m") << " m over " << metric(out, "distance_m");
   EXPECT_EQ(metric(out, "collisions"), 0.0);
 }
 
@@ -65,23 +66,35 @@ TEST(EpisodeUmbmark, RecoversInjectedWheelDiameterRatioAndTrackScale) {
   EXPECT_GT(metric(out, "umbmark_emax_syst_m"), 0.1);
 }
 
-TEST(EpisodeControl, UnequalWheelLagBendsTheSeedControllerAndMatchingSpeedsItUp) {
-  const std::vector<Override> lag = {{"robot.noise.enabled", "false"},
-                                     {"robot.wheels.tau_left_s", "0.6"},
-                                     {"robot.wheels.tau_right_s", "0.1"}};
-  std::vector<Override> matched = lag;
-  matched.push_back({"control.velocity_matching", "true"});
-  const std::vector<Override> equal = {{"robot.noise.enabled", "false"},
-                                       {"robot.wheels.tau_left_s", "0.1"},
-                                       {"robot.wheels.tau_right_s", "0.1"}};
-  const EpisodeOutput plain_out = runWith("", lag);
-  const EpisodeOutput matched_out = runWith("", matched);
-  const EpisodeOutput equal_out = runWith("", equal);
-  // Lag bends the plain controller's path away from the route ...
-  EXPECT_GT(metric(plain_out, "cross_track_rmse_m"), 1.5 * metric(equal_out, "cross_track_rmse_m"));
-  // ... and the seed's fix stops the re-turning on the spot that the bending causes.
-  EXPECT_LT(metric(matched_out, "sim_time_s"), 0.7 * metric(plain_out, "sim_time_s"));
-  EXPECT_EQ(metric(matched_out, "waypoints_reached"), 9.0);
+// scenarios/wheel-lag.yaml: 8 m straight down an aisle. Configs: controller × matching × lag.
+struct LagRun {
+  double cross_track_m, time_s;
+};
+
+LagRun lagRun(const std::string& controller, bool matching, double tau_left_s) {
+  const EpisodeOutput out = runWith(std::string(AB_SOURCE_DIR) + "/scenarios/wheel-lag.yaml",
+                                    {{"robot.noise.enabled", "false"},
+                                     {"matrix", "{}"},
+                                     {"control.controller", controller},
+                                     {"control.velocity_matching", matching ? "true" : "false"},
+                                     {"robot.wheels.tau_left_s", std::to_string(tau_left_s)}});
+  EXPECT_EQ(metric(out, "waypoints_reached"), 1.0);
+  return {metric(out, "cross_track_rmse_m"), metric(out, "sim_time_s")};
+}
+
+TEST(EpisodeControl, SixfoldWheelLagBendsTheSeedControllerAndThePursuitControllerTracks) {
+  const LagRun equal = lagRun("bearing", false, 0.1);
+  const LagRun plain = lagRun("bearing", false, 0.6);  // 6 × tau_right_s
+  const LagRun matched = lagRun("bearing", true, 0.6);
+  const LagRun pursuit = lagRun("pure_pursuit", false, 0.6);
+  // The lag visibly bends the seed controller's path off the straight line ...
+  EXPECT_GT(plain.cross_track_m, 3.0 * equal.cross_track_m);
+  // ... the PI wheel loops of the pursuit controller take the lag out ...
+  EXPECT_LT(pursuit.cross_track_m, 1.5 * equal.cross_track_m);
+  // ... and the seed's matching fix stops the re-turning on the spot the bending causes, but
+  // within its 0.5 rad/s tolerance the faster wheel still leads, so it does not straighten it.
+  EXPECT_LT(matched.time_s, 0.6 * plain.time_s);
+  EXPECT_GT(matched.cross_track_m, 0.5 * plain.cross_track_m);
 }
 
 }  // namespace

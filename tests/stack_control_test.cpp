@@ -46,6 +46,16 @@ TEST(VelocityMatching, FasterWheelIsCommandedTheSlowerOnesSpeed) {
   EXPECT_EQ(out.right_rad_s, 5.0);
   out = matchWheelSpeeds({-2.0, 2.0}, {0.0, 2.0}, c);  // turning: not applied
   EXPECT_EQ(out.left_rad_s, -2.0);
+  // A wheel still turning backwards after a spin has made no progress: the other waits at the
+  // offset instead of being sent backwards too.
+  out = matchWheelSpeeds(equal, {-1.5, 1.5}, c);
+  EXPECT_EQ(out.left_rad_s, 5.0);
+  EXPECT_DOUBLE_EQ(out.right_rad_s, 0.1);
+  // Near the commanded speed the offset must not push the faster wheel past the command.
+  ControlParams tight = c;
+  tight.matching_tolerance_rad_s = 0.01;
+  out = matchWheelSpeeds(equal, {4.95, 5.0}, tight);
+  EXPECT_EQ(out.right_rad_s, 5.0);
 }
 
 // Ideal unicycle with wheels that follow the command at once: checks the route logic and the

@@ -171,8 +171,11 @@ Pose2 SimWorld::Impl::pose() const { return {x_m, y_m, wrapAngle(yaw_rad)}; }
 
 void SimWorld::Impl::syncPose() {
   const b2Vec2 v = base->GetLinearVelocity();
+  const double w = base->GetAngularVelocity();
+  // Box2D's own update (x += h v_new) tells whether the body moved freely or was corrected by
+  // a contact; the comparison needs Box2D's scheme, not ours.
   const double px = x_m + step_s * v.x, py = y_m + step_s * v.y;
-  const double pa = yaw_rad + step_s * base->GetAngularVelocity();
+  const double pa = yaw_rad + step_s * w;
   const b2Vec2 pb = base->GetPosition();
   bool free = std::abs(pb.x - px) < kFreeMotionTolerance_m &&
               std::abs(pb.y - py) < kFreeMotionTolerance_m &&
@@ -180,17 +183,33 @@ void SimWorld::Impl::syncPose() {
   for (const b2ContactEdge* e = base->GetContactList(); free && e != nullptr; e = e->next) {
     if (e->contact->IsTouching()) free = false;
   }
-  if (free) {
-    x_m = px;
-    y_m = py;
-    yaw_rad = pa;
-    base->SetTransform(b2Vec2(static_cast<float>(px), static_cast<float>(py)),
-                       static_cast<float>(pa));
-  } else {
+  if (!free) {
     x_m = pb.x;
     y_m = pb.y;
     yaw_rad = base->GetAngle();
+    return;
   }
+  // Moving freely, the base is integrated exactly for a constant body-frame twist over the
+  // step (the SE(2) exponential), and its velocity turns with it. Box2D's x += h v_new moves
+  // along the heading of the step's start and keeps the world velocity still while the body
+  // turns, which leaves a lateral slip of v h ω each step for the creep to remove: an O(h)
+  // error of the true path on every curve that the wheel encoders, rolling along the arc,
+  // would then count as odometry drift.
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  const double vbx = c * v.x + s * v.y, vby = -s * v.x + c * v.y;
+  const double half = 0.5 * step_s * w;
+  const double k = std::abs(half) < 1e-9 ? 1.0 : std::sin(half) / half;
+  const double ch = std::cos(half), sh = std::sin(half);
+  const double dxb = step_s * k * (vbx * ch - vby * sh);
+  const double dyb = step_s * k * (vbx * sh + vby * ch);
+  x_m += c * dxb - s * dyb;
+  y_m += s * dxb + c * dyb;
+  yaw_rad = pa;
+  const double c1 = std::cos(yaw_rad), s1 = std::sin(yaw_rad);
+  base->SetTransform(b2Vec2(static_cast<float>(x_m), static_cast<float>(y_m)),
+                     static_cast<float>(yaw_rad));
+  base->SetLinearVelocity(b2Vec2(static_cast<float>(c1 * vbx - s1 * vby),
+                                 static_cast<float>(s1 * vbx + c1 * vby)));
 }
 
 void SimWorld::Impl::step() {

@@ -37,7 +37,10 @@ WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measur
   const double left = std::max(0.0, sign * measured.left_rad_s);
   const double right = std::max(0.0, sign * measured.right_rad_s);
   if (std::abs(left - right) <= control.matching_tolerance_rad_s) return cmd;
-  const double matched = sign * (std::min(left, right) + control.matching_offset_rad_s);
+  // Never more than the command itself: the offset lets the faster wheel lead the slower one
+  // by a little, not run faster than it was asked to (which would turn the robot for good).
+  const double matched =
+      sign * std::min(std::abs(cmd.left_rad_s), std::min(left, right) + control.matching_offset_rad_s);
   WheelCommand out = cmd;
   if (left > right)
     out.left_rad_s = matched;

@@ -1,0 +1,24 @@
+# The seed's wheel-lag study: one straight 8 m drive down the aisle between the shelf islands
+# at y = 0 and y = 3.95, with equal wheels and with the left wheel's lag six times the right's
+# (the seed: "one [wheel] would take nearly six times as long as the other to reach said
+# speed"), for the seed's bearing controller with and without its velocity-matching fix and for
+# the pure-pursuit controller with per-wheel PI speed loops. Compare the configs'
+# cross_track_rmse_m and sim_time_s. (velocity_matching only changes the bearing controller.)
+base: grocery.yaml
+name: wheel-lag
+episodes: 8
+
+robot:
+  start: {x_m: -5.0, y_m: 1.97, yaw_rad: 0.0}  # the aisle's centre line
+  wheels:
+    tau_right_s: 0.1
+
+mission:
+  strategy: waypoints
+  waypoints:
+    - [8.0, 0.0]  # odometry frame: 8 m straight ahead, then stop
+
+matrix:
+  control.controller: [bearing, pure_pursuit]
+  control.velocity_matching: [false, true]
+  robot.wheels.tau_left_s: [0.1, 0.6]
