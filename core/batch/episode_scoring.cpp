@@ -65,7 +65,8 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
   const double n = measured > 0 ? measured : kNaN;
   set("drift_final_m", drift_sum / n);
   // Summed over runs against the distance of all runs: the same as drift / distance for one run.
-  set("drift_per_100m_m", in.distance_m > 0 && measured > 0 ? 100.0 * drift_sum / in.distance_m : kNaN);
+  set("drift_per_100m_m",
+      in.distance_m > 0 && measured > 0 ? 100.0 * drift_sum / in.distance_m : kNaN);
   set("heading_error_final_deg", heading_sum / n);
   set("ate_rmse_m", ate_sum / n);
   const double segs = rpe_segments > 0 ? static_cast<double>(rpe_segments) : kNaN;

@@ -39,8 +39,8 @@ WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measur
   if (std::abs(left - right) <= control.matching_tolerance_rad_s) return cmd;
   // Never more than the command itself: the offset lets the faster wheel lead the slower one
   // by a little, not run faster than it was asked to (which would turn the robot for good).
-  const double matched =
-      sign * std::min(std::abs(cmd.left_rad_s), std::min(left, right) + control.matching_offset_rad_s);
+  const double lead = std::min(left, right) + control.matching_offset_rad_s;
+  const double matched = sign * std::min(std::abs(cmd.left_rad_s), lead);
   WheelCommand out = cmd;
   if (left > right)
     out.left_rad_s = matched;

@@ -30,7 +30,8 @@ bool RouteFollower::reachedCurrent(const Pose2& pose) const {
   // controller that cuts the corner within its look-ahead does not circle back to it.
   const double sx = p.at.x_m - segment_start_.x_m, sy = p.at.y_m - segment_start_.y_m;
   const double len = std::hypot(sx, sy);
-  return len > 1e-9 && (-dx * sx - dy * sy) / len >= 0.0 && std::hypot(dx, dy) < 2.0 * control_.lookahead_m;
+  return len > 1e-9 && (-dx * sx - dy * sy) / len >= 0.0 &&
+         std::hypot(dx, dy) < 2.0 * control_.lookahead_m;
 }
 
 WheelCommand RouteFollower::step(const Pose2& pose, const WheelSpeeds& measured, double dt_s,
