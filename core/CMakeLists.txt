@@ -7,9 +7,18 @@ function(ab_module name)
   target_link_libraries(ab_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-foreach(module geom rng io scenario sim stack score batch)
-  add_subdirectory(${module})
+# In dependency order. The robot's software modules (arm, perception, mapping, planning) see
+# only core/io readings and scenario parameters; camera renders for the simulator.
+set(ab_modules geom rng io scenario score sim camera arm perception mapping planning stack
+    compare batch)
+set(ab_present)
+foreach(module ${ab_modules})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+    list(APPEND ab_present ab_${module})
+  endif()
 endforeach()
 
 add_library(aislebench_core INTERFACE)
-target_link_libraries(aislebench_core INTERFACE ab_batch ab_stack ab_sim ab_score ab_scenario ab_rng ab_geom ab_io)
+list(REVERSE ab_present)
+target_link_libraries(aislebench_core INTERFACE ${ab_present})

@@ -56,7 +56,7 @@ TEST(ScenarioOverride, UnknownKeyIsRejected) {
     EXPECT_EQ(e.file(), "--set");
     EXPECT_EQ(e.key(), "robot.wheel.tau_left_s");
   }
-  EXPECT_THROW(loadScenarioText("", "t.yaml", sets({"planner.name=rrt"})), InputError);
+  EXPECT_THROW(loadScenarioText("", "t.yaml", sets({"planner.nme=rrt"})), InputError);
   EXPECT_THROW(loadScenarioText("", "t.yaml", sets({"base=x.yaml"})), InputError);
 }
 

@@ -11,8 +11,10 @@ add_custom_command(
   COMMENT "Embedding scenarios/grocery.yaml"
   VERBATIM)
 
+# One fields_<section>.cpp per schema section.
+file(GLOB field_tables CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields_*.cpp)
 ab_module(scenario
-  SOURCES yaml_reader.cpp fields_common.cpp fields_robot.cpp fields_world.cpp fields_scenario.cpp
+  SOURCES yaml_reader.cpp ${field_tables}
           walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
           ${grocery_cpp}
   DEPS ab_rng ab_geom yaml-cpp)

@@ -16,7 +16,7 @@ Table robotFields(RobotParams& r) {
   SwayParams& s = r.sway;
   EncoderParams& e = r.encoders;
   LidarParams& l = r.lidar;
-  return {
+  Table t = {
       realField("robot.start.x_m", r.start.x_m, any, D),
       realField("robot.start.y_m", r.start.y_m, any, D),
       realField("robot.start.yaw_rad", r.start.yaw_rad, any, D),
@@ -63,6 +63,8 @@ Table robotFields(RobotParams& r) {
       intField("robot.sensors.lidar.mask_first", l.mask_first, nonneg, D),
       intField("robot.sensors.lidar.mask_last", l.mask_last, nonneg, D),
   };
+  for (Field& f : cameraFields(r.camera)) t.push_back(std::move(f));
+  return t;
 }
 
 }  // namespace ab

@@ -110,7 +110,9 @@ Table scenarioFields(Scenario& s) {
       realField("randomize.start_xy_m", rz.start_xy_m, nonneg),
       realField("randomize.start_yaw_rad", rz.start_yaw_rad, closed(0.0, 3.141592653589793)),
   };
-  for (Table part : {robotFields(s.robot), worldFields(s.world)}) {
+  for (Table part : {mappingFields(s.mapping, s.localization, s.exploration),
+                     plannerFields(s.planner), perceptionFields(s.perception), armFields(s.arm),
+                     robotFields(s.robot), worldFields(s.world)}) {
     for (Field& f : part) t.push_back(std::move(f));
   }
   return t;

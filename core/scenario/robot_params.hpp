@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/geom/pose2.hpp"
+#include "core/scenario/camera_params.hpp"
 
 namespace ab {
 
@@ -71,6 +72,7 @@ struct RobotParams {
   EncoderParams encoders;
   CompassParams compass;
   LidarParams lidar;
+  CameraParams camera;
 
   // Sway is one of the injected error sources (a force the encoders cannot see), so the master
   // noise switch turns it off along with sensor noise and quantisation.

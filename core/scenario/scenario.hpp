@@ -8,6 +8,10 @@
 #include <vector>
 
 #include "core/rng/rng.hpp"
+#include "core/scenario/arm_params.hpp"
+#include "core/scenario/mapping_params.hpp"
+#include "core/scenario/perception_params.hpp"
+#include "core/scenario/planner_params.hpp"
 #include "core/scenario/robot_params.hpp"
 #include "core/scenario/stack_params.hpp"
 #include "core/scenario/world.hpp"
@@ -42,6 +46,12 @@ struct Scenario {
   OdometryParams odometry;
   ControlParams control;
   MissionParams mission;
+  MappingParams mapping;
+  LocalizationParams localization;
+  ExplorationParams exploration;
+  PlannerParams planner;
+  PerceptionParams perception;
+  ArmParams arm;
   ScoreParams score;
   Randomization randomize;
 

@@ -1,0 +1,15 @@
+// The perception section of the schema (PerceptionParams): detector choice and block fusion.
+#include "core/scenario/fields.hpp"
+
+namespace ab {
+
+Table perceptionFields(PerceptionParams& p) {
+  return {
+      enumField("perception.detector", p.detector,
+                {{"seed", DetectorKind::Seed}, {"hsv", DetectorKind::Hsv}}),
+      intField("perception.min_blob_px", p.min_blob_px, closed(1, 1000000)),
+      realField("perception.fuse_radius_m", p.fuse_radius_m, positive()),
+  };
+}
+
+}  // namespace ab
