@@ -9,6 +9,19 @@ namespace {
 constexpr std::array kMetrics = {
     MetricInfo{"sim_time_s", "s", Better::Neither, 3,
                "simulated time until the mission ended (or the watchdog stopped it)"},
+    MetricInfo{"blocks_collected", "count", Better::Higher, 0,
+               "target blocks lying in the basket when the episode ended (ground truth)"},
+    MetricInfo{"blocks_total", "count", Better::Neither, 0,
+               "target blocks of the episode that the robot can reach (on a shelf inside the "
+               "walls)"},
+    MetricInfo{"grasp_attempts", "count", Better::Neither, 0,
+               "times the gripper closed after reaching for a block"},
+    MetricInfo{"grasp_failures", "count", Better::Lower, 0,
+               "grasp attempts that did not take a block (missed, collided, or not open around "
+               "it)"},
+    MetricInfo{"time_to_last_block_s", "s", Better::Lower, 3,
+               "simulated time when the last collected block landed in the basket (empty when "
+               "none was)"},
     MetricInfo{"distance_m", "m", Better::Neither, 4,
                "length of the true path of the base's axle centre"},
     MetricInfo{"waypoints_reached", "count", Better::Higher, 0,
@@ -37,6 +50,59 @@ constexpr std::array kMetrics = {
                "the waypoints or square corners, mapped into the world through the true start)"},
     MetricInfo{"cross_track_max_m", "m", Better::Lower, 6,
                "largest distance of the true path from the commanded route"},
+    MetricInfo{"loc_ate_rmse_m", "m", Better::Lower, 6,
+               "ATE (as ate_rmse_m) of the localiser's pose belief (localization.method) "
+               "against ground truth; equals ate_rmse_m for the odometry method"},
+    MetricInfo{"loc_drift_final_m", "m", Better::Lower, 6,
+               "distance between the true final position and the localiser's final belief, in "
+               "the world frame (no alignment)"},
+    MetricInfo{"map_accuracy", "ratio", Better::Higher, 6,
+               "share of observed cells whose built occupancy (obstacle or free) equals the "
+               "ground-truth grid rasterised from the scenario, at mapping.resolution_m"},
+    MetricInfo{"map_coverage", "ratio", Better::Higher, 6,
+               "share of the true free cells inside the store that the robot observed"},
+    MetricInfo{"map_false_obstacle_rate", "ratio", Better::Lower, 6,
+               "observed truly free cells the map calls obstacles / observed truly free cells"},
+    MetricInfo{"map_missed_obstacle_rate", "ratio", Better::Lower, 6,
+               "observed true obstacle cells the map calls free / observed true obstacle "
+               "cells"},
+    MetricInfo{"detections_tp", "count", Better::Higher, 0,
+               "camera frames x blocks: detections within 3 px of a block's visible-pixel "
+               "centroid, matched one to one (nearest first); blocks with fewer than 6 visible "
+               "pixels in the depth-tested render are neither hits nor misses"},
+    MetricInfo{"detections_fp", "count", Better::Lower, 0,
+               "detections matching no visible block"},
+    MetricInfo{"detections_fn", "count", Better::Lower, 0,
+               "visible blocks (at least 6 unoccluded pixels) that no detection matched"},
+    MetricInfo{"block_loc_err_mean_m", "m", Better::Lower, 6,
+               "mean 3D distance between each mapped block and the true block it matches"},
+    MetricInfo{"blocks_mapped", "count", Better::Higher, 0,
+               "entries in the robot's block map at the end of the episode"},
+    MetricInfo{"plans", "count", Better::Neither, 0, "path plans the robot made"},
+    MetricInfo{"plan_failures", "count", Better::Lower, 0,
+               "plans without an exact solution within the planner budget"},
+    MetricInfo{"path_length_m", "m", Better::Lower, 4,
+               "sum over solved plans of the followed (smoothed) path's length"},
+    MetricInfo{"path_optimal_m", "m", Better::Neither, 4,
+               "sum over solved plans of the exact shortest path (visibility graph in the same "
+               "inflated configuration space)"},
+    MetricInfo{"path_ratio", "ratio", Better::Lower, 6,
+               "mean over solved plans of path length / exact shortest length (>= 1 up to "
+               "rounding; below 1 - 1e-6 is counted, never clamped)"},
+    MetricInfo{"path_aol_rad_per_m", "rad/m", Better::Lower, 6,
+               "mean over solved plans of angle over length: sum of |heading change| at the "
+               "path's vertices / its length (Bench-MR)"},
+    MetricInfo{"path_cusps", "count", Better::Lower, 0,
+               "vertices of solved plans where the heading turns by more than 60 degrees"},
+    MetricInfo{"path_min_clearance_m", "m", Better::Higher, 4,
+               "smallest distance from a path point to an obstacle cell of the uninflated map, "
+               "over solved plans"},
+    MetricInfo{"path_mean_clearance_m", "m", Better::Higher, 4,
+               "mean over solved plans of the arc-length weighted mean clearance"},
+    MetricInfo{"planner_iterations", "count", Better::Lower, 0,
+               "planner iterations over all plans (the budget counts these, never seconds)"},
+    MetricInfo{"collision_checks", "count", Better::Lower, 0,
+               "state validity checks over all plans"},
     MetricInfo{"collisions", "count", Better::Lower, 0,
                "times the base's footprint began touching a wall, shelf or table"},
     MetricInfo{"lidar_min_range_m", "m", Better::Higher, 4,
