@@ -14,11 +14,27 @@ endif()
 # -fno-tree-slp-vectorize: GCC 12.2 at -O2 drops the rounding of (double)(float)x when it pairs
 # scalar operations (seen in the lidar), so Release and Debug results would differ.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-tree-slp-vectorize)
+# GCC 12's -Wrestrict fires inside libstdc++'s own std::string concatenation at -O2 (GCC bug
+# 105329, fixed in GCC 13): a false positive in the library header, not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 option(AISLEBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(AISLEBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ThreadSanitizer for the parallel runner (scripts/sanitize runs the runner's tests and a -j 4
+# batch with it). Cannot be combined with AISLEBENCH_SANITIZE.
+option(AISLEBENCH_TSAN "Build with ThreadSanitizer" OFF)
+if(AISLEBENCH_TSAN)
+  if(AISLEBENCH_SANITIZE)
+    message(FATAL_ERROR "AISLEBENCH_TSAN and AISLEBENCH_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(box2d 2.4 REQUIRED)

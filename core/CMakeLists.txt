@@ -10,7 +10,7 @@ endfunction()
 # In dependency order. The robot's software modules (arm, perception, mapping, planning) see
 # only core/io readings and scenario parameters; camera renders for the simulator.
 set(ab_modules geom rng io scenario score sim camera arm perception mapping planning stack
-    compare batch)
+    batch compare)
 set(ab_present)
 foreach(module ${ab_modules})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

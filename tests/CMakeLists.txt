@@ -16,5 +16,7 @@ foreach(src ${test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
-# The e2e tests run the built tool (AB_TOOL), so it must be built first.
-add_dependencies(e2e_determinism_test aislebench)
+# The tests that run the built tool (AB_TOOL) need it built first.
+foreach(name e2e_determinism_test e2e_resume_test compare_e2e_test)
+  add_dependencies(${name} aislebench)
+endforeach()

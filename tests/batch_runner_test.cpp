@@ -85,7 +85,7 @@ TEST(BatchRunner, SingleEpisodeRowsEqualTheBatchRows) {
 
 TEST(BatchRunner, ExceptionBecomesErrorRowAndBatchGoesOn) {
   const ScenarioSet set = test::syntheticSet(3);
-  const EpisodeFn throwing = [](const Scenario& s, int c, int e, bool keep) {
+  const EpisodeFn throwing = [](const Scenario& s, int c, int e, bool keep, WorkerResources*) {
     if (c == 1 && e == 2) throw std::runtime_error("wheel fell off");
     if (c == 2 && e == 0) throw 7;
     return test::syntheticEpisode(s, c, e, keep);
@@ -109,7 +109,7 @@ TEST(BatchRunner, ExceptionBecomesErrorRowAndBatchGoesOn) {
 
 TEST(BatchRunner, ShortMetricsArePaddedLongOnesAreAnError) {
   const ScenarioSet set = test::syntheticSet(1);
-  const EpisodeFn odd = [](const Scenario& s, int c, int e, bool keep) {
+  const EpisodeFn odd = [](const Scenario& s, int c, int e, bool keep, WorkerResources*) {
     EpisodeOutput out = test::syntheticEpisode(s, c, e, keep);
     out.row.metrics.resize(c == 0 ? 2 : metricRegistry().size() + 1, 1.0);
     return out;

@@ -33,7 +33,7 @@ inline ScenarioSet syntheticSet(int episodes) {
 
 // Metrics from the episode's own generator; some NaN and inf cells; odd amounts of work.
 inline EpisodeOutput syntheticEpisode(const Scenario& scenario, int config, int episode,
-                                      bool keep_trace) {
+                                      bool keep_trace, WorkerResources* = nullptr) {
   EpisodeOutput out;
   out.row.config = config;
   out.row.episode = episode;

@@ -27,5 +27,11 @@ inline constexpr int kExitEpisodeErrors = 3;
 Command addRunCommand(CLI::App& app, const Context& context);
 Command addMergeCommand(CLI::App& app, const Context& context);
 Command addListCommand(CLI::App& app, const Context& context);
+Command addCompareCommand(CLI::App& app, const Context& context);
+Command addCheckCommand(CLI::App& app, const Context& context);
+Command addPlotCommand(CLI::App& app, const Context& context);
+Command addArmCommand(CLI::App& app, const Context& context);
+Command addImportCommand(CLI::App& app, const Context& context);
+Command addRenderCommand(CLI::App& app, const Context& context);
 
 }  // namespace ab::cli

@@ -1,5 +1,6 @@
-// `aislebench list metrics|scenarios`: the CSV's metric columns with unit, better direction and
-// definition; the built-in scenario and the scenario files shipped in the source tree.
+// `aislebench list metrics|planners|scenarios`: the CSV's metric columns with unit, better
+// direction and definition; the planners with optimality and determinism; the built-in scenario
+// and the scenario files shipped in the source tree.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "core/planning/planner_registry.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/load.hpp"
 #include "core/score/metrics.hpp"
@@ -55,6 +57,17 @@ int listMetrics() {
   return kExitOk;
 }
 
+int listPlanners() {
+  std::vector<std::vector<std::string>> rows = {
+      {"NAME", "OMPL", "ASYMPTOTICALLY_OPTIMAL", "DETERMINISTIC", "NOTE"}};
+  for (const PlannerInfo& p : plannerRegistry())
+    rows.push_back({std::string(p.name), std::string(p.ompl_name),
+                    p.asymptotically_optimal ? "yes" : "no",
+                    p.deterministic ? "yes" : "no (refused)", std::string(p.note)});
+  printTable(rows);
+  return kExitOk;
+}
+
 // One line per scenario: name, configs x episodes, where it comes from. A file that does not
 // load is listed with its error instead (listing should not fail because of one bad file).
 std::vector<std::string> describe(const std::string& path, const std::string& shown) {
@@ -89,11 +102,16 @@ int listScenarios() {
 
 Command addListCommand(CLI::App& app, const Context&) {
   auto what = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("list", "List the metric columns or the shipped scenarios");
-  sub->add_option("what", *what, "metrics | scenarios")
+  CLI::App* sub =
+      app.add_subcommand("list", "List the metric columns, the planners or the shipped scenarios");
+  sub->add_option("what", *what, "metrics | planners | scenarios")
       ->required()
-      ->check(CLI::IsMember({"metrics", "scenarios"}));
-  return {sub, [what] { return *what == "metrics" ? listMetrics() : listScenarios(); }};
+      ->check(CLI::IsMember({"metrics", "planners", "scenarios"}));
+  return {sub, [what] {
+            if (*what == "metrics") return listMetrics();
+            if (*what == "planners") return listPlanners();
+            return listScenarios();
+          }};
 }
 
 }  // namespace ab::cli

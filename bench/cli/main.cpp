@@ -1,6 +1,7 @@
 // aislebench: the command line tool's entry point. Parses with CLI11, dispatches to the
 // subcommand and maps every failure to the contract's exit codes (never a crash).
 #include <CLI/CLI.hpp>
+#include <ompl/util/Console.h>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -8,10 +9,16 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "core/camera/llvmpipe_settings.hpp"
 #include "core/scenario/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace ab::cli;
+  // Mesa reads its driver settings once, at the first GL context, and setenv is not
+  // thread-safe: set them before any worker thread exists (byte-identical camera frames).
+  ab::applyLlvmpipeSettings();
+  // OMPL prints an Info line per plan; only its errors belong on a batch's stderr.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   try {
     const Context context{std::vector<std::string>(argv, argv + argc)};
     CLI::App app{
@@ -24,7 +31,10 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version",
                          "aislebench " + build.tool_version + " (" + build.git_commit + ")");
     const std::vector<Command> commands = {
-        addRunCommand(app, context), addMergeCommand(app, context), addListCommand(app, context)};
+        addRunCommand(app, context), addMergeCommand(app, context), addListCommand(app, context),
+        addCompareCommand(app, context), addCheckCommand(app, context), addPlotCommand(app, context),
+        addArmCommand(app, context), addImportCommand(app, context),
+        addRenderCommand(app, context)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,7 +1,9 @@
 // `aislebench run`: loads the scenario, runs its episodes on the worker pool and writes the
-// result CSV, its manifest, the timing file and (with --trace) per-episode trajectories.
+// result CSV, its manifest, the timing file and (with --trace) per-episode trajectories. Rows go
+// to the journal OUT.csv.journal as they finish, so --resume continues a killed or stopped run.
 #include <charconv>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -12,11 +14,14 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
 #include "core/batch/batch_runner.hpp"
+#include "core/batch/csv_reader.hpp"
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
 #include "core/batch/progress.hpp"
 #include "core/batch/result_csv.hpp"
+#include "core/batch/row_journal.hpp"
+#include "core/batch/stop_signals.hpp"
 #include "core/batch/trace_writer.hpp"
 #include "core/scenario/input_error.hpp"
 #include "core/scenario/load.hpp"
@@ -34,6 +39,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string trace_dir;
   int episode = 0;
+  bool resume = false;
   // Which options were given (CLI11 fills the values only then).
   CLI::Option* episodes_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
@@ -49,6 +55,39 @@ std::uint64_t parseSeed(const std::string& text) {
     throw InputError("--seed", 0, "",
                      "expected a whole number 0..18446744073709551615, got '" + text + "'");
   return value;
+}
+
+// Exit code of a finished CSV: 3 when any row has status=error.
+int exitCodeOf(const CsvTable& table) {
+  const std::size_t status = table.requireColumn("status");
+  for (const auto& row : table.rows)
+    if (row[status] == statusName(EpisodeStatus::Error)) return kExitEpisodeErrors;
+  return kExitOk;
+}
+
+// The command to type to continue: the same arguments plus --resume.
+std::string resumeCommand(const std::vector<std::string>& command_line) {
+  std::string text;
+  bool has_resume = false;
+  for (const std::string& arg : command_line) {
+    text += (text.empty() ? "" : " ") + arg;
+    has_resume = has_resume || arg == "--resume";
+  }
+  return has_resume ? text : text + " --resume";
+}
+
+// --resume with no journal: the run finished before (the journal is removed last). Its manifest
+// must carry this batch's key; then there is nothing to run.
+int resumeFinished(const RunArgs& args, const std::string& key) {
+  const std::string manifest = manifestPath(args.output);
+  if (!std::filesystem::is_regular_file(args.output) || !std::filesystem::is_regular_file(manifest))
+    return -1;
+  if (manifestBatchKey(readTextFile(manifest)) != key)
+    throw InputError(manifest, 0, "batch_key",
+                     "this output belongs to another batch (scenario, options, --shard/--episode "
+                     "or tool build differ); run without --resume to overwrite it");
+  std::cerr << "aislebench: " << args.output << " is already complete; nothing to resume\n";
+  return exitCodeOf(readCsvFile(args.output));
 }
 
 int runCommand(const RunArgs& args, const Context& context) {
@@ -79,25 +118,69 @@ int runCommand(const RunArgs& args, const Context& context) {
       writeEpisodeTrace(dir, row.config, row.episode, t);
     };
   }
+  const BuildInfo build = buildInfo();
+  const std::string key = batchKey(
+      set, options.selection, build.tool_version + " " + build.git_commit + " " + build.compiler);
+  const std::string journal_path = journalPath(args.output);
+  std::optional<RowJournal> journal;
+  if (args.resume && std::filesystem::exists(journal_path)) {
+    JournalContents done = readJournal(journal_path, key);
+    if (done.dropped_bytes > 0)
+      std::cerr << "aislebench: dropping a torn last record (" << done.dropped_bytes
+                << " bytes) from " << journal_path << "\n";
+    std::cerr << "aislebench: resuming: " << done.rows.size() << " of " << total
+              << " rows already done\n";
+    options.done_rows = std::move(done.rows);
+    journal.emplace(RowJournal::reopen(journal_path, done.valid_bytes));
+  } else {
+    if (args.resume)
+      if (const int code = resumeFinished(args, key); code >= 0) return code;
+    if (!args.resume && std::filesystem::exists(journal_path))
+      std::cerr << "aislebench: starting over; the interrupted run's " << journal_path
+                << " is replaced (--resume would have continued it)\n";
+    journal.emplace(RowJournal::create(journal_path, key));
+  }
+  options.row_sink = [&journal](const EpisodeRow& row) { journal->append(row); };
+  options.require_finite = true;
+
   ProgressMeter meter(total, ProgressMeter::stderrIsTerminal());
   options.progress = [&meter](std::size_t done, std::size_t) { meter.update(done); };
 
   // Wall clock for the timing file and progress only; it never reaches the CSV or manifest.
   const auto start = std::chrono::steady_clock::now();
-  const BatchResult result = runBatch(set, runEpisode, options);
+  BatchResult result;
+  int stop_signal = 0;
+  {
+    const StopOnSignals stop;
+    options.stop = &stop.flag();
+    result = runBatch(set, runEpisode, options);
+    stop_signal = stop.signal();
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   meter.finish();
+  journal->sync();
+  if (result.interrupted()) {
+    // The CSV is written only whole: a partial one could pass for a finished run.
+    std::cerr << "aislebench: interrupted: " << result.rows.size() << " of " << total
+              << " rows done and saved in " << journal_path << "; " << args.output
+              << " not written.\nResume with: " << resumeCommand(context.command_line) << "\n";
+    return 128 + (stop_signal > 0 ? stop_signal : SIGINT);
+  }
 
   writeFileAtomically(args.output, resultCsv(set, result.rows));
   RunManifest manifest;
-  manifest.build = buildInfo();
+  manifest.build = build;
   manifest.command_line = context.command_line;
   manifest.selection = options.selection;
   manifest.rows = result.rows.size();
+  manifest.batch_key = key;
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
   writeFileAtomically(timingPath(args.output),
                       timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));
+  // Last: until the CSV and manifest are in place, the journal can still finish the run.
+  journal.reset();
+  std::filesystem::remove(journal_path);
 
   std::size_t errors = 0;
   for (const EpisodeRow& row : result.rows) errors += row.status == EpisodeStatus::Error;
@@ -149,6 +232,9 @@ Command addRunCommand(CLI::App& app, const Context& context) {
                                       "Run only episode K (0-based, as in the CSV) of every "
                                       "config; its rows equal the full batch's")
                           ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--resume", args->resume,
+                "Continue an interrupted run of the same command from OUT.csv.journal: only "
+                "the missing rows run, and the CSV equals an uninterrupted run's");
   return {sub, [args, &context] { return runCommand(*args, context); }};
 }
 

@@ -4,6 +4,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
+#include <optional>
 #include <string>
 
 #include "core/rng/rng.hpp"
@@ -35,6 +38,15 @@ EpisodeRow errorRow(const ScenarioSet& set, RowRef ref, std::string message) {
   return row;
 }
 
+// The first infinite metric, named, or "" when every metric is finite or NaN.
+std::string infiniteMetric(const EpisodeRow& row) {
+  const auto registry = metricRegistry();
+  for (std::size_t i = 0; i < row.metrics.size() && i < registry.size(); ++i)
+    if (std::isinf(row.metrics[i]))
+      return std::string(registry[i].name) + "=" + (row.metrics[i] > 0 ? "inf" : "-inf");
+  return "";
+}
+
 }  // namespace
 
 bool BatchResult::anyError() const {
@@ -46,11 +58,12 @@ bool BatchResult::anyError() const {
 int defaultJobs() { return std::max(1, tbb::info::default_concurrency()); }
 
 EpisodeRow runRow(const ScenarioSet& set, RowRef ref, const EpisodeFn& episode,
-                  const TraceSink& trace_sink) {
+                  const TraceSink& trace_sink, bool require_finite, WorkerResources* resources) {
   const Scenario& scenario = set.configs[static_cast<std::size_t>(ref.config)];
   EpisodeRow row;
   try {
-    EpisodeOutput out = episode(scenario, ref.config, ref.episode, static_cast<bool>(trace_sink));
+    EpisodeOutput out =
+        episode(scenario, ref.config, ref.episode, static_cast<bool>(trace_sink), resources);
     row = std::move(out.row);
     // The plan, not the episode function, says which row this is.
     row.config = ref.config;
@@ -62,6 +75,11 @@ EpisodeRow runRow(const ScenarioSet& set, RowRef ref, const EpisodeFn& episode,
                           " metrics, the registry has " + std::to_string(n));
     // A row that stopped early may carry fewer metrics: the rest were not measured.
     row.metrics.resize(n, std::numeric_limits<double>::quiet_NaN());
+    if (const std::string bad = require_finite ? infiniteMetric(row) : ""; !bad.empty()) {
+      // Keep the measured values: they show where the state went bad.
+      row.status = EpisodeStatus::Error;
+      row.message = "non-finite result " + bad + (row.message.empty() ? "" : "; " + row.message);
+    }
     if (trace_sink) trace_sink(row, out.trace);
   } catch (const std::exception& e) {
     return errorRow(set, ref, std::string("exception: ") + e.what());
@@ -76,33 +94,64 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
   if (options.jobs < 0)
     throw InputError("-j", 0, "", "jobs must be at least 1, got " + std::to_string(options.jobs));
   const std::vector<RowRef> plan = selectRows(set, options.selection);
-  BatchResult result;
-  result.rows.resize(plan.size());
-  if (plan.empty()) return result;
+  std::map<std::pair<int, int>, std::size_t> slot_of;
+  for (std::size_t i = 0; i < plan.size(); ++i) slot_of[{plan[i].config, plan[i].episode}] = i;
+
+  // Slots in plan order; a slot stays empty when `stop` skipped its row.
+  std::vector<std::optional<EpisodeRow>> slots(plan.size());
+  for (const EpisodeRow& row : options.done_rows) {
+    const auto it = slot_of.find({row.config, row.episode});
+    const std::string name =
+        "config " + std::to_string(row.config) + " episode " + std::to_string(row.episode);
+    if (it == slot_of.end())
+      throw InputError("--resume", 0, "", "finished row " + name + " is not part of this run");
+    if (slots[it->second]) throw InputError("--resume", 0, "", "row " + name + " given twice");
+    slots[it->second] = row;
+  }
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    if (!slots[i]) todo.push_back(i);
 
   const int jobs = options.jobs == 0 ? defaultJobs() : options.jobs;
-  std::atomic<std::size_t> done{0};
-  tbb::task_arena arena(jobs);
-  arena.execute([&] {
-    // Grain 1 with the simple partitioner: episodes are long and uneven, so every row is its
-    // own task and idle workers steal single rows.
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, plan.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-            result.rows[i] = runRow(set, plan[i], episode, options.trace_sink);
-            const std::size_t now = done.fetch_add(1) + 1;
-            if (options.progress) {
-              try {
-                options.progress(now, plan.size());
-              } catch (...) {
-                // Progress display must never change or abort a batch.
+  std::atomic<std::size_t> done{plan.size() - todo.size()};
+  std::atomic<std::size_t> skipped{0};
+  if (!todo.empty()) {
+    // One set of worker resources (the camera's GL context) per thread of the arena.
+    tbb::enumerable_thread_specific<WorkerResources> resources;
+    tbb::task_arena arena(jobs);
+    arena.execute([&] {
+      // Grain 1 with the simple partitioner: episodes are long and uneven, so every row is its
+      // own task and idle workers steal single rows.
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t k = range.begin(); k != range.end(); ++k) {
+              if (options.stop && options.stop->load()) {
+                skipped.fetch_add(1);
+                continue;
+              }
+              const std::size_t i = todo[k];
+              EpisodeRow row = runRow(set, plan[i], episode, options.trace_sink,
+                                      options.require_finite, &resources.local());
+              if (options.row_sink) options.row_sink(row);
+              slots[i] = std::move(row);
+              const std::size_t now = done.fetch_add(1) + 1;
+              if (options.progress) {
+                try {
+                  options.progress(now, plan.size());
+                } catch (...) {
+                  // Progress display must never change or abort a batch.
+                }
               }
             }
-          }
-        },
-        tbb::simple_partitioner());
-  });
+          },
+          tbb::simple_partitioner());
+    });
+  }
+  BatchResult result;
+  result.not_run = skipped.load();
+  for (std::optional<EpisodeRow>& slot : slots)
+    if (slot) result.rows.push_back(std::move(*slot));
   return result;
 }
 

@@ -2,6 +2,7 @@
 // them in (config, episode) order, whatever the thread count or completion order.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -15,8 +16,10 @@ namespace ab {
 
 // What the runner calls per row; the CLI passes ab::runEpisode. Called concurrently from
 // several threads with the same (immutable) Scenario.
-using EpisodeFn = std::function<EpisodeOutput(const Scenario& scenario, int config_index,
-                                              int episode_index, bool keep_trace)>;
+// `resources` belong to the calling worker thread (one per worker, reused across its rows).
+using EpisodeFn =
+    std::function<EpisodeOutput(const Scenario& scenario, int config_index, int episode_index,
+                                bool keep_trace, WorkerResources* resources)>;
 
 // Receives each finished episode's trace on the worker thread that ran it (so traces never
 // pile up in memory). Must be safe to call concurrently for different rows.
@@ -26,27 +29,48 @@ using TraceSink = std::function<void(const EpisodeRow& row, const EpisodeTrace& 
 // so it must be thread-safe. For progress display only: it never influences results.
 using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 
+// Receives each finished row on the worker thread that ran it, before the next row starts there
+// (the resume journal appends it). Must be thread-safe; an exception from it ends the batch.
+using RowSink = std::function<void(const EpisodeRow& row)>;
+
 struct BatchOptions {
   int jobs = 0;            // worker threads; 0 = defaultJobs()
   RowSelection selection;  // all rows, a shard, or one episode
   TraceSink trace_sink;    // set = keep traces (keep_trace = true) and hand them here
   ProgressFn progress;
+  RowSink row_sink;
+  // Rows finished by an earlier, interrupted run (--resume): they take their places in the
+  // result and are not run again. Each must be a row of the selection, at most once.
+  std::vector<EpisodeRow> done_rows;
+  // When it becomes true (a SIGINT handler sets it), no further row starts; rows already running
+  // finish and are kept. Null = never stop.
+  const std::atomic<bool>* stop = nullptr;
+  // An infinite metric makes the row status=error (see runRow). The CLI sets it: real episodes
+  // report "not measured" as NaN, so inf there means a state went non-finite.
+  bool require_finite = false;
 };
 
 struct BatchResult {
-  std::vector<EpisodeRow> rows;  // in (config, episode) order
+  std::vector<EpisodeRow>
+      rows;                 // the finished rows (done_rows included), in (config, episode) order
+  std::size_t not_run = 0;  // rows skipped because `stop` was set
   bool anyError() const;
+  bool interrupted() const { return not_run > 0; }
 };
 
 // The number of cores TBB may use in this process (respects the CPU affinity mask).
 int defaultJobs();
 
-// Runs one row: calls `episode`, and turns an escaping exception (or a row whose metrics do
-// not match the registry) into a status=error row. config and episode come from `ref`.
+// Runs one row: calls `episode`, and turns an escaping exception, a row whose metrics do not
+// match the registry or, with require_finite, an infinite metric (a non-finite state the
+// episode did not catch; NaN means "not measured" and stays allowed) into a status=error row.
+// config and episode come from `ref`.
 EpisodeRow runRow(const ScenarioSet& set, RowRef ref, const EpisodeFn& episode,
-                  const TraceSink& trace_sink);
+                  const TraceSink& trace_sink, bool require_finite = false,
+                  WorkerResources* resources = nullptr);
 
-// Runs the selected rows. Throws InputError for a bad selection or jobs < 0.
+// Runs the selected rows that done_rows lacks. Throws InputError for a bad selection, jobs < 0
+// or a done row outside the selection (or given twice).
 BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode, const BatchOptions& options);
 
 }  // namespace ab

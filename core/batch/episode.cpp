@@ -5,11 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "core/arm/arm_model.hpp"
 #include "core/batch/episode_scoring.hpp"
+#include "core/batch/episode_world.hpp"
+#include "core/batch/mission_scoring.hpp"
 #include "core/score/metrics.hpp"
-#include "core/sim/sim_world.hpp"
 #include "core/stack/robot_stack.hpp"
 
 namespace ab {
@@ -17,64 +20,98 @@ namespace {
 
 class EpisodeLoop {
  public:
-  EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, bool keep_trace)
-      : scenario_(scenario), sim_(scenario, setup), stack_(scenario), keep_trace_(keep_trace) {
+  EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, bool keep_trace,
+              WorkerResources* resources)
+      : scenario_(scenario),
+        arm_(tiagoSteelArm()),
+        world_(scenario, setup, arm_, armHoldCommand(scenario.arm),
+               cameraRenderer(setup.robot.camera, resources)),
+        stack_(scenario, arm_, setup.seed),
+        keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));
   }
 
   // Drives `route` (odometry frame) from where the robot is; false when time ran out.
   bool drive(std::vector<RoutePoint> route, RunTrajectories& run) {
-    const Pose2 true_start = sim_.truth().pose;
+    const Pose2 true_start = world_.base().truth().pose;
     run.route_world.emplace_back(true_start.x_m, true_start.y_m);
     for (const RoutePoint& p : route) {
       const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
       run.route_world.emplace_back(w.x_m, w.y_m);
     }
-    stack_.startRoute(sim_, std::move(route));
+    stack_.startRoute(world_, std::move(route));
     Pose2 last = true_start;
     bool finished = false;
+    std::vector<std::string> events;
     for (;;) {
-      if (sim_.time_s() >= scenario_.sim.max_time_s - 1e-9) break;
-      std::string event;
-      const WheelCommand cmd = stack_.step(sim_, &event);
+      if (world_.time_s() >= scenario_.sim.max_time_s - 1e-9) break;
+      events.clear();
+      const int frames_before = framesSeen();
+      const RobotCommand cmd = stack_.step(world_, events);
+      if (framesSeen() != frames_before) scoreFrame();
       record(true_start, run);
-      if (!event.empty()) addEvent(event);
+      for (const std::string& e : events) addEvent(e);
       if (stack_.routeDone()) {
         finished = true;
         break;
       }
-      sim_.command(cmd);
+      world_.command(cmd);
+      const int in_basket = world_.armTruth().blocksInBasket();
       for (int k = 0; k < substeps_; ++k) {
-        sim_.step();
-        const Pose2 now = sim_.truth().pose;
+        world_.step();
+        const Pose2 now = world_.base().truth().pose;
         if (!std::isfinite(now.x_m) || !std::isfinite(now.y_m) || !std::isfinite(now.yaw_rad))
-          throw std::runtime_error("non-finite robot pose at t=" + std::to_string(sim_.time_s()));
+          throw std::runtime_error("non-finite robot pose at t=" + std::to_string(world_.time_s()));
         distance_m_ += std::hypot(now.x_m - last.x_m, now.y_m - last.y_m);
         last = now;
       }
+      if (world_.armTruth().blocksInBasket() > in_basket) {
+        last_block_s_ = world_.time_s();
+        addEvent("block in basket");
+      }
     }
     run.odometry_end = stack_.odometryPose();
-    run.truth_end = true_start.between(sim_.truth().pose);
+    run.truth_end = true_start.between(world_.base().truth().pose);
     return finished;
   }
 
   void addEvent(const std::string& what) {
     if (!keep_trace_) return;
     char t[32];
-    std::snprintf(t, sizeof t, "%.3f ", sim_.time_s());
+    std::snprintf(t, sizeof t, "%.3f ", world_.time_s());
     trace_.events.push_back(t + what);
   }
 
-  SimWorld& sim() { return sim_; }
+  EpisodeWorld& world() { return world_; }
   RobotStack& stack() { return stack_; }
   double distance_m() const { return distance_m_; }
+  double lastBlock_s() const { return last_block_s_; }
+  const DetectionTotals& detections() const { return detections_; }
   EpisodeTrace& trace() { return trace_; }
 
  private:
+  static CameraRenderer* cameraRenderer(const CameraParams& camera, WorkerResources* resources) {
+    if (!camera.enabled) return nullptr;
+    if (!resources) throw std::logic_error("the camera needs a worker's renderer");
+    return &resources->renderer(camera.width_px, camera.height_px);
+  }
+
+  int framesSeen() const {
+    const BlockPerception* p = stack_.perception();
+    return p ? p->frames() : 0;
+  }
+
+  // The stack's blobs in the frame it just saw against the blocks visible in that frame.
+  void scoreFrame() {
+    std::vector<ImageDetection> found;
+    for (const Blob& b : stack_.perception()->lastBlobs()) found.push_back({b.u_px, b.v_px});
+    detections_.add(matchDetections(world_.frameTruth(), found));
+  }
+
   void record(const Pose2& true_start, RunTrajectories& run) {
-    const double t = sim_.time_s();
-    const StampedPose2 truth{t, sim_.truth().pose};
+    const double t = world_.time_s();
+    const StampedPose2 truth{t, world_.base().truth().pose};
     const StampedPose2 odom{t, true_start.compose(stack_.odometryPose())};
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
@@ -85,11 +122,14 @@ class EpisodeLoop {
   }
 
   const Scenario& scenario_;
-  SimWorld sim_;
+  ArmModel arm_;
+  EpisodeWorld world_;
   RobotStack stack_;
   bool keep_trace_;
   int substeps_ = 2;
   double distance_m_ = 0.0;
+  double last_block_s_ = -1.0;
+  DetectionTotals detections_;
   EpisodeTrace trace_;
 };
 
@@ -99,14 +139,14 @@ void setMetric(EpisodeRow& row, std::string_view name, double value) {
   row.metrics[static_cast<std::size_t>(i)] = value;
 }
 
-void fill(EpisodeRow& row, const EpisodeScores& s) {
-  for (const auto& [name, value] : s.values) setMetric(row, name, value);
+void fill(EpisodeRow& row, const MetricValues& values) {
+  for (const auto& [name, value] : values) setMetric(row, name, value);
 }
 
 }  // namespace
 
 EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
-                         bool keep_trace) {
+                         bool keep_trace, WorkerResources* resources) {
   EpisodeOutput out;
   EpisodeRow& row = out.row;
   row.config = config_index;
@@ -116,7 +156,10 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
   row.metrics.assign(metricRegistry().size(), std::numeric_limits<double>::quiet_NaN());
   try {
     const EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
-    EpisodeLoop loop(scenario, setup, keep_trace);
+    // Without a worker's resources (a single episode, a test) the episode makes its own.
+    std::optional<WorkerResources> own;
+    if (!resources) resources = &own.emplace();
+    EpisodeLoop loop(scenario, setup, keep_trace, resources);
     EpisodeScoreInput in;
     std::vector<RunTrajectories>& runs = in.runs;
     bool finished = true;
@@ -129,7 +172,7 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
       const int n = scenario.mission.square.runs_per_direction;
       for (int k = 0; k < 2 * n && finished; ++k) {
         const bool clockwise = k < n;
-        loop.sim().placeRobot(mark);
+        loop.world().base().placeRobot(mark);
         loop.addEvent(std::string("umbmark run ") + std::to_string(k) +
                       (clockwise ? " clockwise" : " counter-clockwise"));
         runs.emplace_back();
@@ -142,9 +185,9 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
       reached = loop.stack().pointsReached();
     }
 
-    in.sim_time_s = loop.sim().time_s();
+    in.sim_time_s = loop.world().base().time_s();
     in.distance_m = loop.distance_m();
-    in.collisions = loop.sim().collisions();
+    in.collisions = loop.world().base().collisions();
     in.waypoints_reached = reached;
     in.lidar_min_range_m = loop.stack().lidarMinRange_m();
     in.square = scenario.mission.strategy == MissionKind::Square;
@@ -152,7 +195,14 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     in.runs_per_direction = scenario.mission.square.runs_per_direction;
     in.nominal_track_m = scenario.odometry.track_m;
     in.score = &scenario.score;
-    fill(row, scoreEpisode(in));
+    fill(row, scoreEpisode(in).values);
+    if (scenario.mission.strategy != MissionKind::Square) {
+      const World& store = loop.world().store();
+      fill(row, graspScores(loop.world().armTruth(), static_cast<int>(store.blocks.size()),
+                            loop.lastBlock_s()));
+      if (const BlockPerception* p = loop.stack().perception())
+        fill(row, visionScores(loop.detections(), store.blocks, p->map()));
+    }
     row.status = finished ? EpisodeStatus::Ok : EpisodeStatus::Timeout;
     if (!finished) row.message = "mission unfinished at sim.max_time_s";
     if (keep_trace) out.trace = std::move(loop.trace());

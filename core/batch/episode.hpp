@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/batch/episode_row.hpp"
+#include "core/batch/worker_resources.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/scenario/scenario.hpp"
 
@@ -23,8 +24,9 @@ struct EpisodeOutput {
   EpisodeTrace trace;  // filled only when asked for
 };
 
-// Never throws: a failure becomes row.status = Error with the message.
+// Never throws: a failure becomes row.status = Error with the message. `resources`: the calling
+// worker's (nullptr: the episode makes its own).
 EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
-                         bool keep_trace);
+                         bool keep_trace, WorkerResources* resources = nullptr);
 
 }  // namespace ab

@@ -55,7 +55,14 @@ std::string manifestText(const RunManifest& run, const ScenarioSet& set) {
   else
     j["episode"] = nullptr;
   j["rows"] = run.rows;
+  if (!run.batch_key.empty()) j["batch_key"] = run.batch_key;
   return j.dump(2) + "\n";
+}
+
+std::string manifestBatchKey(const std::string& manifest_text) {
+  const nlohmann::json j = nlohmann::json::parse(manifest_text, nullptr, false);
+  if (!j.is_object() || !j.contains("batch_key") || !j["batch_key"].is_string()) return "";
+  return j["batch_key"].get<std::string>();
 }
 
 double totalSimTime(const std::vector<EpisodeRow>& rows) {

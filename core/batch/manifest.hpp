@@ -27,6 +27,7 @@ struct RunManifest {
   std::vector<std::string> command_line;  // argv as given
   RowSelection selection;                 // shard and --episode
   std::size_t rows = 0;                   // rows written
+  std::string batch_key;                  // row_journal.hpp's batchKey; empty = not recorded
 };
 
 // The manifest file name for a result CSV: OUT.csv -> OUT.csv.json.
@@ -34,8 +35,12 @@ std::string manifestPath(const std::string& csv_path);
 // The timing file name: OUT.csv -> OUT.csv.timing.json.
 std::string timingPath(const std::string& csv_path);
 
-// The manifest as pretty-printed JSON text (keys in a fixed order), ending in "\n".
+// The manifest as pretty-printed JSON text (keys in a fixed order), ending in "\n". A non-empty
+// batch_key is written last, as "batch_key".
 std::string manifestText(const RunManifest& run, const ScenarioSet& set);
+
+// The "batch_key" of manifest text, or "" when it has none or is not valid JSON.
+std::string manifestBatchKey(const std::string& manifest_text);
 
 struct RunTiming {
   double wall_s = 0.0;  // whole batch, wall clock

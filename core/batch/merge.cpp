@@ -187,6 +187,7 @@ void mergeResultFiles(const std::vector<std::string>& inputs, const std::string&
     ordered_json merged = manifests.front();
     merged["command_line"] = command_line;
     merged["shard"] = nullptr;
+    merged.erase("batch_key");  // a shard's resume key; the merged file is no run to resume
     merged["merged_from"] = inputs;
     std::size_t rows = 0;
     for (const CsvTable& shard : shards) rows += shard.rows.size();

@@ -1,13 +1,53 @@
 // The robot's arm software (arm.*): how it finds grasp configurations (the seed's joint presets
-// or inverse kinematics).
+// or inverse kinematics), its tolerances and timeouts; and arm.physics.*: what the simulated
+// world does with the arm (grasp tolerances, shelf board geometry, joint accelerations, basket).
 #pragma once
+
+#include <array>
 
 namespace ab {
 
 enum class ArmStrategy { Preset, Ik };
 
+// Joint angles for arm_1..arm_7 (rad).
+using ArmPreset = std::array<double, 7>;
+
+// Simulator side: the rules the true world applies to a grasp (core/arm/arm_sim.hpp).
+struct ArmPhysicsParams {
+  // The grasp rule (core/arm/arm_sim.hpp): the block centre may be this far from the grasp
+  // point along the finger plates' width, and the block must overlap the finger plates' length
+  // by at least min_finger_contact_m (a fingertip pinch counts, as in the seed's grasps).
+  double grasp_tolerance_m = 0.02;
+  double min_finger_contact_m = 0.01;
+  double board_thickness_m = 0.02;   // shelf boards, top, back and side panels (slabs)
+  double accel_time_s = 0.5;         // each joint reaches its URDF velocity limit in this time
+  double collision_step_rad = 0.01;  // max joint change between two collision checks
+  // The basket on the robot, in base_link: under the seed's basket preset's grasp point.
+  std::array<double, 2> basket_center_m{0.32, -0.08};
+  double basket_half_size_m = 0.12;  // square footprint
+  double basket_bottom_z_m = 0.30;
+  double basket_rim_z_m = 0.60;
+};
+
 struct ArmParams {
   ArmStrategy strategy = ArmStrategy::Preset;
+  double torso_m = 0.35;         // the seed kept the torso fully lifted
+  double finger_open_m = 0.045;  // the seed's open gripper (per finger)
+  // The seed's presets (facts.md).
+  ArmPreset arm_out{1.3, -0.2, 0.0, -0.2, 0.0, 0.0, 0.0};
+  ArmPreset grab_high{2.68, 0.3, -1.0, -0.32, -2.07, 1.2, 2.07};
+  ArmPreset grab_low{2.68, -0.4, -1.0, -0.32, -2.07, 1.2, 2.07};
+  ArmPreset basket{1.6, 1.02, 0.0, 2.29, -2.07, 1.39, 2.07};
+  double joint_tolerance_rad = 1e-3;   // a move is done when every joint is this close
+  double stop_speed_tol_rad_s = 1e-3;  // "both wheel speeds zero", from encoder deltas
+  double pre_grasp_offset_m = 0.25;    // ik: pre-grasp point this far back along the approach
+  int approach_steps = 5;              // ik: straight-line approach in this many IK waypoints
+  double lift_m = 0.03;                // ik: lift after closing, before retreating
+  int ik_restarts = 20;                // ik: random restarts after the seeded attempt
+  double move_timeout_s = 20.0;        // any arm move
+  double stop_timeout_s = 10.0;        // waiting for the wheels to stop
+  double gripper_timeout_s = 3.0;      // closing or opening the fingers
+  ArmPhysicsParams physics;
 };
 
 }  // namespace ab

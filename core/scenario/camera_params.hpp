@@ -1,17 +1,20 @@
-// The head camera as the simulated robot has it (robot.sensors.camera.*): intrinsics, rate, pose of the
-// head and the injected image noise. The renderer (core/camera) draws what it would see.
+// The head camera as the simulated robot has it (robot.sensors.camera.*): intrinsics, rate, pose of
+// the head and the injected image noise. The renderer (core/camera) draws what it would see.
 #pragma once
 
 namespace ab {
 
 struct CameraParams {
-  bool enabled = false;          // off: no frames are rendered (the seed's waypoint runs)
-  int width_px = 240;            // the seed world's camera
+  bool enabled = false;  // off: no frames are rendered (the seed's waypoint runs)
+  int width_px = 240;    // the seed world's camera
   int height_px = 135;
   double hfov_rad = 2.0;
-  double rate_hz = 5.0;          // frames per simulated second while the camera is on
-  double head_pan_rad = 0.0;     // head_1_joint
-  double head_tilt_rad = 0.0;    // head_2_joint (negative looks down)
+  double rate_hz = 5.0;       // frames per simulated second while the camera is on
+  double head_pan_rad = 0.0;  // head_1_joint
+  // head_2_joint (negative looks down). -0.35 rad: the camera (1.42 m up at full lift) then looks
+  // 20 degrees down, so its ±41 degree vertical view holds both shelf boards (blocks at 0.575 and
+  // 1.075 m) from about 1 m to the far end of an aisle.
+  double head_tilt_rad = -0.35;
   double torso_lift_m = 0.35;    // the seed lifted the torso fully
   double pixel_noise_std = 0.0;  // Gaussian noise per channel, in 0..255 units (seeded)
   double exposure_gain = 1.0;    // multiplies every channel before clamping

@@ -73,7 +73,10 @@ Field arrayField(std::string key, std::array<double, N>& ref, Check check) {
   };
   f.text = [&ref] {
     std::string s = "[";
-    for (std::size_t i = 0; i < N; ++i) s += (i ? "," : "") + numberText(ref[i]);
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i) s += ',';
+      s += numberText(ref[i]);  // piece by piece: GCC 12 warns (-Wrestrict) on a + chain here
+    }
     return s + "]";
   };
   return f;

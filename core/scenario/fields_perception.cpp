@@ -9,6 +9,8 @@ Table perceptionFields(PerceptionParams& p) {
                 {{"seed", DetectorKind::Seed}, {"hsv", DetectorKind::Hsv}}),
       intField("perception.min_blob_px", p.min_blob_px, closed(1, 1000000)),
       realField("perception.fuse_radius_m", p.fuse_radius_m, positive()),
+      realField("perception.block_size_m", p.block_size_m, positive()),
+      realField("perception.max_range_m", p.max_range_m, positive()),
   };
 }
 

@@ -11,9 +11,17 @@ enum class SmootherKind { None, Shortcut, BSpline, Seed };
 struct PlannerParams {
   std::string name = "rrtconnect";  // a name from `aislebench list planners`
   SmootherKind smoother = SmootherKind::Shortcut;
-  int max_iterations = 20000;       // budget in planner iterations, never seconds
-  double margin_m = 0.05;           // inflation beyond the footprint radius
-  double goal_bias = 0.05;          // the seed's RRT goal bias
+  // Budgets count work, never seconds; a plan stops at whichever is reached first.
+  int max_iterations = 20000;          // planner loop iterations (termination-condition checks)
+  int max_collision_checks = 2000000;  // state + motion checks
+  double margin_m = 0.05;              // inflation beyond the footprint radius
+  double goal_bias = 0.05;             // the seed's RRT goal bias (rrt, rrt* family, rrtsharp)
+  double range_m = 0.0;                // tree extension length; 0 = OMPL's default (1/5 extent)
+  double rewire_factor = 1.1;          // rrt* family, rrtsharp, bit* (OMPL's default)
+  int fmt_samples = 1000;              // fmt: samples drawn up front
+  int batch_samples = 100;             // bitstar, abitstar: samples per batch
+  int smoother_steps = 0;  // shortcut: max steps of reduceVertices/shortcutPath, 0 = auto
+  int bspline_steps = 5;   // bspline: smoothBSpline passes
 };
 
 }  // namespace ab

@@ -3,12 +3,28 @@
 
 #include <algorithm>
 
+#include "core/rng/rng.hpp"
+
 namespace ab {
 
-RobotStack::RobotStack(const Scenario& scenario)
+ArmCommand armHoldCommand(const ArmParams& arm) {
+  ArmCommand c;
+  c.joints[0] = arm.torso_m;
+  for (int i = 0; i < 7; ++i) c.joints[i + 1] = arm.basket[i];
+  c.finger_m = arm.finger_open_m;
+  return c;
+}
+
+RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed)
     : scenario_(scenario),
       odometry_(scenario.odometry),
-      follower_(scenario.control, scenario.odometry) {}
+      follower_(scenario.control, scenario.odometry),
+      grasp_(arm, scenario.arm, armHoldCommand(scenario.arm),
+             Rng(episode_seed, Stream::Stack).next()),
+      given_start_(scenario.robot.start) {
+  if (scenario.robot.camera.enabled)
+    perception_.emplace(scenario.world, scenario.robot.camera, scenario.perception);
+}
 
 // The compass is read only when odometry takes its heading from it: an unused sensor costs
 // nothing and draws nothing from its noise stream.
@@ -18,20 +34,47 @@ CompassReading RobotStack::readCompass(SensorPort& sensors) const {
 }
 
 void RobotStack::startRoute(SensorPort& sensors, std::vector<RoutePoint> route) {
-  odometry_.reset(sensors.encoders(), readCompass(sensors));
+  encoders_ = sensors.encoders();
+  odometry_.reset(encoders_, readCompass(sensors));
   applied_ = {};
   follower_.start(std::move(route), {0.0, 0.0});
 }
 
-WheelCommand RobotStack::step(SensorPort& sensors, std::string* event) {
-  odometry_.update(sensors.encoders(), readCompass(sensors), applied_);
+void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& events) {
+  GraspRequest request;
+  request.level = action == 1 ? ShelfLevel::High : ShelfLevel::Low;
+  grasp_.begin(request, t_s);
+  events.push_back(std::string("grasp ") + (action == 1 ? "high" : "low"));
+}
+
+RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& events) {
+  encoders_ = sensors.encoders();
+  odometry_.update(encoders_, readCompass(sensors), applied_);
   if (scenario_.robot.lidar.enabled) {
     if (const LidarScan* scan = sensors.lidar())
       for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
   }
-  applied_ = follower_.step(odometry_.pose(), odometry_.measuredSpeeds(),
-                            scenario_.sim.control_step_s, event);
-  return applied_;
+  if (perception_) {
+    if (const CameraImage* frame = sensors.camera()) perception_->observe(*frame, worldPose());
+  }
+  RobotCommand cmd;
+  if (grasp_.idle()) {
+    std::string event;
+    applied_ = follower_.step(odometry_.pose(), odometry_.measuredSpeeds(),
+                              scenario_.sim.control_step_s, &event);
+    if (!event.empty()) events.push_back(std::move(event));
+    if (const std::optional<int> action = follower_.takeStop(); action && *action >= 0)
+      beginGrasp(*action, encoders_.t_s, events);
+  }
+  if (!grasp_.idle()) {
+    applied_ = {};  // the base stays at rest while the arm works
+    cmd.arm = grasp_.step(encoders_, sensors.arm());
+  }
+  const std::vector<GraspEvent>& ge = grasp_.events();
+  for (; grasp_events_seen_ < ge.size(); ++grasp_events_seen_)
+    events.push_back("arm " + ge[grasp_events_seen_].state);
+  cmd.wheels = applied_;
+  return cmd;
 }
 
 std::vector<RoutePoint> waypointRoute(const MissionParams& mission) {

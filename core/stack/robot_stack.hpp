@@ -1,13 +1,19 @@
 // The robot's software for one episode: reads sensors through the SensorPort, keeps odometry,
-// follows its route and returns wheel commands. It never sees the simulator's ground truth.
+// follows its route, runs the seed's grasp state machine at grasp waypoints and returns wheel
+// and arm commands. It never sees the simulator's ground truth.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/arm/grasp_machine.hpp"
+#include "core/io/commands.hpp"
 #include "core/io/sensor_port.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/stack/block_perception.hpp"
 #include "core/stack/odometry.hpp"
 #include "core/stack/route_follower.hpp"
 
@@ -15,28 +21,46 @@ namespace ab {
 
 class RobotStack {
  public:
-  explicit RobotStack(const Scenario& scenario);
+  // `arm` must outlive the stack; `episode_seed` seeds the stack's own random numbers (IK).
+  RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed);
 
   // Resets odometry at the robot's current place and starts following `route` from there.
   void startRoute(SensorPort& sensors, std::vector<RoutePoint> route);
-  // One control step: read sensors, update odometry, return the command for the next interval.
-  // `event` receives mission events (may be empty).
-  WheelCommand step(SensorPort& sensors, std::string* event);
+  // One control step: read sensors, update odometry, return the commands for the next interval.
+  // Mission events of this step are appended to `events` ("t_s" is added by the caller).
+  RobotCommand step(SensorPort& sensors, std::vector<std::string>& events);
 
-  bool routeDone() const { return follower_.done(); }
+  // The route is finished and no grasp is under way.
+  bool routeDone() const { return follower_.done() && grasp_.idle(); }
   int pointsReached() const { return follower_.reached(); }
   const Pose2& odometryPose() const { return odometry_.pose(); }
   double lidarMinRange_m() const { return lidar_min_range_m_; }
+  const GraspMachine& grasp() const { return grasp_; }
+  // The pose belief in the world frame: the start pose the robot is given (the scenario's
+  // nominal start, without any start jitter) composed with odometry.
+  Pose2 worldPose() const { return given_start_.compose(odometry_.pose()); }
+  // The vision loop, when the head camera is on.
+  const BlockPerception* perception() const { return perception_ ? &*perception_ : nullptr; }
 
  private:
   CompassReading readCompass(SensorPort& sensors) const;
+  // The seed's grasp at a waypoint with action 1 (high block) or 0 (low block).
+  void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
   const Scenario& scenario_;
   Odometry odometry_;
   RouteFollower follower_;
+  GraspMachine grasp_;
+  Pose2 given_start_;
+  std::optional<BlockPerception> perception_;
+  std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
+  EncoderReading encoders_;
   double lidar_min_range_m_ = std::numeric_limits<double>::infinity();
 };
+
+// The arm command in force while the base drives: the seed's basket preset, gripper open.
+ArmCommand armHoldCommand(const ArmParams& arm);
 
 // The mission's waypoints (odometry frame) as a route: grasp waypoints (action ≥ 0) are stops.
 std::vector<RoutePoint> waypointRoute(const MissionParams& mission);

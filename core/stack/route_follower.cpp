@@ -18,6 +18,7 @@ void RouteFollower::start(std::vector<RoutePoint> route, const Point2& from) {
   segment_start_ = from;
   halting_ = false;
   reached_ = 0;
+  stopped_action_.reset();
   controller_->beginSegment();
 }
 
@@ -40,6 +41,7 @@ WheelCommand RouteFollower::step(const Pose2& pose, const WheelSpeeds& measured,
     if (std::abs(measured.left_rad_s) < kStoppedRadS &&
         std::abs(measured.right_rad_s) < kStoppedRadS) {
       halting_ = false;
+      stopped_action_ = route_[index_ - 1].action;
       if (event) *event = "stopped at point " + std::to_string(index_ - 1);
     }
     return {};

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,9 @@ class RouteFollower {
                     std::string* event);
 
   bool done() const { return index_ >= route_.size() && !halting_; }
+  // The action of the point where the robot has just come to rest (once per stop), else
+  // nullopt. The mission acts on it (the seed's grasp) before stepping the follower again.
+  std::optional<int> takeStop() { return std::exchange(stopped_action_, std::nullopt); }
   int reached() const { return reached_; }
 
  private:
@@ -39,6 +44,7 @@ class RouteFollower {
   Point2 segment_start_;
   bool halting_ = false;
   int reached_ = 0;
+  std::optional<int> stopped_action_;
 };
 
 }  // namespace ab

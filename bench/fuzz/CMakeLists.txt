@@ -1,0 +1,35 @@
+# libFuzzer targets for the tool's untrusted inputs, built on their own with clang by
+# bench/fuzz/run (not part of the main build): scenario YAML, --set overrides, result CSVs,
+# Webots worlds. Each links only the sources it needs, with ASan + UBSan + libFuzzer.
+cmake_minimum_required(VERSION 3.22)
+project(aislebench_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          -fno-omit-frame-pointer -g -O1)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# The scenario library as the main build makes it, grocery.yaml embedded.
+set(grocery_cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_grocery.cpp)
+add_custom_command(
+  OUTPUT ${grocery_cpp}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${root}/scenarios/grocery.yaml -DOUTPUT=${grocery_cpp}
+          -P ${root}/core/scenario/embed_text.cmake
+  DEPENDS ${root}/scenarios/grocery.yaml ${root}/core/scenario/embed_text.cmake VERBATIM)
+file(GLOB scenario_sources ${root}/core/scenario/*.cpp ${root}/core/rng/*.cpp)
+add_library(fuzz_scenario_lib STATIC ${scenario_sources} ${grocery_cpp}
+            ${root}/core/batch/csv_reader.cpp ${root}/core/batch/file_io.cpp)
+target_include_directories(fuzz_scenario_lib PUBLIC ${root})
+target_compile_options(fuzz_scenario_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+target_link_libraries(fuzz_scenario_lib PUBLIC yaml-cpp Eigen3::Eigen)
+
+foreach(name fuzz_scenario_yaml fuzz_set_override fuzz_csv_reader fuzz_webots_import)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${flags})
+  target_link_options(${name} PRIVATE ${flags})
+  target_link_libraries(${name} PRIVATE fuzz_scenario_lib)
+endforeach()

@@ -1,0 +1,37 @@
+// Mission and vision columns; see mission_scoring.hpp.
+#include "core/batch/mission_scoring.hpp"
+
+#include <limits>
+
+namespace ab {
+
+MetricValues graspScores(const ArmSim& arm, int blocks_total, double last_block_s) {
+  int failures = 0;
+  for (const GraspOutcome& g : arm.graspOutcomes()) failures += !g.success;
+  return {
+      {"blocks_collected", arm.blocksInBasket()},
+      {"blocks_total", blocks_total},
+      {"grasp_attempts", static_cast<double>(arm.graspOutcomes().size())},
+      {"grasp_failures", failures},
+      {"time_to_last_block_s",
+       last_block_s >= 0.0 ? last_block_s : std::numeric_limits<double>::quiet_NaN()},
+  };
+}
+
+MetricValues visionScores(const DetectionTotals& detections, std::span<const Block> blocks,
+                          const BlockMap& map) {
+  std::vector<Eigen::Vector3d> truth;
+  for (const Block& b : blocks) truth.emplace_back(b.center_m[0], b.center_m[1], b.center_m[2]);
+  const std::vector<Eigen::Vector3d> mapped = map.positions();
+  const MapScore s = scoreBlockMap(truth, mapped);
+  return {
+      {"detections_tp", static_cast<double>(detections.tp)},
+      {"detections_fp", static_cast<double>(detections.fp)},
+      {"detections_fn", static_cast<double>(detections.fn)},
+      {"block_loc_err_mean_m", s.loc_err_mean_m},
+      {"blocks_mapped", s.blocks_mapped},
+      {"block_map_false_entries", s.false_entries},
+  };
+}
+
+}  // namespace ab

@@ -1,0 +1,26 @@
+// The pick mission's and the vision loop's columns: blocks collected and grasp outcomes from the
+// simulated arm, detections matched per camera frame, and the block map against the true blocks.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/arm/arm_sim.hpp"
+#include "core/perception/block_map.hpp"
+#include "core/score/detection_score.hpp"
+
+namespace ab {
+
+using MetricValues = std::vector<std::pair<std::string_view, double>>;
+
+// blocks_collected, blocks_total, grasp_attempts, grasp_failures, time_to_last_block_s
+// (`last_block_s` < 0: no block reached the basket).
+MetricValues graspScores(const ArmSim& arm, int blocks_total, double last_block_s);
+
+// detections_*, block_loc_err_mean_m, blocks_mapped, block_map_false_entries.
+MetricValues visionScores(const DetectionTotals& detections, std::span<const Block> blocks,
+                          const BlockMap& map);
+
+}  // namespace ab

@@ -1,0 +1,55 @@
+// Headless OpenGL rendering of the store from the head camera, through OSMesa (Mesa's llvmpipe
+// software rasteriser). One renderer owns one GL context and is used by one thread at a time:
+// the batch runner keeps one per worker thread and reuses it across episodes.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "core/camera/camera_model.hpp"
+#include "core/scenario/world.hpp"
+
+namespace ab {
+
+// A rendered frame: RGBA, rows top to bottom. RGB is the noise-free camera image; alpha is the
+// ground-truth block id of each pixel (k + 1 for target block k, 0 for anything else), so which
+// blocks are visible — not hidden by shelves or out of view — comes from the depth-tested image.
+struct RenderedFrame {
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+class CameraRenderer {
+ public:
+  // Creates the OSMesa context for images of this size. Requires the llvmpipe settings of
+  // llvmpipe_settings.hpp in the environment (throws std::runtime_error otherwise, and when
+  // OSMesa fails).
+  CameraRenderer(int width_px, int height_px);
+  ~CameraRenderer();
+  CameraRenderer(const CameraRenderer&) = delete;
+  CameraRenderer& operator=(const CameraRenderer&) = delete;
+
+  // Uploads the store and these blocks (once per episode); replaces the previous scene.
+  void loadScene(const World& world, const std::vector<Block>& blocks);
+
+  // Renders the loaded scene seen by a camera with optical frame `world_camera` (x right, y down,
+  // z forward). `k` must match the renderer's size.
+  void render(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,
+              RenderedFrame& out);
+
+  int width_px() const { return width_px_; }
+  int height_px() const { return height_px_; }
+
+ private:
+  void makeCurrent();
+
+  int width_px_;
+  int height_px_;
+  void* context_ = nullptr;  // OSMesaContext, kept opaque so users need no GL headers
+  std::vector<std::uint8_t> buffer_;
+  unsigned list_ = 0;  // display list holding the scene's triangles
+};
+
+}  // namespace ab

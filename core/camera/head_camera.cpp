@@ -1,0 +1,48 @@
+// Render, read the truth, add noise; see head_camera.hpp.
+#include "core/camera/head_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/camera/block_visibility.hpp"
+
+namespace ab {
+
+HeadCamera::HeadCamera(CameraRenderer& renderer, const CameraParams& params, bool noise_enabled)
+    : renderer_(renderer), k_(PinholeIntrinsics::fromParams(params)) {
+  if (renderer.width_px() != params.width_px || renderer.height_px() != params.height_px)
+    throw std::invalid_argument("HeadCamera: renderer size differs from the camera's");
+  if (noise_enabled) {
+    gain_ = params.exposure_gain;
+    noise_std_ = params.pixel_noise_std;
+  }
+}
+
+CameraImage HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJoints& joints,
+                                Rng& rng, std::vector<BlockView>* truth) {
+  renderer_.render(k_, cameraInWorld(true_base, joints), frame_);
+  if (truth) *truth = visibleBlocks(frame_);
+  CameraImage image;
+  image.t_s = t_s;
+  image.width_px = frame_.width_px;
+  image.height_px = frame_.height_px;
+  const std::size_t n = static_cast<std::size_t>(image.width_px) * image.height_px;
+  image.rgb.resize(3 * n);
+  const bool noisy = noise_std_ > 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      const std::uint8_t raw = frame_.rgba[4 * i + c];
+      if (gain_ == 1.0 && !noisy) {
+        image.rgb[3 * i + c] = raw;
+        continue;
+      }
+      double v = gain_ * raw;
+      if (noisy) v += noise_std_ * rng.normal();
+      image.rgb[3 * i + c] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+    }
+  }
+  return image;
+}
+
+}  // namespace ab

@@ -1,0 +1,115 @@
+// Matching configurations and seeds between two runs; see run_compare.hpp.
+#include "core/compare/run_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace ab {
+namespace {
+
+std::vector<std::string> commonParameters(const RunTable& base, const RunTable& candidate) {
+  std::vector<std::string> common;
+  for (const std::string& p : base.parameters)
+    if (std::find(candidate.parameters.begin(), candidate.parameters.end(), p) !=
+        candidate.parameters.end())
+      common.push_back(p);
+  return common;
+}
+
+std::vector<std::string> unionMetrics(const RunTable& base, const RunTable& candidate) {
+  std::vector<std::string> all = base.metrics;
+  for (const std::string& m : candidate.metrics)
+    if (std::find(all.begin(), all.end(), m) == all.end()) all.push_back(m);
+  return all;
+}
+
+const RowGroup* findGroup(const std::vector<RowGroup>& groups,
+                          const std::vector<std::string>& key) {
+  for (const RowGroup& g : groups)
+    if (g.key == key) return &g;
+  return nullptr;
+}
+
+std::size_t countPairs(const RunTable& base, const RowGroup& b, const RunTable& candidate,
+                       const RowGroup& c) {
+  std::set<std::string> seeds;
+  for (std::size_t r : b.rows) seeds.insert(base.rows[r].seed);
+  return static_cast<std::size_t>(std::count_if(c.rows.begin(), c.rows.end(), [&](std::size_t r) {
+    return seeds.count(candidate.rows[r].seed) > 0;
+  }));
+}
+
+}  // namespace
+
+std::string configLabel(const std::vector<std::pair<std::string, std::string>>& config) {
+  if (config.empty()) return "all rows";
+  std::string s;
+  for (const auto& [key, value] : config) s += (s.empty() ? "" : ", ") + key + "=" + value;
+  return s;
+}
+
+std::vector<SeededValue> seededValues(const RunTable& table, const std::vector<std::size_t>& rows,
+                                      int metric) {
+  std::vector<SeededValue> values;
+  if (metric < 0) return values;
+  for (std::size_t r : rows)
+    values.push_back({table.rows[r].seed, table.rows[r].values[static_cast<std::size_t>(metric)]});
+  return values;
+}
+
+RunComparison compareRuns(const RunTable& base, const RunTable& candidate,
+                          const CompareSettings& settings) {
+  RunComparison out;
+  out.base_path = base.path;
+  out.candidate_path = candidate.path;
+  out.settings = settings;
+  out.notes = incompatibilities(base, candidate);
+  if (!base.digest)
+    out.notes.push_back(base.path + " has no manifest: scenario digest not checked");
+  if (!candidate.digest)
+    out.notes.push_back(candidate.path + " has no manifest: scenario digest not checked");
+
+  const std::vector<std::string> columns = commonParameters(base, candidate);
+  const std::vector<RowGroup> base_groups = groupRows(base, columns);
+  const std::vector<RowGroup> candidate_groups = groupRows(candidate, columns);
+  std::vector<std::vector<std::string>> keys;
+  for (const RowGroup& g : base_groups) keys.push_back(g.key);
+  for (const RowGroup& g : candidate_groups)
+    if (!findGroup(base_groups, g.key)) keys.push_back(g.key);
+
+  const std::vector<std::string> metrics = unionMetrics(base, candidate);
+  const RowGroup empty;
+  for (const std::vector<std::string>& key : keys) {
+    GroupComparison group;
+    for (std::size_t i = 0; i < columns.size(); ++i) group.config.emplace_back(columns[i], key[i]);
+    const RowGroup* b = findGroup(base_groups, key);
+    const RowGroup* c = findGroup(candidate_groups, key);
+    if (!b) group.note = "only in the candidate run";
+    if (!c) group.note = "only in the base run";
+    const RowGroup& bg = b ? *b : empty;
+    const RowGroup& cg = c ? *c : empty;
+    group.base_rows = bg.rows.size();
+    group.candidate_rows = cg.rows.size();
+    group.paired_rows = countPairs(base, bg, candidate, cg);
+    for (const std::string& name : metrics) {
+      const int bm = base.metricColumn(name), cm = candidate.metricColumn(name);
+      MetricComparison m = compareMetric(metricTraits(name), seededValues(base, bg.rows, bm),
+                                         seededValues(candidate, cg.rows, cm), settings);
+      if (bm < 0) m.note = "no such column in the base run";
+      if (cm < 0) m.note = "no such column in the candidate run";
+      group.metrics.push_back(std::move(m));
+    }
+    out.groups.push_back(std::move(group));
+  }
+  return out;
+}
+
+bool anyWorse(const RunComparison& comparison) {
+  for (const GroupComparison& g : comparison.groups)
+    for (const MetricComparison& m : g.metrics)
+      if (m.verdict == Verdict::Worse) return true;
+  return false;
+}
+
+}  // namespace ab

@@ -1,0 +1,44 @@
+// Comparing two runs: rows matched by configuration (the swept parameter values) and, within a
+// configuration, by episode seed; every metric compared per configuration.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/compare/metric_compare.hpp"
+#include "core/compare/run_table.hpp"
+
+namespace ab {
+
+struct GroupComparison {
+  std::vector<std::pair<std::string, std::string>> config;  // (parameter, value)
+  std::size_t base_rows = 0, candidate_rows = 0, paired_rows = 0;
+  std::vector<MetricComparison> metrics;
+  std::string note;  // e.g. "only in the base run"
+};
+
+struct RunComparison {
+  std::string base_path, candidate_path;
+  CompareSettings settings;
+  std::vector<GroupComparison> groups;
+  std::vector<std::string> notes;  // forced incompatibilities, missing manifests
+};
+
+// "a=1, b=x", or "all rows" for a run without swept parameters.
+std::string configLabel(const std::vector<std::pair<std::string, std::string>>& config);
+
+// The values of `metric` in the given rows of a table, with their seeds.
+std::vector<SeededValue> seededValues(const RunTable& table, const std::vector<std::size_t>& rows,
+                                      int metric);
+
+// Compares every configuration present in either run (base order first) on every metric of
+// either run (base order first). Configurations are matched on the parameter columns both runs
+// have. Call requireComparable first; this records the incompatibilities it finds as notes.
+RunComparison compareRuns(const RunTable& base, const RunTable& candidate,
+                          const CompareSettings& settings);
+
+// True when any metric of any configuration is worse.
+bool anyWorse(const RunComparison& comparison);
+
+}  // namespace ab

@@ -1,0 +1,145 @@
+// Frontier and wander goal selection; see explorer.hpp.
+#include "core/mapping/explorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/mapping/frontiers.hpp"
+#include "core/mapping/grid_search.hpp"
+#include "core/mapping/likelihood_field.hpp"
+#include "core/mapping/ray_traversal.hpp"
+
+namespace ab {
+namespace {
+
+// Blocked = not known free, or within the inflation radius of an occupied or unknown cell: the
+// robot drives only where it has seen that its footprint fits.
+BinaryGrid passable(const CellMap& map, double radius_m) {
+  BinaryGrid inflated = inflate(unknownAsObstacle(map), radius_m);
+  for (std::size_t i = 0; i < map.cells.size(); ++i)
+    if (map.cells[i] != Cell::Free) inflated.occupied[i] = 1;
+  return inflated;
+}
+
+Eigen::Vector2d centre(const GridGeometry& g, std::size_t i) {
+  return {g.centerX(static_cast<int>(i % g.width)), g.centerY(static_cast<int>(i / g.width))};
+}
+
+bool clearSegment(const BinaryGrid& blocked, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  bool clear = true;
+  traverseCells(blocked.geometry, a.x(), a.y(), b.x(), b.y(),
+                [&](int ix, int iy) { clear = clear && !blocked.blocked(ix, iy); });
+  return clear;
+}
+
+// Greedy string pulling along the cell path.
+std::vector<Eigen::Vector2d> taut(const BinaryGrid& blocked,
+                                  const std::vector<Eigen::Vector2d>& path) {
+  std::vector<Eigen::Vector2d> out;
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t j = i + 1;
+    while (j + 1 < path.size() && clearSegment(blocked, path[i], path[j + 1])) ++j;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
+Explorer::Explorer(const ExplorationParams& params, std::uint64_t seed)
+    : params_(params), rng_(seed) {}
+
+ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
+  const GridGeometry& g = map.geometry;
+  ExplorationGoal out;
+  const BinaryGrid blocked = passable(map, params_.inflation_radius_m);
+  const int radius_cells = static_cast<int>(std::ceil(params_.inflation_radius_m / g.resolution_m));
+  const std::int64_t start =
+      nearestFreeCell(blocked, g.cellX(pose.x_m), g.cellY(pose.y_m), 3 * std::max(1, radius_cells));
+  const std::vector<FrontierCluster> clusters = frontierClusters(map, params_.min_frontier_cells);
+  out.frontiers = static_cast<int>(clusters.size());
+  if (start < 0) {
+    out.done = true;
+    return out;
+  }
+  const PathField field =
+      gridDijkstra(blocked, static_cast<int>(start % g.width), static_cast<int>(start / g.width));
+  const Eigen::Vector2d robot(pose.x_m, pose.y_m);
+  auto skipped = [&](const Eigen::Vector2d& p) {
+    if ((p - robot).norm() < params_.min_goal_distance_m) return true;
+    for (const Eigen::Vector2d& e : earlier_goals_)
+      if ((p - e).norm() < params_.min_goal_distance_m) return true;
+    return false;
+  };
+
+  std::int64_t goal = -1;
+  double best = -std::numeric_limits<double>::infinity();
+  // A cluster's candidate goals: reachable cells within the inflation radius plus two cells of
+  // one of its cells (the frontier itself borders unknown space, so it is never reachable).
+  const int reach_cells = radius_cells + 2;
+  std::vector<std::uint8_t> candidate(g.cells(), 0);
+  for (const FrontierCluster& c : clusters) {
+    std::int64_t cell = -1;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t f : c.cells) {
+      const int fx = static_cast<int>(f % g.width), fy = static_cast<int>(f / g.width);
+      for (int dy = -reach_cells; dy <= reach_cells; ++dy) {
+        for (int dx = -reach_cells; dx <= reach_cells; ++dx) {
+          if (dx * dx + dy * dy > reach_cells * reach_cells || !g.contains(fx + dx, fy + dy))
+            continue;
+          const std::size_t i = g.index(fx + dx, fy + dy);
+          if (candidate[i] || !field.reachable(i)) continue;
+          candidate[i] = 1;  // each cell is judged once per cluster
+          if (skipped(centre(g, i))) continue;
+          const double d = (centre(g, i) - c.centroid_m).norm();
+          if (d < nearest || (d == nearest && static_cast<std::int64_t>(i) < cell)) {
+            nearest = d;
+            cell = static_cast<std::int64_t>(i);
+          }
+        }
+      }
+    }
+    std::fill(candidate.begin(), candidate.end(), 0);
+    if (cell < 0) continue;
+    const double path_m = field.distance_m[static_cast<std::size_t>(cell)];
+    double score = -path_m;
+    if (params_.strategy == ExplorationKind::InformationGain) {
+      const Eigen::Vector2d p = centre(g, static_cast<std::size_t>(cell));
+      score = unknownWithin(map, p.x(), p.y(), params_.gain_radius_m) / (1.0 + path_m);
+    }
+    if (score > best) {
+      best = score;
+      goal = cell;
+    }
+  }
+  if (goal < 0) {
+    out.done = true;
+    return out;
+  }
+  if (params_.strategy == ExplorationKind::RrtWander) {
+    // The seed's aimless RRT: extend from the reachable set towards a uniform random sample.
+    const double x = rng_.uniform(g.origin_x_m, g.origin_x_m + g.width * g.resolution_m);
+    const double y = rng_.uniform(g.origin_y_m, g.origin_y_m + g.height * g.resolution_m);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < g.cells(); ++i) {
+      if (!field.reachable(i) || skipped(centre(g, i))) continue;
+      const double d = (centre(g, i) - Eigen::Vector2d(x, y)).squaredNorm();
+      if (d < nearest) {
+        nearest = d;
+        goal = static_cast<std::int64_t>(i);
+      }
+    }
+  }
+  const std::size_t gi = static_cast<std::size_t>(goal);
+  out.goal_m = centre(g, gi);
+  out.path = extractPath(field, gi);
+  out.waypoints = taut(blocked, out.path);
+  out.path_m = field.distance_m[gi];
+  earlier_goals_.push_back(out.goal_m);
+  return out;
+}
+
+}  // namespace ab

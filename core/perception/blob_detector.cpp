@@ -1,0 +1,60 @@
+// Colour masks and connected components with OpenCV; see blob_detector.hpp.
+#include "core/perception/blob_detector.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace ab {
+namespace {
+
+// A view of the frame's bytes as an RGB matrix (no copy).
+cv::Mat rgbView(const CameraImage& image) {
+  return cv::Mat(image.height_px, image.width_px, CV_8UC3,
+                 const_cast<std::uint8_t*>(image.rgb.data()));
+}
+
+}  // namespace
+
+cv::Mat seedMask(const CameraImage& image) {
+  cv::Mat mask;
+  cv::inRange(rgbView(image), cv::Scalar(210, 210, 0), cv::Scalar(255, 255, 30), mask);
+  return mask;
+}
+
+cv::Mat hsvMask(const CameraImage& image) {
+  cv::Mat hsv, mask;
+  cv::cvtColor(rgbView(image), hsv, cv::COLOR_RGB2HSV);  // 8-bit: H in 0..180 (degrees / 2)
+  cv::inRange(hsv, cv::Scalar(27, 200, 90), cv::Scalar(33, 255, 255), mask);
+  cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  return mask;
+}
+
+std::vector<Blob> maskBlobs(const cv::Mat& mask, int min_px) {
+  std::vector<Blob> blobs;
+  // Labelling only the bounding rectangle of the mask's pixels gives the same components; OpenCV
+  // 4.6's statistics pass costs ~6 ns per pixel, so this is most of the detector's speed.
+  const cv::Rect roi = cv::boundingRect(mask);
+  if (roi.area() == 0) return blobs;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask(roi), labels, stats, centroids, 4, CV_32S);
+  for (int i = 1; i < n; ++i) {  // label 0 is the background
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < min_px) continue;
+    Blob b;
+    // OpenCV's centroid is the mean pixel index; pixel centres sit half a pixel further.
+    b.u_px = roi.x + centroids.at<double>(i, 0) + 0.5;
+    b.v_px = roi.y + centroids.at<double>(i, 1) + 0.5;
+    b.pixels = area;
+    b.box = cv::Rect(roi.x + stats.at<int>(i, cv::CC_STAT_LEFT),
+                     roi.y + stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    blobs.push_back(b);
+  }
+  return blobs;
+}
+
+std::vector<Blob> detectBlobs(const CameraImage& image, const PerceptionParams& params) {
+  const cv::Mat mask = params.detector == DetectorKind::Hsv ? hsvMask(image) : seedMask(image);
+  return maskBlobs(mask, params.min_blob_px);
+}
+
+}  // namespace ab

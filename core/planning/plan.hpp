@@ -1,0 +1,45 @@
+// One plan: a seeded OMPL planner from a start point to a goal point on the configuration space,
+// with its budget in iterations and collision checks, the chosen smoothing, the planner's tree or
+// roadmap for pictures and the exact shortest path for scoring.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/planning/visibility_graph.hpp"
+#include "core/scenario/planner_params.hpp"
+
+namespace ab {
+
+struct PlanRequest {
+  Eigen::Vector2d start_m{0.0, 0.0};
+  Eigen::Vector2d goal_m{0.0, 0.0};
+  std::uint64_t seed = 0;  // every random number of the plan derives from it (derivePlanSeeds)
+  // Collect the tree/roadmap edges. OMPL 1.5.2's BITstar::getPlannerData inserts into a
+  // function-local static set, so for bitstar/abitstar request it from one thread at a time.
+  bool collect_graph = false;
+};
+
+struct PlanResult {
+  bool solved = false;  // an exact solution (ends at the goal), not an approximate one
+  std::string status;   // OMPL's PlannerStatus text, e.g. "Exact solution"
+  int status_code = 0;  // ompl::base::PlannerStatus::StatusType (for the OMPL log)
+  std::vector<Eigen::Vector2d> raw_path_m;       // as the planner returned it
+  std::vector<Eigen::Vector2d> smoothed_path_m;  // after params.smoother (raw when unsolved)
+  std::uint64_t iterations = 0;        // planner loop iterations (termination-condition checks)
+  std::uint64_t collision_checks = 0;  // planner's state + motion checks
+  std::uint64_t smoothing_checks = 0;  // the smoother's checks
+  std::vector<std::array<Eigen::Vector2d, 2>> graph_edges_m;  // only with collect_graph
+  ShortestPath optimal;  // the exact reference between the same points
+};
+
+// Plans on `space.cspace()`; the visibility graph also gives `optimal`. Throws ab::InputError
+// for an unknown or refused planner name. A start or goal that is not a valid point gives an
+// unsolved result with OMPL's "Invalid start"/"Invalid goal" status.
+PlanResult planPath(const VisibilityGraph& space, const PlannerParams& params,
+                    const PlanRequest& request);
+
+}  // namespace ab

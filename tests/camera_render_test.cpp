@@ -1,0 +1,109 @@
+// The OSMesa renderer against the pinhole model: a yellow block appears where the camera model
+// projects it, shelves hide blocks behind them, and the bytes do not depend on the thread.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "core/camera/block_visibility.hpp"
+#include "core/camera/camera_renderer.hpp"
+#include "core/camera/head_kinematics.hpp"
+#include "core/camera/llvmpipe_settings.hpp"
+#include "core/scenario/load.hpp"
+
+namespace ab {
+namespace {
+
+class CameraRenderTest : public ::testing::Test {
+ protected:
+  // Single-threaded here: gtest runs tests one after another before any renderer thread starts.
+  static void SetUpTestSuite() { applyLlvmpipeSettings(); }
+
+  static World grocery() { return loadScenario("").configs.at(0).world; }
+  static Scenario scenario() { return loadScenario("").configs.at(0); }
+};
+
+// The robot in the north aisle (y = 2.4) at x = 1, looking along +x with the head tilted down:
+// the seed's block 0 at (2.620, 3.589, 0.575) stands ahead-left on the lower board.
+const Pose2 kAislePose{1.0, 2.4, 0.0};
+const HeadJoints kJoints{0.35, 0.0, -0.35};
+
+TEST_F(CameraRenderTest, BlockAppearsWhereTheModelProjectsIt) {
+  const Scenario s = scenario();
+  const PinholeIntrinsics k = PinholeIntrinsics::fromParams(s.robot.camera);
+  CameraRenderer r(k.width_px, k.height_px);
+  r.loadScene(s.world, s.world.blocks);
+  RenderedFrame frame;
+  const Eigen::Isometry3d cam = cameraInWorld(kAislePose, kJoints);
+  r.render(k, cam, frame);
+
+  const Block& b = s.world.blocks[0];
+  const auto uv = projectPoint(k, cam, {b.center_m[0], b.center_m[1], b.center_m[2]});
+  ASSERT_TRUE(uv.has_value());
+  const std::vector<BlockView> seen = visibleBlocks(frame);
+  const BlockView* v0 = nullptr;
+  for (const BlockView& v : seen) v0 = v.block == 0 ? &v : v0;
+  ASSERT_NE(v0, nullptr) << "block 0 not rendered";
+  EXPECT_GE(v0->pixels, 6);
+  EXPECT_NEAR(v0->u_px, uv->x(), 2.0);
+  EXPECT_NEAR(v0->v_px, uv->y(), 2.0);
+  // The pixel under the projected centre is the block's emissive yellow.
+  const int col = static_cast<int>(uv->x()), row = static_cast<int>(uv->y());
+  const std::uint8_t* p = &frame.rgba[4 * (row * k.width_px + col)];
+  EXPECT_EQ(p[0], 255);
+  EXPECT_EQ(p[1], 255);
+  EXPECT_EQ(p[2], 0);
+  EXPECT_EQ(p[3], 1);  // block id 0 + 1
+}
+
+TEST_F(CameraRenderTest, ShelvesHideBlocksOfOtherAisles) {
+  const Scenario s = scenario();
+  const PinholeIntrinsics k = PinholeIntrinsics::fromParams(s.robot.camera);
+  CameraRenderer r(k.width_px, k.height_px);
+  r.loadScene(s.world, s.world.blocks);
+  RenderedFrame frame;
+  // In the north aisle looking -y, straight at the middle island's back-to-back pair: block 3 at
+  // (-1.330, -4.053) and block 4 at (2.341, -3.533) stand two aisles further south.
+  const Pose2 facing_south{1.0, 2.4, -1.5707963267948966};
+  r.render(k, cameraInWorld(facing_south, kJoints), frame);
+  for (const BlockView& v : visibleBlocks(frame)) {
+    EXPECT_NE(v.block, 3);
+    EXPECT_NE(v.block, 4);
+  }
+  // Without the store's shelves, block 4 is in view from there.
+  World open = s.world;
+  open.shelves.clear();
+  open.items.clear();
+  r.loadScene(open, s.world.blocks);
+  r.render(k, cameraInWorld(facing_south, kJoints), frame);
+  bool seen4 = false;
+  for (const BlockView& v : visibleBlocks(frame)) seen4 = seen4 || v.block == 4;
+  EXPECT_TRUE(seen4);
+}
+
+TEST_F(CameraRenderTest, SameBytesFromTwoRenderersInTwoThreads) {
+  const Scenario s = scenario();
+  const PinholeIntrinsics k = PinholeIntrinsics::fromParams(s.robot.camera);
+  const Eigen::Isometry3d cam = cameraInWorld(kAislePose, kJoints);
+  auto renderOnce = [&](RenderedFrame& out) {
+    CameraRenderer r(k.width_px, k.height_px);
+    r.loadScene(s.world, s.world.blocks);
+    for (int i = 0; i < 20; ++i) r.render(k, cam, out);  // reuse, as across an episode
+  };
+  RenderedFrame serial, a, b;
+  renderOnce(serial);
+  std::thread ta([&] { renderOnce(a); }), tb([&] { renderOnce(b); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a.rgba, serial.rgba);
+  EXPECT_EQ(b.rgba, serial.rgba);
+}
+
+TEST_F(CameraRenderTest, RefusesToRunWithoutTheSettings) {
+  setenv("LP_NUM_THREADS", "3", 1);
+  EXPECT_THROW(CameraRenderer(16, 16), std::runtime_error);
+  applyLlvmpipeSettings();
+  EXPECT_NO_THROW(CameraRenderer(16, 16));
+}
+
+}  // namespace
+}  // namespace ab

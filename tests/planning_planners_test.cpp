@@ -1,0 +1,134 @@
+// Every registered deterministic planner on hand-made maps: collision-free in the inflated space
+// (and so the footprint clears every obstacle cell), never shorter than the exact optimum,
+// smoothing keeps validity, and the same seed gives the same path serially and in parallel.
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include <thread>
+
+#include "core/planning/cspace.hpp"
+#include "core/planning/plan.hpp"
+#include "core/planning/planner_registry.hpp"
+#include "core/planning/seeded_ompl.hpp"
+#include "core/planning/smoothing.hpp"
+#include "core/scenario/input_error.hpp"
+#include "core/score/path_quality.hpp"
+#include "planning_test_maps.hpp"
+
+namespace ab {
+namespace {
+
+using Eigen::Vector2d;
+constexpr double kRadius = 0.3;
+
+bool pathFree(const BinaryGrid& cspace, const std::vector<Vector2d>& path) {
+  if (path.size() < 2) return false;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (!segmentFreeWorld(cspace, path[i - 1], path[i])) return false;
+  return true;
+}
+
+PlannerParams params(std::string_view name, SmootherKind smoother) {
+  PlannerParams p;
+  p.name = std::string(name);
+  p.smoother = smoother;
+  p.max_iterations = 3000;
+  p.fmt_samples = 500;
+  return p;
+}
+
+struct Case {
+  BinaryGrid raw;
+  Vector2d start, goal;
+};
+
+std::vector<Case> cases() {
+  return {{test::twoShelves(), {1.0, 3.0}, {9.0, 3.0}},  // along the middle aisle
+          {test::twoShelves(), {5.0, 0.7}, {5.0, 5.3}},  // across both shelves
+          {test::uTrap(), {5.0, 4.0}, {5.0, 1.0}}};      // out of the U
+}
+
+TEST(PlanningPlanners, ValidAndNeverBelowOptimal) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  for (const Case& c : cases()) {
+    const BinaryGrid cspace = inflateGrid(c.raw, c.raw.geometry.resolution_m < 0.2 ? kRadius : 0.0);
+    const VisibilityGraph graph(cspace);
+    for (const PlannerInfo& info : plannerRegistry()) {
+      if (!info.deterministic) continue;
+      SCOPED_TRACE(info.name);
+      const PlannerParams p = params(info.name, SmootherKind::None);
+      const PlanResult r = planPath(graph, p, {c.start, c.goal, 7});
+      ASSERT_TRUE(r.optimal.found);
+      ASSERT_TRUE(r.solved) << r.status;
+      EXPECT_GT(r.iterations, 0u);
+      EXPECT_GT(r.collision_checks, 0u);
+      EXPECT_EQ(r.raw_path_m.front(), c.start);
+      EXPECT_EQ(r.raw_path_m.back(), c.goal);
+      EXPECT_EQ(r.smoothed_path_m, r.raw_path_m);  // smoother none
+      for (SmootherKind s : {SmootherKind::None, SmootherKind::Shortcut, SmootherKind::BSpline,
+                             SmootherKind::Seed}) {
+        SCOPED_TRACE(static_cast<int>(s));
+        CheckCounters counters;
+        const std::vector<Vector2d> smoothed =
+            smoothPath(cspace, r.raw_path_m, s, p, derivePlanSeeds(7).simplifier, counters);
+        EXPECT_TRUE(pathFree(cspace, r.raw_path_m));
+        EXPECT_TRUE(pathFree(cspace, smoothed));
+        EXPECT_EQ(smoothed.front(), c.start);
+        EXPECT_EQ(smoothed.back(), c.goal);
+        for (const auto* path : {&r.raw_path_m, &smoothed}) {
+          const PathQuality q = pathQuality(*path, r.optimal.length_m, c.raw, 0.02);
+          EXPECT_GE(q.ratio, 1.0 - 1e-6);
+          EXPECT_FALSE(q.below_optimal);
+          if (c.raw.geometry.resolution_m < 0.2) {
+            EXPECT_GE(q.min_clearance_m, kRadius - 1e-9);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(PlanningPlanners, RefusedAndUnknownPlanners) {
+  const VisibilityGraph graph(test::uTrap());
+  EXPECT_THROW(planPath(graph, params("prmstar", SmootherKind::None), {{1, 1}, {9, 9}, 1}),
+               InputError);
+  EXPECT_THROW(planPath(graph, params("nosuch", SmootherKind::None), {{1, 1}, {9, 9}, 1}),
+               InputError);
+  const PlanResult r =
+      planPath(graph, params("rrtconnect", SmootherKind::None), {{3.25, 3.25}, {9, 9}, 1});
+  EXPECT_FALSE(r.solved);  // start inside the U's bar
+  EXPECT_FALSE(r.optimal.found);
+}
+
+TEST(PlanningPlanners, SameSeedSamePathSeriallyAndInParallel) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const BinaryGrid cspace = inflateGrid(test::twoShelves(), kRadius);
+  const VisibilityGraph graph(cspace);
+  const std::vector<std::string> names = {"rrt",     "rrtconnect", "rrtstar",     "informedrrtstar",
+                                          "bitstar", "fmt",        "lazyprmstar", "rrtsharp"};
+  auto run = [&](const std::string& name, std::uint64_t seed) {
+    return planPath(graph, params(name, SmootherKind::Shortcut), {{1.0, 3.0}, {5.0, 5.3}, seed});
+  };
+  std::vector<PlanResult> serial;
+  for (const std::string& n : names) serial.push_back(run(n, 42));
+  // All planners at once, twice each, on separate threads.
+  std::vector<PlanResult> parallel(2 * names.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < parallel.size(); ++i)
+    threads.emplace_back([&, i] { parallel[i] = run(names[i % names.size()], 42); });
+  for (std::thread& t : threads) t.join();
+  for (std::size_t i = 0; i < parallel.size(); ++i) {
+    const PlanResult& a = serial[i % names.size()];
+    SCOPED_TRACE(names[i % names.size()]);
+    ASSERT_TRUE(a.solved);
+    EXPECT_EQ(parallel[i].raw_path_m, a.raw_path_m);
+    EXPECT_EQ(parallel[i].smoothed_path_m, a.smoothed_path_m);
+    EXPECT_EQ(parallel[i].iterations, a.iterations);
+    EXPECT_EQ(parallel[i].collision_checks, a.collision_checks);
+  }
+  // A different seed gives a different tree (the seed is really used).
+  EXPECT_NE(run("rrtconnect", 43).raw_path_m, serial[1].raw_path_m);
+}
+
+}  // namespace
+}  // namespace ab
