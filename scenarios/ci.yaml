@@ -1,12 +1,19 @@
 # The CI scenario: the seed's grocery store (grocery.yaml, taken whole through `base:`) with
-# fewer episodes, and both the seed's controller and its velocity-matching fix, so CI sees both.
+# fewer episodes, the head camera and the lidar map on, and both the seed's controller and its
+# velocity-matching fix, so CI sees every part that writes a column.
 base: grocery.yaml
 name: grocery-ci
 seed: 1
-episodes: 4
+# Twelve seeds per configuration: with fewer, a paired Wilcoxon test cannot reach p < 0.01, so
+# `check`'s relative bounds against results/baseline.csv could never fail.
+episodes: 12
 
-# Only the episode count and a control sweep differ from grocery.yaml, so both files measure the
-# same task and share a scenario digest. Config 0 runs without, config 1 with the seed's
-# wheel-speed matching.
+robot:
+  sensors:
+    camera: {enabled: true}
+mapping:
+  enabled: true
+
+# Config 0 runs without, config 1 with the seed's wheel-speed matching.
 matrix:
   control.velocity_matching: [false, true]

@@ -93,6 +93,20 @@ TEST_F(E2e, CsvIsByteIdenticalForAnyJobsAndFromRunToRun) {
   EXPECT_EQ(runCi("j1_again.csv", {"-j", "1"}), j1) << "a second -j 1 run differs";
 }
 
+// The particle filter and the IK restarts draw from the episode's Stack stream, the camera's
+// noise from its Camera stream: none may depend on which worker ran the episode.
+TEST_F(E2e, LocalizerAndNoisyCameraAreByteIdenticalForAnyJobs) {
+  const std::vector<std::string> sets = {"-n",    "2",
+                                         "--set", "localization.method=mcl",
+                                         "--set", "robot.sensors.camera.pixel_noise_std=4"};
+  std::vector<std::string> j1 = sets, j2 = sets;
+  j1.insert(j1.end(), {"-j", "1"});
+  j2.insert(j2.end(), {"-j", "2"});
+  const std::string serial = runCi("mcl_j1.csv", j1);
+  ASSERT_FALSE(serial.empty());
+  EXPECT_EQ(runCi("mcl_j2.csv", j2), serial);
+}
+
 TEST_F(E2e, ShardsMergeToTheWholeRun) {
   const std::string whole = runCi("whole.csv", {"-j", "2"});
   runCi("shard1.csv", {"-j", "2", "--shard", "1/2"});

@@ -88,6 +88,9 @@ class EpisodeLoop {
   double distance_m() const { return distance_m_; }
   double lastBlock_s() const { return last_block_s_; }
   const DetectionTotals& detections() const { return detections_; }
+  // Ground truth and the stack's world-frame belief at every control step of every run.
+  const std::vector<Pose2>& truthWorld() const { return truth_world_; }
+  const std::vector<Pose2>& beliefWorld() const { return belief_world_; }
   EpisodeTrace& trace() { return trace_; }
 
  private:
@@ -115,6 +118,8 @@ class EpisodeLoop {
     const StampedPose2 odom{t, true_start.compose(stack_.odometryPose())};
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
+    truth_world_.push_back(truth.pose);
+    belief_world_.push_back(stack_.worldPose());
     if (keep_trace_) {
       trace_.truth.push_back(truth);
       trace_.odometry.push_back(odom);
@@ -130,6 +135,8 @@ class EpisodeLoop {
   double distance_m_ = 0.0;
   double last_block_s_ = -1.0;
   DetectionTotals detections_;
+  std::vector<Pose2> truth_world_;
+  std::vector<Pose2> belief_world_;
   EpisodeTrace trace_;
 };
 
@@ -202,6 +209,9 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
                             loop.lastBlock_s()));
       if (const BlockPerception* p = loop.stack().perception())
         fill(row, visionScores(loop.detections(), store.blocks, p->map()));
+      fill(row, localizationScores(loop.truthWorld(), loop.beliefWorld()));
+      if (const OccupancyGrid* map = loop.stack().model().map())
+        fill(row, mapScores(store, *map, setup.robot.start));
     }
     row.status = finished ? EpisodeStatus::Ok : EpisodeStatus::Timeout;
     if (!finished) row.message = "mission unfinished at sim.max_time_s";

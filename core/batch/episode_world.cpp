@@ -10,9 +10,8 @@ World episodeStore(const World& world, const EpisodeSetup& setup) {
   return w;
 }
 
-EpisodeWorld::EpisodeWorld(const Scenario& scenario, const EpisodeSetup& setup,
-                           const ArmModel& arm, const ArmCommand& arm_start,
-                           CameraRenderer* renderer)
+EpisodeWorld::EpisodeWorld(const Scenario& scenario, const EpisodeSetup& setup, const ArmModel& arm,
+                           const ArmCommand& arm_start, CameraRenderer* renderer)
     : store_(episodeStore(scenario.world, setup)),
       base_(scenario, setup),
       arm_(arm, scenario.arm.physics, store_, toJointVector(arm_start.joints), arm_start.finger_m),

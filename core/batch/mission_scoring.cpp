@@ -3,6 +3,11 @@
 
 #include <limits>
 
+#include "core/mapping/true_map.hpp"
+#include "core/score/ate.hpp"
+#include "core/score/drift.hpp"
+#include "core/score/map_score.hpp"
+
 namespace ab {
 
 MetricValues graspScores(const ArmSim& arm, int blocks_total, double last_block_s) {
@@ -32,6 +37,22 @@ MetricValues visionScores(const DetectionTotals& detections, std::span<const Blo
       {"blocks_mapped", s.blocks_mapped},
       {"block_map_false_entries", s.false_entries},
   };
+}
+
+MetricValues localizationScores(std::span<const Pose2> truth, std::span<const Pose2> belief) {
+  if (truth.empty()) return {};
+  return {{"loc_ate_rmse_m", ateRmse2D(truth, belief)},
+          {"loc_drift_final_m", finalDrift(truth, belief).distance_m}};
+}
+
+MetricValues mapScores(const World& store, const OccupancyGrid& built, const Pose2& start) {
+  const BinaryGrid truth = rasterizeWorld(store, built.geometry());
+  const MapScores m = scoreMap(truth, built.obstacles(), built.observedMask(),
+                               reachableFree(truth, start.x_m, start.y_m));
+  return {{"map_accuracy", m.accuracy},
+          {"map_coverage", m.coverage},
+          {"map_false_obstacle_rate", m.false_obstacle_rate},
+          {"map_missed_obstacle_rate", m.missed_obstacle_rate}};
 }
 
 }  // namespace ab

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/arm/arm_sim.hpp"
+#include "core/geom/pose2.hpp"
+#include "core/mapping/occupancy_grid.hpp"
 #include "core/perception/block_map.hpp"
 #include "core/score/detection_score.hpp"
 
@@ -22,5 +24,14 @@ MetricValues graspScores(const ArmSim& arm, int blocks_total, double last_block_
 // detections_*, block_loc_err_mean_m, blocks_mapped, block_map_false_entries.
 MetricValues visionScores(const DetectionTotals& detections, std::span<const Block> blocks,
                           const BlockMap& map);
+
+// loc_ate_rmse_m, loc_drift_final_m: the localiser's world-frame belief against ground truth
+// at the same control steps.
+MetricValues localizationScores(std::span<const Pose2> truth, std::span<const Pose2> belief);
+
+// map_accuracy, map_coverage, map_false_obstacle_rate, map_missed_obstacle_rate: the built grid
+// against the store rasterised on the same cells; coverage counts the free space reachable from
+// `start`.
+MetricValues mapScores(const World& store, const OccupancyGrid& built, const Pose2& start);
 
 }  // namespace ab

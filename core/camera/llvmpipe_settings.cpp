@@ -11,7 +11,9 @@ struct Setting {
   const char* name;
   const char* value;
 };
-constexpr Setting kSettings[] = {{"GALLIUM_DRIVER", "llvmpipe"}, {"LP_NUM_THREADS", "0"}};
+constexpr Setting kSettings[] = {{"GALLIUM_DRIVER", "llvmpipe"},
+                                 {"LP_NUM_THREADS", "0"},
+                                 {"GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1"}};
 
 }  // namespace
 

@@ -10,6 +10,9 @@ namespace ab {
 // GALLIUM_DRIVER=llvmpipe: the pixels depend on the rasteriser (softpipe draws differently).
 // LP_NUM_THREADS=0: llvmpipe rasterises in the calling thread instead of starting its own
 // threads per context, so a batch of N workers uses N cores, not N x cores.
+// GALLIUM_OVERRIDE_CPU_CAPS=sse4.1: llvmpipe compiles its shaders for the CPU it finds, and an
+// AVX-512 machine drew other pixels than the same binary restricted to SSE (SSE2 and SSE4.1
+// agree), so without the pin a CSV with the camera on would differ between machines.
 // Overwrites any values the user had set. Not thread-safe (setenv): call before threads start.
 void applyLlvmpipeSettings();
 

@@ -10,6 +10,7 @@ Check negative() { return {-1e300, 0.0, false, true}; }  // < 0
 
 Table mappingFields(MappingParams& m, LocalizationParams& l, ExplorationParams& e) {
   return {
+      boolField("mapping.enabled", m.enabled),
       enumField("mapping.source", m.source,
                 {{"lidar", MapSource::Lidar}, {"ground_truth", MapSource::GroundTruth}}),
       enumField("mapping.rule", m.rule, {{"seed", MapRule::Seed}, {"logodds", MapRule::LogOdds}}),

@@ -30,6 +30,9 @@ struct LogOddsParams {
 };
 
 struct MappingParams {
+  // Build the occupancy grid from lidar while driving and score it (map_* columns). Missions
+  // that plan on the built map need it; the seed's waypoint run does not, so it is off there.
+  bool enabled = false;
   MapSource source = MapSource::Lidar;
   MapRule rule = MapRule::LogOdds;
   double resolution_m = 0.05;

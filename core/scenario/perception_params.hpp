@@ -13,7 +13,8 @@ struct PerceptionParams {
   int min_blob_px = 6;          // the seed: "more than 5 pixels"
   double fuse_radius_m = 0.15;  // sightings closer than this to a mapped block update it
   double block_size_m = 0.07;   // edge of the target cubes: centre = board top + size / 2
-  double max_range_m = 4.0;     // sightings farther than this are not mapped (too coarse)
+  double max_range_m = 3.0;     // farther sightings are not mapped: beyond ~3 m a blob spans a
+                                // few pixels and lands on the wrong board (false map entries)
 };
 
 }  // namespace ab

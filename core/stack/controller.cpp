@@ -9,8 +9,10 @@ namespace ab {
 std::unique_ptr<Controller> makeController(const ControlParams& control,
                                            const OdometryParams& odometry) {
   switch (control.controller) {
-    case ControllerKind::Bearing: return std::make_unique<BearingController>(control);
-    case ControllerKind::PurePursuit: return std::make_unique<PursuitController>(control, odometry);
+    case ControllerKind::Bearing:
+      return std::make_unique<BearingController>(control);
+    case ControllerKind::PurePursuit:
+      return std::make_unique<PursuitController>(control, odometry);
   }
   return std::make_unique<BearingController>(control);
 }

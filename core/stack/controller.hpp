@@ -17,11 +17,11 @@ struct Point2 {
 };
 
 struct ControlInput {
-  Pose2 pose;            // belief, odometry frame
-  Point2 segment_start;  // the route segment being followed
-  Point2 target;         // its end
+  Pose2 pose;                   // belief, odometry frame
+  Point2 segment_start;         // the route segment being followed
+  Point2 target;                // its end
   bool stop_at_target = false;  // come to rest there (else pass through)
-  WheelSpeeds measured;  // from the encoders
+  WheelSpeeds measured;         // from the encoders
   double dt_s = 0.0;
 };
 

@@ -50,7 +50,7 @@ WheelCommand PursuitController::step(const ControlInput& in) {
   }
 
   const WheelSpeeds desired{(speed_m_s_ - 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_,
-              (speed_m_s_ + 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_};
+                            (speed_m_s_ + 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_};
   // PI on each wheel's measured speed: a wheel that lags gets a larger command until it has
   // caught up, so both follow the desired speeds at the same pace whatever their time constants.
   // The integrators are clamped so the loop cannot wind up while a wheel is at its limits.

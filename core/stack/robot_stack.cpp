@@ -6,6 +6,18 @@
 #include "core/rng/rng.hpp"
 
 namespace ab {
+namespace {
+
+// The k-th seed of the stack's parts (0 = IK restarts, 1 = particle filter), drawn in a fixed
+// order from the episode's Stack stream.
+std::uint64_t stackSeed(std::uint64_t episode_seed, int k) {
+  Rng rng(episode_seed, Stream::Stack);
+  std::uint64_t s = rng.next();
+  for (int i = 0; i < k; ++i) s = rng.next();
+  return s;
+}
+
+}  // namespace
 
 ArmCommand armHoldCommand(const ArmParams& arm) {
   ArmCommand c;
@@ -19,9 +31,8 @@ RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint6
     : scenario_(scenario),
       odometry_(scenario.odometry),
       follower_(scenario.control, scenario.odometry),
-      grasp_(arm, scenario.arm, armHoldCommand(scenario.arm),
-             Rng(episode_seed, Stream::Stack).next()),
-      given_start_(scenario.robot.start) {
+      grasp_(arm, scenario.arm, armHoldCommand(scenario.arm), stackSeed(episode_seed, 0)),
+      model_(scenario, scenario.robot.start, stackSeed(episode_seed, 1)) {
   if (scenario.robot.camera.enabled)
     perception_.emplace(scenario.world, scenario.robot.camera, scenario.perception);
 }
@@ -50,18 +61,20 @@ void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& ev
 RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& events) {
   encoders_ = sensors.encoders();
   odometry_.update(encoders_, readCompass(sensors), applied_);
-  if (scenario_.robot.lidar.enabled) {
-    if (const LidarScan* scan = sensors.lidar())
-      for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
-  }
+  const LidarScan* scan = scenario_.robot.lidar.enabled ? sensors.lidar() : nullptr;
+  if (scan)
+    for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
+  model_.update(odometry_.pose(), scan);
   if (perception_) {
     if (const CameraImage* frame = sensors.camera()) perception_->observe(*frame, worldPose());
   }
   RobotCommand cmd;
   if (grasp_.idle()) {
     std::string event;
-    applied_ = follower_.step(odometry_.pose(), odometry_.measuredSpeeds(),
-                              scenario_.sim.control_step_s, &event);
+    // With a localiser the route (odometry frame) is followed by its belief, not raw odometry.
+    const Pose2 pose = model_.localizing() ? model_.poseInOdometryFrame() : odometry_.pose();
+    applied_ =
+        follower_.step(pose, odometry_.measuredSpeeds(), scenario_.sim.control_step_s, &event);
     if (!event.empty()) events.push_back(std::move(event));
     if (const std::optional<int> action = follower_.takeStop(); action && *action >= 0)
       beginGrasp(*action, encoders_.t_s, events);

@@ -16,6 +16,7 @@
 #include "core/stack/block_perception.hpp"
 #include "core/stack/odometry.hpp"
 #include "core/stack/route_follower.hpp"
+#include "core/stack/world_model.hpp"
 
 namespace ab {
 
@@ -37,8 +38,9 @@ class RobotStack {
   double lidarMinRange_m() const { return lidar_min_range_m_; }
   const GraspMachine& grasp() const { return grasp_; }
   // The pose belief in the world frame: the start pose the robot is given (the scenario's
-  // nominal start, without any start jitter) composed with odometry.
-  Pose2 worldPose() const { return given_start_.compose(odometry_.pose()); }
+  // nominal start, without any start jitter) composed with odometry, or the localiser's.
+  Pose2 worldPose() const { return model_.pose(); }
+  const WorldModel& model() const { return model_; }
   // The vision loop, when the head camera is on.
   const BlockPerception* perception() const { return perception_ ? &*perception_ : nullptr; }
 
@@ -51,7 +53,7 @@ class RobotStack {
   Odometry odometry_;
   RouteFollower follower_;
   GraspMachine grasp_;
-  Pose2 given_start_;
+  WorldModel model_;
   std::optional<BlockPerception> perception_;
   std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
