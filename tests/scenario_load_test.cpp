@@ -108,13 +108,16 @@ TEST(ScenarioLoad, UmbmarkHallFitsBothSquares) {
   EXPECT_TRUE(s.world.blocks.empty());
 }
 
-TEST(ScenarioLoad, CiIsTheStoreWithAControlSweep) {
+TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   const ScenarioSet ci = loadScenario(kScenarios + "ci.yaml");
   ASSERT_EQ(ci.configs.size(), 2u);
   EXPECT_EQ(ci.swept_keys, std::vector<std::string>{"control.velocity_matching"});
   EXPECT_FALSE(ci.configs[0].control.velocity_matching);
   EXPECT_TRUE(ci.configs[1].control.velocity_matching);
-  EXPECT_EQ(ci.configs[0].episodes, 4);
+  EXPECT_EQ(ci.configs[0].episodes, 12);
+  EXPECT_TRUE(ci.configs[0].robot.camera.enabled);
+  EXPECT_TRUE(ci.configs[0].mapping.enabled);
+  EXPECT_FALSE(loadScenario("").configs[0].robot.camera.enabled);  // off in the store itself
   EXPECT_EQ(ci.configs[0].world.blocks.size(), 12u);
   EXPECT_EQ(ci.configs[0].name, "grocery-ci");
   EXPECT_EQ(ci.digest, loadScenario("").digest);  // same task as the store
