@@ -1,6 +1,7 @@
 // The built tool's compare, check and plot commands on small synthetic CSVs and manifests:
 // exit codes (0 / 1 / 2), refusal of mismatched runs, the JUnit file and the PNG files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,10 +20,14 @@ using testing_support::CsvBuilder;
 class CompareE2E : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "ab_compare_e2e";
+    // One directory per test and process: CTest runs these tests in parallel processes.
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) /
+           ("ab_compare_e2e_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
+  void TearDown() override { fs::remove_all(dir_); }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
