@@ -41,14 +41,25 @@ void ArmSim::command(const ArmCommand& cmd, double t_s) {
 
 bool ArmSim::touching(const JointVector& q, const Eigen::Isometry3d& base,
                       const std::vector<int>& near) {
-  const std::vector<Capsule> caps =
-      armCapsules(model_, forwardKinematics(model_, q), finger_m_, base);
-  for (const Capsule& c : caps)
+  // The capsules in base_link depend only on the joints and fingers: an arm at rest (most of an
+  // episode) reuses them. Mapping them into the world afterwards gives the same bits as mapping
+  // every point on the way (Identity * p == p exactly, and base is applied last either way).
+  if (!caps_valid_ || q != caps_q_ || finger_m_ != caps_finger_m_) {
+    base_caps_ =
+        armCapsules(model_, forwardKinematics(model_, q), finger_m_, Eigen::Isometry3d::Identity());
+    caps_q_ = q;
+    caps_finger_m_ = finger_m_;
+    caps_valid_ = true;
+  }
+  for (Capsule c : base_caps_) {
+    c.a_m = base * c.a_m;
+    c.b_m = base * c.b_m;
     for (int j : near)
       if (overlaps(c, solids_[j])) {
         last_link_ = c.link;
         return true;
       }
+  }
   return false;
 }
 

@@ -90,6 +90,11 @@ class ArmSim {
   int held_ = -1;
   Eigen::Vector3d held_offset_ = Eigen::Vector3d::Zero();  // in the grasp frame
   std::vector<GraspOutcome> outcomes_;
+  // touching()'s capsules in base_link for (caps_q_, caps_finger_m_).
+  bool caps_valid_ = false;
+  JointVector caps_q_ = JointVector::Zero();
+  double caps_finger_m_ = 0.0;
+  std::vector<Capsule> base_caps_;
 };
 
 }  // namespace ab
