@@ -117,7 +117,9 @@ TEST(CompareRuns, IdenticalFilesShowNoChangeOnEveryMetric) {
     EXPECT_EQ(m.rel_change, 0.0) << m.traits.name;
   }
   // compareRuns(base, candidate) with candidate == base values: the same.
-  for (const MetricComparison& m : compareRuns(base, candidate, {}).groups[0].metrics)
+  // Named: a range-for over a member of a temporary does not extend its life before C++23.
+  const RunComparison same = compareRuns(base, candidate, {});
+  for (const MetricComparison& m : same.groups[0].metrics)
     EXPECT_EQ(m.verdict, Verdict::NoChange) << m.traits.name;
 }
 
