@@ -88,8 +88,7 @@ class EpisodeLoop {
   double distance_m() const { return distance_m_; }
   double lastBlock_s() const { return last_block_s_; }
   const DetectionTotals& detections() const { return detections_; }
-  // Ground truth and the stack's world-frame belief at every control step of every run.
-  const std::vector<Pose2>& truthWorld() const { return truth_world_; }
+  // The stack's world-frame belief at every control step of every run (as run.truth is kept).
   const std::vector<Pose2>& beliefWorld() const { return belief_world_; }
   EpisodeTrace& trace() { return trace_; }
 
@@ -118,7 +117,6 @@ class EpisodeLoop {
     const StampedPose2 odom{t, true_start.compose(stack_.odometryPose())};
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
-    truth_world_.push_back(truth.pose);
     belief_world_.push_back(stack_.worldPose());
     if (keep_trace_) {
       trace_.truth.push_back(truth);
@@ -135,7 +133,6 @@ class EpisodeLoop {
   double distance_m_ = 0.0;
   double last_block_s_ = -1.0;
   DetectionTotals detections_;
-  std::vector<Pose2> truth_world_;
   std::vector<Pose2> belief_world_;
   EpisodeTrace trace_;
 };
@@ -209,7 +206,9 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
                             loop.lastBlock_s()));
       if (const BlockPerception* p = loop.stack().perception())
         fill(row, visionScores(loop.detections(), store.blocks, p->map()));
-      fill(row, localizationScores(loop.truthWorld(), loop.beliefWorld()));
+      std::vector<Pose2> truth;  // a waypoint mission is one run
+      for (const StampedPose2& p : runs.front().truth) truth.push_back(p.pose);
+      fill(row, localizationScores(truth, loop.beliefWorld()));
       if (const OccupancyGrid* map = loop.stack().model().map())
         fill(row, mapScores(store, *map, setup.robot.start));
     }
