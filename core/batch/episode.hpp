@@ -2,21 +2,36 @@
 // control loop between them, and scores the stack's beliefs against ground truth.
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/batch/episode_row.hpp"
 #include "core/batch/worker_resources.hpp"
 #include "core/geom/pose2.hpp"
+#include "core/mapping/cell_map.hpp"
+#include "core/planning/plan.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ab {
 
-// What --trace writes: ground truth and odometry at each control step, and mission events.
+// One plan the robot made (world frame), kept for pictures.
+struct PlanTrace {
+  double t_s = 0.0;
+  std::string purpose;  // "explore" (to a frontier goal) or "pregrasp" (to a block)
+  PlanResult plan;      // raw, smoothed and exact paths, and the planner's tree or roadmap
+};
+
+// What --trace writes: ground truth and odometry at each control step, and mission events;
+// render also draws the map, plans and exploration goals.
 struct EpisodeTrace {
   std::vector<StampedPose2> truth;
   std::vector<StampedPose2> odometry;  // in the world frame via the true start pose
   std::vector<std::string> events;     // "t_s event" lines
+  std::optional<CellMap> built_map;    // the robot's map at the end (mapping on)
+  std::vector<PlanTrace> plans;
+  std::vector<Eigen::Vector2d> exploration_goals_m;  // in the order the explorer chose them
 };
 
 struct EpisodeOutput {

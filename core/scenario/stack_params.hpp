@@ -36,7 +36,7 @@ struct ControlParams {
   double max_accel_m_s2 = 0.4;             // the better controller's speed ramp
 };
 
-enum class MissionKind { Waypoints, Square };
+enum class MissionKind { Waypoints, Square, Autonomous };
 
 // Waypoint actions from the seed: -1 turn only, 1 grab the high block, 0 grab the low block.
 struct Waypoint {
@@ -50,10 +50,24 @@ struct SquareParams {
   int runs_per_direction = 5;
 };
 
+enum class BlockOrder { Nearest, Tour };
+
+// The autonomous mission (core/stack/autonomous_mission.hpp): explore, map blocks, collect them.
+struct AutonomyParams {
+  BlockOrder order = BlockOrder::Nearest;  // next block: nearest by path, or a greedy+2-opt tour
+  double standoff_m = 0.75;       // pre-grasp pose: base centre this far from the block
+  int attempts_per_block = 2;     // grasp attempts before a block is given up
+  int min_sightings = 2;          // a mapped block is a target after this many sightings
+  double look_settle_s = 0.6;     // at the pre-grasp pose: wait this long before the close look
+  double look_timeout_s = 4.0;    // no sighting of the block by then: the attempt fails
+  double explore_first_s = 0.0;   // explore at least this long before collecting blocks
+};
+
 struct MissionParams {
   MissionKind strategy = MissionKind::Waypoints;
   std::vector<Waypoint> waypoints;
   SquareParams square;
+  AutonomyParams autonomous;
 };
 
 struct SimParams {

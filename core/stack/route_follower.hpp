@@ -16,6 +16,9 @@ struct RoutePoint {
   Point2 at;
   bool stop = false;  // come to rest here before going on (grasp waypoints, the route's end)
   int action = -1;    // the seed's waypoint action, carried for the mission
+  // A stop point with a heading (route frame): after arriving, turn on the spot to it before
+  // coming to rest (a grasp needs the base square to the shelf).
+  std::optional<double> heading_rad;
 };
 
 class RouteFollower {
