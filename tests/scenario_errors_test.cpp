@@ -100,7 +100,15 @@ TEST(ScenarioErrors, CrossKeyChecksNameTheKeyLine) {
 TEST(ScenarioErrors, UnknownEnumValueListsTheAllowedOnes) {
   expectError("control:\n  controller: pid\n", 2, "control.controller", "bearing, pure_pursuit");
   expectError("odometry:\n  source: gps\n", 2, "odometry.source", "encoders, commands");
-  expectError("mission:\n  strategy: autonomous\n", 2, "mission.strategy", "not implemented yet");
+}
+
+TEST(ScenarioErrors, AutonomousMissionNeedsItsSensorsMapAndIk) {
+  // The keys are absent from the file, so the error has no line of its own.
+  expectError("mission:\n  strategy: autonomous\n", 0, "robot.sensors.camera.enabled",
+              "autonomous mission needs it");
+  expectError("mission: {strategy: autonomous}\nrobot: {sensors: {camera: {enabled: true}}}\n"
+              "mapping: {enabled: true}\n",
+              0, "arm.strategy", "must be ik");
 }
 
 TEST(ScenarioErrors, UnknownKeySuggestsTheNearest) {

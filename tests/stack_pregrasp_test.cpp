@@ -1,4 +1,5 @@
-// The pre-grasp pose: faces the block from the middle of the open side of its shelf.
+// The pre-grasp pose beside a shelf front: the arm's working place (block ahead-left of the
+// base), for units facing either way and turned, and the fallback when the place is blocked.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,44 +10,73 @@
 namespace ab {
 namespace {
 
-// A 4 m × 4 m grid at 0.05 m centred on the origin with a blocked band |y| < 0.5 (a shelf
-// island inflated by the footprint), optionally closed on the -y side too (a shelf on a wall).
-BinaryGrid band(bool close_minus_y) {
-  BinaryGrid g;
-  g.geometry = {-2.0, -2.0, 0.05, 80, 80};
-  g.occupied.assign(g.geometry.cells(), 0);
-  for (int iy = 0; iy < 80; ++iy)
-    for (int ix = 0; ix < 80; ++ix) {
-      const double y = g.geometry.centerY(iy);
-      if (std::abs(y) < 0.5 || (close_minus_y && y < 0.0)) g.occupied[g.geometry.index(ix, iy)] = 1;
-    }
-  return g;
+constexpr double kPi = std::numbers::pi;
+
+ShelfUnit unit(double cx, double cy, double yaw, double front_yaw) {
+  ShelfUnit u;
+  u.center_m = {cx, cy};
+  u.size_m = {4.0, 0.5};
+  u.yaw_rad = yaw;
+  u.front_yaw_rad = front_yaw;
+  return u;
 }
 
-TEST(Pregrasp, FacesTheShelfFromItsOpenSide) {
-  // Block near the +y face: at 0.75 m standoff only directions with 0.3 + 0.75 sin a > 0.5 are
-  // free, an arc symmetric about +90 degrees, so the middle is straight across the aisle.
-  const auto pose = choosePregraspPose(0.0, 0.3, band(true), {0.75, 72});
+bool anywhere(const Eigen::Vector2d&) { return true; }
+
+TEST(Pregrasp, BesideAShelfFacingMinusY) {
+  // The grasp test's scene: front at y = 0.45, block 0.125 m behind it at (0.5, 0.575); the
+  // base stands at the origin facing +x, 0.45 m from the front, the block 0.5 m ahead.
+  const ShelfUnit u = unit(0.0, 0.70, 0.0, -kPi / 2);
+  AutonomyParams p;
+  const auto pose = shelfPregraspPose({0.5, 0.575}, u, p, anywhere);
   ASSERT_TRUE(pose.has_value());
   EXPECT_NEAR(pose->x_m, 0.0, 1e-12);
-  EXPECT_NEAR(pose->y_m, 1.05, 1e-12);
-  EXPECT_NEAR(pose->yaw_rad, -std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(pose->y_m, 0.0, 1e-12);
+  EXPECT_NEAR(pose->yaw_rad, 0.0, 1e-12);
+  EXPECT_NEAR(shelfFront(u, {0.5, 0.575}).depth_m, 0.125, 1e-12);
 }
 
-TEST(Pregrasp, PrefersTheWiderOpening) {
-  // Both faces open; the block sits at y = -0.2, nearer the -y face, so more of the circle
-  // clears the band on that side: the base stands on the -y side facing +y.
-  const auto pose = choosePregraspPose(0.0, -0.2, band(false), {0.75, 72});
+TEST(Pregrasp, BesideAShelfFacingPlusYTheRobotFacesMinusX) {
+  // The unit at y = -0.7 faces +y, front at y = -0.45, the block 0.15 m behind it. Shelf on the
+  // left means heading -x; the block 0.5 m ahead puts the base at x = 1.5, 0.45 m off the front.
+  const ShelfUnit u = unit(0.0, -0.70, 0.0, kPi / 2);
+  AutonomyParams p;
+  const auto pose = shelfPregraspPose({1.0, -0.6}, u, p, anywhere);
   ASSERT_TRUE(pose.has_value());
-  EXPECT_NEAR(pose->x_m, 0.0, 1e-12);
-  EXPECT_NEAR(pose->y_m, -0.95, 1e-12);
-  EXPECT_NEAR(pose->yaw_rad, std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(pose->x_m, 1.5, 1e-12);
+  EXPECT_NEAR(pose->y_m, 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(pose->yaw_rad), kPi, 1e-12);
 }
 
-TEST(Pregrasp, NoFreeDirectionGivesNothing) {
-  BinaryGrid g = band(false);
-  g.occupied.assign(g.geometry.cells(), 1);
-  EXPECT_FALSE(choosePregraspPose(0.0, 0.0, g, {0.75, 72}).has_value());
+TEST(Pregrasp, TurnedUnit) {
+  // A unit turned by 90°: its long side along y, front facing +x at x = 0.25.
+  const ShelfUnit u = unit(0.0, 0.0, kPi / 2, 0.0);
+  AutonomyParams p;
+  const auto pose = shelfPregraspPose({0.15, 1.0}, u, p, anywhere);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->x_m, 0.25 + 0.45, 1e-12);  // 0.45 m out from the front
+  EXPECT_NEAR(pose->y_m, 1.0 - 0.5, 1e-12);    // heading +y, the block 0.5 m ahead
+  EXPECT_NEAR(pose->yaw_rad, kPi / 2, 1e-12);
+}
+
+TEST(Pregrasp, ShiftsAlongTheFrontWhenBlockedAndGivesUp) {
+  const ShelfUnit u = unit(0.0, 0.70, 0.0, -kPi / 2);
+  AutonomyParams p;
+  // Everything with x < 0.08 is blocked: the first valid shift is 0.1 m (block 0.4 m ahead).
+  const auto pose =
+      shelfPregraspPose({0.5, 0.575}, u, p, [](const Eigen::Vector2d& q) { return q.x() > 0.08; });
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_NEAR(pose->x_m, 0.1, 1e-12);
+  EXPECT_FALSE(shelfPregraspPose({0.5, 0.575}, u, p, [](const Eigen::Vector2d&) { return false; }));
+}
+
+TEST(Pregrasp, ShelfUnitAt) {
+  World w;
+  w.shelves = {unit(0.0, 0.70, 0.0, -kPi / 2), unit(0.0, -0.70, 0.0, kPi / 2)};
+  EXPECT_EQ(shelfUnitAt(w, 0.5, 0.575), &w.shelves[0]);
+  EXPECT_EQ(shelfUnitAt(w, 1.9, -0.9), &w.shelves[1]);
+  EXPECT_EQ(shelfUnitAt(w, 0.0, 0.0), nullptr);
+  EXPECT_EQ(shelfUnitAt(w, 2.1, 0.7), nullptr);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/ompl_log_collector.hpp"
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/csv_reader.hpp"
 #include "core/batch/episode.hpp"
@@ -38,6 +39,7 @@ struct RunArgs {
   std::string output = "results.csv";
   std::vector<std::string> sets;
   std::string trace_dir;
+  std::string ompl_log;
   int episode = 0;
   bool resume = false;
   // Which options were given (CLI11 fills the values only then).
@@ -114,10 +116,17 @@ int runCommand(const RunArgs& args, const Context& context) {
       throw InputError(
           args.trace_dir, 0, "--trace",
           "cannot create the trace directory" + (ec ? ": " + ec.message() : std::string()));
-    options.trace_sink = [dir = args.trace_dir](const EpisodeRow& row, const EpisodeTrace& t) {
-      writeEpisodeTrace(dir, row.config, row.episode, t);
-    };
   }
+  // The OMPL log holds the plans of the episodes this invocation runs: a resumed run would
+  // leave out those done before the interruption.
+  if (!args.ompl_log.empty() && args.resume)
+    throw InputError("--ompl-log", 0, "", "cannot be combined with --resume");
+  OmplLogCollector ompl_log;
+  if (!args.trace_dir.empty() || !args.ompl_log.empty())
+    options.trace_sink = [&args, &ompl_log](const EpisodeRow& row, const EpisodeTrace& t) {
+      if (!args.trace_dir.empty()) writeEpisodeTrace(args.trace_dir, row.config, row.episode, t);
+      if (!args.ompl_log.empty()) ompl_log.add(row, t);
+    };
   const BuildInfo build = buildInfo();
   const std::string key = batchKey(
       set, options.selection, build.tool_version + " " + build.git_commit + " " + build.compiler);
@@ -169,6 +178,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   }
 
   writeFileAtomically(args.output, resultCsv(set, result.rows));
+  if (!args.ompl_log.empty()) ompl_log.write(args.ompl_log, set);
   RunManifest manifest;
   manifest.build = build;
   manifest.command_line = context.command_line;
@@ -228,6 +238,10 @@ Command addRunCommand(CLI::App& app, const Context& context) {
   sub->add_option("--trace", args->trace_dir,
                   "Write TUM trajectories (truth, odometry) and events per episode to DIR")
       ->type_name("DIR");
+  sub->add_option("--ompl-log", args->ompl_log,
+                  "Write every plan of the batch as OMPL benchmark log runs to FILE (for "
+                  "ompl_benchmark_statistics.py and Planner Arena)")
+      ->type_name("FILE");
   args->episode_opt = sub->add_option("--episode", args->episode,
                                       "Run only episode K (0-based, as in the CSV) of every "
                                       "config; its rows equal the full batch's")

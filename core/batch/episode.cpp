@@ -26,21 +26,26 @@ class EpisodeLoop {
         arm_(tiagoSteelArm()),
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm),
                cameraRenderer(setup.robot.camera, resources)),
-        stack_(scenario, arm_, setup.seed),
+        stack_(scenario, arm_, setup.seed, keep_trace),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));
   }
 
-  // Drives `route` (odometry frame) from where the robot is; false when time ran out.
-  bool drive(std::vector<RoutePoint> route, RunTrajectories& run) {
+  // Drives `route` (odometry frame) from where the robot is, or without one the autonomous
+  // mission; false when time ran out.
+  bool drive(std::optional<std::vector<RoutePoint>> route, RunTrajectories& run) {
     const Pose2 true_start = world_.base().truth().pose;
     run.route_world.emplace_back(true_start.x_m, true_start.y_m);
-    for (const RoutePoint& p : route) {
-      const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
-      run.route_world.emplace_back(w.x_m, w.y_m);
+    if (route) {
+      for (const RoutePoint& p : *route) {
+        const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
+        run.route_world.emplace_back(w.x_m, w.y_m);
+      }
+      stack_.startRoute(world_, std::move(*route));
+    } else {
+      stack_.startAutonomous(world_);
     }
-    stack_.startRoute(world_, std::move(route));
     Pose2 last = true_start;
     bool finished = false;
     std::vector<std::string> events;
@@ -70,9 +75,20 @@ class EpisodeLoop {
         last_block_s_ = world_.time_s();
         addEvent("block in basket");
       }
+      const std::vector<GraspOutcome>& outcomes = world_.armTruth().graspOutcomes();
+      for (; outcomes_seen_ < outcomes.size(); ++outcomes_seen_) {
+        const GraspOutcome& g = outcomes[outcomes_seen_];
+        char text[96];
+        std::snprintf(text, sizeof text, "grasp outcome %s: block %d, %.4f m from the grasp point",
+                      g.reason.c_str(), g.block, g.miss_m);
+        addEvent(text);
+      }
     }
     run.odometry_end = stack_.odometryPose();
     run.truth_end = true_start.between(world_.base().truth().pose);
+    // The autonomous mission's route is the paths it planned and drove (world frame).
+    if (AutonomousMission* m = stack_.autonomous())
+      for (const Eigen::Vector2d& p : m->drivenPaths()) run.route_world.emplace_back(p.x(), p.y());
     return finished;
   }
 
@@ -132,6 +148,7 @@ class EpisodeLoop {
   int substeps_ = 2;
   double distance_m_ = 0.0;
   double last_block_s_ = -1.0;
+  std::size_t outcomes_seen_ = 0;
   DetectionTotals detections_;
   std::vector<Pose2> belief_world_;
   EpisodeTrace trace_;
@@ -183,6 +200,9 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
         finished = loop.drive(squareRoute(scenario.mission.square.side_m, clockwise), runs.back());
         reached += loop.stack().pointsReached();
       }
+    } else if (scenario.mission.strategy == MissionKind::Autonomous) {
+      runs.emplace_back();
+      finished = loop.drive(std::nullopt, runs.back());
     } else {
       runs.emplace_back();
       finished = loop.drive(waypointRoute(scenario.mission), runs.back());
@@ -209,8 +229,17 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
       std::vector<Pose2> truth;  // a waypoint mission is one run
       for (const StampedPose2& p : runs.front().truth) truth.push_back(p.pose);
       fill(row, localizationScores(truth, loop.beliefWorld()));
-      if (const OccupancyGrid* map = loop.stack().model().map())
+      if (const OccupancyGrid* map = loop.stack().model().map()) {
         fill(row, mapScores(store, *map, setup.robot.start));
+        if (keep_trace) loop.trace().built_map = map->cellMap();
+      }
+      if (AutonomousMission* m = loop.stack().autonomous()) {
+        fill(row, planScores(m->planner().quality()));
+        if (keep_trace) {
+          loop.trace().plans = std::move(m->planner().plans());
+          loop.trace().exploration_goals_m = m->explorationGoals();
+        }
+      }
     }
     row.status = finished ? EpisodeStatus::Ok : EpisodeStatus::Timeout;
     if (!finished) row.message = "mission unfinished at sim.max_time_s";

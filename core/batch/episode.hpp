@@ -11,17 +11,10 @@
 #include "core/batch/worker_resources.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/mapping/cell_map.hpp"
-#include "core/planning/plan.hpp"
+#include "core/stack/base_planner.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ab {
-
-// One plan the robot made (world frame), kept for pictures.
-struct PlanTrace {
-  double t_s = 0.0;
-  std::string purpose;  // "explore" (to a frontier goal) or "pregrasp" (to a block)
-  PlanResult plan;      // raw, smoothed and exact paths, and the planner's tree or roadmap
-};
 
 // What --trace writes: ground truth and odometry at each control step, and mission events;
 // render also draws the map, plans and exploration goals.

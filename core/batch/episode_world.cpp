@@ -2,6 +2,8 @@
 // episode_world.hpp.
 #include "core/batch/episode_world.hpp"
 
+#include <algorithm>
+
 namespace ab {
 
 World episodeStore(const World& world, const EpisodeSetup& setup) {
@@ -29,6 +31,11 @@ EpisodeWorld::EpisodeWorld(const Scenario& scenario, const EpisodeSetup& setup, 
 void EpisodeWorld::command(const RobotCommand& cmd) {
   base_.command(cmd.wheels);
   if (cmd.arm) arm_.command(*cmd.arm, base_.time_s());
+  if (cmd.head) {
+    // TIAGo's head joint limits (URDF head_1_joint, head_2_joint).
+    head_.pan_rad = std::clamp(cmd.head->pan_rad, -1.24, 1.24);
+    head_.tilt_rad = std::clamp(cmd.head->tilt_rad, -0.98, 0.79);
+  }
 }
 
 void EpisodeWorld::step() {
@@ -59,6 +66,8 @@ const CameraImage* EpisodeWorld::camera() {
   next_frame_s_ = t + frame_interval_s_;
   reloadSceneIfBlocksMoved();
   frame_ = camera_->capture(base_.truth().pose, t, head_, camera_rng_, &frame_truth_);
+  frame_.head_pan_rad = head_.pan_rad;
+  frame_.head_tilt_rad = head_.tilt_rad;
   for (BlockView& v : frame_truth_) v.block = scene_blocks_[static_cast<std::size_t>(v.block)];
   return &frame_;
 }

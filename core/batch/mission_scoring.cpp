@@ -55,4 +55,21 @@ MetricValues mapScores(const World& store, const OccupancyGrid& built, const Pos
           {"map_missed_obstacle_rate", m.missed_obstacle_rate}};
 }
 
+MetricValues planScores(const PathQualitySummary& q) {
+  return {
+      {"plans", q.plans},
+      {"plan_failures", q.plan_failures},
+      {"path_length_m", q.path_length_m},
+      {"path_optimal_m", q.path_optimal_m},
+      {"path_ratio", q.path_ratio},
+      {"plans_below_optimal", q.below_optimal},
+      {"path_aol_rad_per_m", q.path_aol_rad_per_m},
+      {"path_cusps", q.path_cusps},
+      {"path_min_clearance_m", q.path_min_clearance_m},
+      {"path_mean_clearance_m", q.path_mean_clearance_m},
+      {"planner_iterations", static_cast<double>(q.planner_iterations)},
+      {"collision_checks", static_cast<double>(q.collision_checks)},
+  };
+}
+
 }  // namespace ab

@@ -12,6 +12,7 @@
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/perception/block_map.hpp"
 #include "core/score/detection_score.hpp"
+#include "core/score/path_quality.hpp"
 
 namespace ab {
 
@@ -33,5 +34,8 @@ MetricValues localizationScores(std::span<const Pose2> truth, std::span<const Po
 // against the store rasterised on the same cells; coverage counts the free space reachable from
 // `start`.
 MetricValues mapScores(const World& store, const OccupancyGrid& built, const Pose2& start);
+
+// plans, plan_failures, path_* (planner quality), planner_iterations, collision_checks.
+MetricValues planScores(const PathQualitySummary& q);
 
 }  // namespace ab

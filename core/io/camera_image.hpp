@@ -10,6 +10,9 @@ namespace ab {
 
 struct CameraImage {
   double t_s = 0.0;
+  // The head joints the frame was taken with (as the robot's joint_states would report them).
+  double head_pan_rad = 0.0;
+  double head_tilt_rad = 0.0;
   int width_px = 0;
   int height_px = 0;
   std::vector<std::uint8_t> rgb;  // width_px * height_px * 3 bytes, R G B per pixel, row-major

@@ -64,6 +64,18 @@ void validateScenario(const Scenario& s, const ParseState& state) {
     }
   }
 
+  // The autonomous mission sees blocks with the camera, explores on the lidar map and grasps
+  // where it sees them (the seed's presets only fit the seed's stops).
+  if (s.mission.strategy == MissionKind::Autonomous) {
+    const char* need = " (the autonomous mission needs it)";
+    if (!s.robot.camera.enabled)
+      fail("robot.sensors.camera.enabled", std::string("must be true") + need);
+    if (!s.robot.lidar.enabled)
+      fail("robot.sensors.lidar.enabled", std::string("must be true") + need);
+    if (!s.mapping.enabled) fail("mapping.enabled", std::string("must be true") + need);
+    if (s.arm.strategy != ArmStrategy::Ik) fail("arm.strategy", std::string("must be ik") + need);
+  }
+
   if (s.randomize.blocks) {
     const std::size_t slots = shelfSlots(w, layoutBlockSize(w)).size();
     if (static_cast<std::size_t>(s.randomize.block_count) > slots) {

@@ -92,6 +92,9 @@ constexpr std::array kMetrics = {
     MetricInfo{"path_ratio", "ratio", Better::Lower, 6,
                "mean over solved plans of path length / exact shortest length (>= 1 up to "
                "rounding; below 1 - 1e-6 is counted, never clamped)"},
+    MetricInfo{"plans_below_optimal", "count", Better::Lower, 0,
+               "solved plans shorter than the exact optimum by a ratio of more than 1e-6: a "
+               "flag that the reference or the collision-check resolution is off"},
     MetricInfo{"path_aol_rad_per_m", "rad/m", Better::Lower, 6,
                "mean over solved plans of angle over length: sum of |heading change| at the "
                "path's vertices / its length (Bench-MR)"},

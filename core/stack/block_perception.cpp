@@ -19,9 +19,19 @@ BlockPerception::BlockPerception(const World& world, const CameraParams& camera,
 
 void BlockPerception::observe(const CameraImage& frame, const Pose2& believed_base) {
   ++frames_;
+  last_pose_ = believed_base;
+  last_frame_s_ = frame.t_s;
+  HeadJoints head = head_;
+  head.pan_rad = frame.head_pan_rad;
+  head.tilt_rad = frame.head_tilt_rad;
+  last_pan_rad_ = head.pan_rad;
   blobs_ = detectBlobs(frame, params_);
+  sightings_.clear();
   for (const Blob& b : blobs_)
-    if (const auto s = localizer_.locate(believed_base, head_, b.u_px, b.v_px)) map_.add(*s);
+    if (const auto s = localizer_.locate(believed_base, head, b.u_px, b.v_px)) {
+      map_.add(*s);
+      sightings_.push_back(*s);
+    }
 }
 
 }  // namespace ab

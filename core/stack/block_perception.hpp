@@ -20,10 +20,16 @@ class BlockPerception {
  public:
   BlockPerception(const World& world, const CameraParams& camera, const PerceptionParams& params);
 
-  // Detects blobs in `frame` and maps each from `believed_base` (world frame).
+  // Detects blobs in `frame` and maps each from `believed_base` (world frame) and the head
+  // joints the frame was taken with.
   void observe(const CameraImage& frame, const Pose2& believed_base);
 
   const std::vector<Blob>& lastBlobs() const { return blobs_; }
+  // The last frame's blobs that met a shelf board, world frame, from lastPose().
+  const std::vector<BlockSighting>& lastSightings() const { return sightings_; }
+  const Pose2& lastPose() const { return last_pose_; }
+  double lastFrame_s() const { return last_frame_s_; }
+  double lastPan_rad() const { return last_pan_rad_; }  // the head pan of the last frame
   const BlockMap& map() const { return map_; }
   int frames() const { return frames_; }
 
@@ -33,6 +39,10 @@ class BlockPerception {
   BlockLocalizer localizer_;
   BlockMap map_;
   std::vector<Blob> blobs_;
+  std::vector<BlockSighting> sightings_;
+  Pose2 last_pose_;
+  double last_frame_s_ = -1.0;
+  double last_pan_rad_ = 0.0;
   int frames_ = 0;
 };
 

@@ -1,52 +1,50 @@
-// The pre-grasp pose: widest free arc of approach directions; see pregrasp.hpp.
+// The pre-grasp pose beside a shelf front; see pregrasp.hpp.
 #include "core/stack/pregrasp.hpp"
 
 #include <cmath>
-#include <numbers>
-#include <vector>
 
 namespace ab {
+namespace {
 
-std::optional<Pose2> choosePregraspPose(double block_x_m, double block_y_m,
-                                        const BinaryGrid& cspace, const PregraspParams& params) {
-  const int n = params.directions;
-  if (n < 1) return std::nullopt;
-  const double step = 2.0 * std::numbers::pi / n;
-  // Direction k points from the block to the base.
-  const GridGeometry& g = cspace.geometry;
-  auto base_at = [&](int k) {
-    const double a = (k % n) * step;
-    return Pose2{block_x_m + params.standoff_m * std::cos(a),
-                 block_y_m + params.standoff_m * std::sin(a), wrapAngle(a + std::numbers::pi)};
-  };
-  std::vector<bool> free(static_cast<std::size_t>(n));
-  int free_count = 0;
-  for (int k = 0; k < n; ++k) {
-    const Pose2 p = base_at(k);
-    free[k] = !cspace.blocked(g.cellX(p.x_m), g.cellY(p.y_m));
-    free_count += free[k];
-  }
-  if (free_count == 0) return std::nullopt;
-  if (free_count == n) return base_at(0);
+// The unit's axes in the world.
+Eigen::Vector2d axisX(const ShelfUnit& u) { return {std::cos(u.yaw_rad), std::sin(u.yaw_rad)}; }
+Eigen::Vector2d axisY(const ShelfUnit& u) { return {-std::sin(u.yaw_rad), std::cos(u.yaw_rad)}; }
 
-  // The widest run of free directions around the circle, walked once from just after a blocked
-  // direction so that no run is split by the wrap; ties go to the first found.
-  int first_blocked = 0;
-  while (free[first_blocked]) ++first_blocked;
-  int best_start = 0, best_len = 0, run_start = 0, run_len = 0;
-  for (int i = 1; i <= n; ++i) {
-    const int k = (first_blocked + i) % n;
-    if (!free[k]) {
-      run_len = 0;
-      continue;
-    }
-    if (run_len++ == 0) run_start = k;
-    if (run_len > best_len) {
-      best_len = run_len;
-      best_start = run_start;
-    }
+}  // namespace
+
+const ShelfUnit* shelfUnitAt(const World& plan, double x_m, double y_m) {
+  for (const ShelfUnit& u : plan.shelves) {
+    const Eigen::Vector2d d(x_m - u.center_m[0], y_m - u.center_m[1]);
+    if (std::abs(d.dot(axisX(u))) <= 0.5 * u.size_m[0] &&
+        std::abs(d.dot(axisY(u))) <= 0.5 * u.size_m[1])
+      return &u;
   }
-  return base_at(best_start + (best_len - 1) / 2);
+  return nullptr;
+}
+
+ShelfFront shelfFront(const ShelfUnit& unit, const Eigen::Vector2d& block_m) {
+  ShelfFront f;
+  f.normal = {std::cos(unit.front_yaw_rad), std::sin(unit.front_yaw_rad)};
+  // Half the footprint's extent along the normal: the front face's distance from the centre.
+  const double extent = 0.5 * (std::abs(f.normal.dot(axisX(unit))) * unit.size_m[0] +
+                               std::abs(f.normal.dot(axisY(unit))) * unit.size_m[1]);
+  const Eigen::Vector2d c(unit.center_m[0], unit.center_m[1]);
+  f.depth_m = extent - (block_m - c).dot(f.normal);
+  return f;
+}
+
+std::optional<Pose2> shelfPregraspPose(const Eigen::Vector2d& block_m, const ShelfUnit& unit,
+                                       const AutonomyParams& params,
+                                       const std::function<bool(const Eigen::Vector2d&)>& valid) {
+  const ShelfFront f = shelfFront(unit, block_m);
+  const Eigen::Vector2d heading(-f.normal.y(), f.normal.x());
+  const double yaw = std::atan2(heading.y(), heading.x());
+  const Eigen::Vector2d beside = block_m + f.normal * (f.depth_m + params.front_clearance_m);
+  for (double shift : {0.0, -0.05, 0.05, -0.1, 0.1, -0.15, 0.15, -0.2, 0.2}) {
+    const Eigen::Vector2d p = beside - heading * (params.block_ahead_m + shift);
+    if (valid(p)) return Pose2{p.x(), p.y(), yaw};
+  }
+  return std::nullopt;
 }
 
 }  // namespace ab

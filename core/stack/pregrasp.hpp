@@ -1,24 +1,36 @@
-// Where the base should stand to grasp a block it believes in: a pose in free configuration
-// space at the arm's working distance, facing the block from the open side of its shelf.
+// Where the base should stand to grasp a block it believes in: beside the block's shelf unit,
+// facing along the unit's open front with the shelf on the robot's left, where the arm reaches
+// (as at the seed's grab stops, whose grasp points lie 0.7-0.8 m to the left of base_link).
 #pragma once
 
+#include <Eigen/Core>
+#include <functional>
 #include <optional>
 
-#include "core/geom/grid_map.hpp"
 #include "core/geom/pose2.hpp"
+#include "core/scenario/stack_params.hpp"
+#include "core/scenario/world.hpp"
 
 namespace ab {
 
-struct PregraspParams {
-  double standoff_m = 0.75;  // horizontal distance base centre → block the arm reaches best
-  int directions = 72;       // candidate approach directions around the block
-};
+// The shelf unit of the store plan whose footprint holds (x, y), or nullptr.
+const ShelfUnit* shelfUnitAt(const World& plan, double x_m, double y_m);
 
-// Candidates stand on a circle of radius standoff_m around the block, facing it. The free ones
-// form arcs (the aisle side of a shelf); the answer is the middle of the widest free arc, which
-// faces the shelf front squarely without knowing where the front is. `cspace` is the inflated
-// map the planner uses (1 = the base cannot stand there). nullopt: no free candidate.
-std::optional<Pose2> choosePregraspPose(double block_x_m, double block_y_m,
-                                        const BinaryGrid& cspace, const PregraspParams& params);
+// The unit's front: the outward normal (front_yaw_rad) and the signed distance of the block
+// behind the front face along it (positive inside the unit).
+struct ShelfFront {
+  Eigen::Vector2d normal;
+  double depth_m = 0.0;
+};
+ShelfFront shelfFront(const ShelfUnit& unit, const Eigen::Vector2d& block_m);
+
+// The pre-grasp pose: heading along the front (normal turned +90°, so the shelf is on the left),
+// centre params.front_clearance_m out from the front face and params.block_ahead_m behind the
+// block along the heading. When `valid` rejects that point, the block-ahead distance is varied
+// by ±0.05 m steps up to ±0.2 m (a block near a shelf end or another obstacle); nullopt when
+// none is valid.
+std::optional<Pose2> shelfPregraspPose(const Eigen::Vector2d& block_m, const ShelfUnit& unit,
+                                       const AutonomyParams& params,
+                                       const std::function<bool(const Eigen::Vector2d&)>& valid);
 
 }  // namespace ab

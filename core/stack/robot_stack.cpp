@@ -2,14 +2,15 @@
 #include "core/stack/robot_stack.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/rng/rng.hpp"
 
 namespace ab {
 namespace {
 
-// The k-th seed of the stack's parts (0 = IK restarts, 1 = particle filter), drawn in a fixed
-// order from the episode's Stack stream.
+// The k-th seed of the stack's parts (0 = IK restarts, 1 = particle filter, 2 = planner,
+// 3 = explorer), drawn in a fixed order from the episode's Stack stream.
 std::uint64_t stackSeed(std::uint64_t episode_seed, int k) {
   Rng rng(episode_seed, Stream::Stack);
   std::uint64_t s = rng.next();
@@ -27,7 +28,8 @@ ArmCommand armHoldCommand(const ArmParams& arm) {
   return c;
 }
 
-RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed)
+RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed,
+                       bool keep_plans)
     : scenario_(scenario),
       odometry_(scenario.odometry),
       follower_(scenario.control, scenario.odometry),
@@ -35,6 +37,9 @@ RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint6
       model_(scenario, scenario.robot.start, stackSeed(episode_seed, 1)) {
   if (scenario.robot.camera.enabled)
     perception_.emplace(scenario.world, scenario.robot.camera, scenario.perception);
+  if (scenario.mission.strategy == MissionKind::Autonomous)
+    mission_.emplace(scenario, arm.base_height_m, stackSeed(episode_seed, 2),
+                     stackSeed(episode_seed, 3), keep_plans);
 }
 
 // The compass is read only when odometry takes its heading from it: an unused sensor costs
@@ -44,11 +49,21 @@ CompassReading RobotStack::readCompass(SensorPort& sensors) const {
                                                               : CompassReading{};
 }
 
-void RobotStack::startRoute(SensorPort& sensors, std::vector<RoutePoint> route) {
+void RobotStack::resetOdometry(SensorPort& sensors) {
   encoders_ = sensors.encoders();
   odometry_.reset(encoders_, readCompass(sensors));
   applied_ = {};
+}
+
+void RobotStack::startRoute(SensorPort& sensors, std::vector<RoutePoint> route) {
+  resetOdometry(sensors);
   follower_.start(std::move(route), {0.0, 0.0});
+}
+
+void RobotStack::startAutonomous(SensorPort& sensors) {
+  if (!mission_ || !perception_ || !model_.map())
+    throw std::logic_error("the autonomous mission needs its camera and map");
+  resetOdometry(sensors);
 }
 
 void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& events) {
@@ -69,7 +84,20 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     if (const CameraImage* frame = sensors.camera()) perception_->observe(*frame, worldPose());
   }
   RobotCommand cmd;
-  if (grasp_.idle()) {
+  if (mission_ && grasp_.idle()) {
+    MissionView view;
+    view.t_s = encoders_.t_s;
+    view.pose = worldPose();
+    view.measured = odometry_.measuredSpeeds();
+    view.map = model_.map();
+    view.perception = &*perception_;
+    view.grasp_closings = grasp_.attempts();
+    view.last_grasp_believed = grasp_.lastGraspBelieved();
+    MissionOutput out = mission_->step(view, events);
+    applied_ = out.wheels;
+    cmd.head = out.head;
+    if (out.grasp) grasp_.begin(*out.grasp, encoders_.t_s);
+  } else if (grasp_.idle()) {
     std::string event;
     // With a localiser the route (odometry frame) is followed by its belief, not raw odometry.
     const Pose2 pose = model_.localizing() ? model_.poseInOdometryFrame() : odometry_.pose();
@@ -93,7 +121,7 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
 std::vector<RoutePoint> waypointRoute(const MissionParams& mission) {
   std::vector<RoutePoint> route;
   for (const Waypoint& w : mission.waypoints)
-    route.push_back({{w.x_m, w.y_m}, w.action >= 0, w.action});
+    route.push_back({{w.x_m, w.y_m}, w.action >= 0 || w.heading_rad, w.action, w.heading_rad});
   return route;
 }
 

@@ -13,6 +13,7 @@
 #include "core/io/commands.hpp"
 #include "core/io/sensor_port.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/stack/autonomous_mission.hpp"
 #include "core/stack/block_perception.hpp"
 #include "core/stack/odometry.hpp"
 #include "core/stack/route_follower.hpp"
@@ -22,17 +23,24 @@ namespace ab {
 
 class RobotStack {
  public:
-  // `arm` must outlive the stack; `episode_seed` seeds the stack's own random numbers (IK).
-  RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed);
+  // `arm` must outlive the stack; `episode_seed` seeds the stack's own random numbers (IK,
+  // particle filter, planner, explorer). `keep_plans`: the autonomous mission keeps its plans.
+  RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed,
+             bool keep_plans = false);
 
   // Resets odometry at the robot's current place and starts following `route` from there.
   void startRoute(SensorPort& sensors, std::vector<RoutePoint> route);
+  // Resets odometry and starts the autonomous mission (mission.strategy: autonomous).
+  void startAutonomous(SensorPort& sensors);
   // One control step: read sensors, update odometry, return the commands for the next interval.
   // Mission events of this step are appended to `events` ("t_s" is added by the caller).
   RobotCommand step(SensorPort& sensors, std::vector<std::string>& events);
 
-  // The route is finished and no grasp is under way.
-  bool routeDone() const { return follower_.done() && grasp_.idle(); }
+  // The route (or the autonomous mission) is finished and no grasp is under way.
+  bool routeDone() const {
+    return (mission_ ? mission_->finished() : follower_.done()) && grasp_.idle();
+  }
+  AutonomousMission* autonomous() { return mission_ ? &*mission_ : nullptr; }
   int pointsReached() const { return follower_.reached(); }
   const Pose2& odometryPose() const { return odometry_.pose(); }
   double lidarMinRange_m() const { return lidar_min_range_m_; }
@@ -46,6 +54,7 @@ class RobotStack {
 
  private:
   CompassReading readCompass(SensorPort& sensors) const;
+  void resetOdometry(SensorPort& sensors);
   // The seed's grasp at a waypoint with action 1 (high block) or 0 (low block).
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
@@ -55,6 +64,7 @@ class RobotStack {
   GraspMachine grasp_;
   WorldModel model_;
   std::optional<BlockPerception> perception_;
+  std::optional<AutonomousMission> mission_;
   std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
   EncoderReading encoders_;

@@ -1,0 +1,274 @@
+// The autonomous pick mission's decisions; see autonomous_mission.hpp.
+#include "core/stack/autonomous_mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/mapping/true_map.hpp"
+#include "core/stack/pregrasp.hpp"
+
+namespace ab {
+namespace {
+
+// The head's pan axis in base_link (TIAGo URDF: base_link_Torso_joint + head_1_joint, x) and
+// the camera's height at full torso lift (tilt axis + the camera's offset above it), for aiming.
+constexpr double kPanAxisX_m = 0.128;
+constexpr double kCameraZ_m = 1.42;
+// A close-look sighting is the target when it lies this near the target's mapped position.
+constexpr double kLookGate_m = 0.3;
+
+std::string fmt(const char* f, double a, double b, double c = 0.0) {
+  char s[128];
+  std::snprintf(s, sizeof s, f, a, b, c);
+  return s;
+}
+
+double pathLength(const std::vector<Eigen::Vector2d>& p) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+}  // namespace
+
+AutonomousMission::AutonomousMission(const Scenario& scenario, double base_height_m,
+                                     std::uint64_t plan_seed, std::uint64_t explore_seed,
+                                     bool keep_plans)
+    : scenario_(scenario),
+      params_(scenario.mission.autonomous),
+      plan_(storePlan(scenario.world)),
+      base_height_m_(base_height_m),
+      rest_head_{scenario.robot.camera.head_pan_rad, scenario.robot.camera.head_tilt_rad},
+      planner_(scenario, plan_seed, keep_plans),
+      explorer_(scenario.exploration, explore_seed),
+      follower_(scenario.control, scenario.odometry),
+      targets_(params_),
+      view_(plan_, floorGeometry(plan_, scenario.mapping.resolution_m), scenario.robot.camera,
+            params_.view_range_m) {
+  // The robot's own coverage estimate: observed cells of the plan's free space that is
+  // reachable from its given start (it knows the plan, not the true map).
+  const Pose2& s = scenario.robot.start;
+  reachable_ = reachableFree(planner_.obstacles(), s.x_m, s.y_m);
+  for (std::uint8_t r : reachable_) reachable_cells_ += r;
+}
+
+double AutonomousMission::coverage(const OccupancyGrid& map) const {
+  if (reachable_cells_ == 0) return 1.0;
+  const std::vector<std::uint8_t>& seen = map.observedMask();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < reachable_.size() && i < seen.size(); ++i)
+    n += reachable_[i] & seen[i];
+  return static_cast<double>(n) / static_cast<double>(reachable_cells_);
+}
+
+HeadCommand AutonomousMission::lookAt(const Pose2& base, const Eigen::Vector3d& block_m) const {
+  const Pose2 local = base.between({block_m.x(), block_m.y(), 0.0});
+  const double dx = local.x_m - kPanAxisX_m, dy = local.y_m;
+  return {std::atan2(dy, dx), -std::atan2(kCameraZ_m - block_m.z(), std::hypot(dx, dy))};
+}
+
+void AutonomousMission::startLeg(const MissionView& view, const std::vector<Eigen::Vector2d>& path,
+                                 std::optional<double> heading_rad) {
+  std::vector<RoutePoint> route;
+  for (std::size_t i = 1; i < path.size(); ++i) route.push_back({{path[i].x(), path[i].y()}});
+  if (route.empty()) route.push_back({{path.back().x(), path.back().y()}});
+  route.back().stop = true;
+  route.back().heading_rad = heading_rad;
+  follower_.start(std::move(route), {view.pose.x_m, view.pose.y_m});
+  driven_.insert(driven_.end(), path.begin(), path.end());
+  leg_deadline_s_ = view.t_s + pathLength(path) / params_.leg_speed_m_s + 30.0;
+  phase_ = Phase::Drive;
+}
+
+bool AutonomousMission::goForBlock(const MissionView& view, std::vector<std::string>& events) {
+  const BlockMap& map = view.perception->map();
+  const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m);
+  // The nearest candidate by straight-line distance to its pre-grasp pose.
+  int best = -1;
+  Pose2 best_pose;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i : targets_.candidates(map)) {
+    const Eigen::Vector3d b = map.blocks()[static_cast<std::size_t>(i)].position_m;
+    const ShelfUnit* unit = shelfUnitAt(plan_, b.x(), b.y());
+    const auto valid = [this](const Eigen::Vector2d& p) { return planner_.valid(p); };
+    const std::optional<Pose2> pose =
+        unit ? shelfPregraspPose(b.head<2>(), *unit, params_, valid) : std::nullopt;
+    if (!pose) {
+      targets_.giveUp(i, map);
+      events.push_back(
+          fmt("block at (%.3f, %.3f, %.3f) given up: no pre-grasp pose", b.x(), b.y(), b.z()));
+      continue;
+    }
+    const double d = (Eigen::Vector2d(pose->x_m, pose->y_m) - here).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+      best_pose = *pose;
+    }
+  }
+  if (best < 0) return false;
+  const Eigen::Vector3d b = map.blocks()[static_cast<std::size_t>(best)].position_m;
+  const auto path = planner_.plan(here, {best_pose.x_m, best_pose.y_m}, view.t_s, "pregrasp");
+  if (!path) {
+    targets_.giveUp(best, map);
+    events.push_back(fmt("block at (%.3f, %.3f, %.3f) given up: no path", b.x(), b.y(), b.z()));
+    return true;  // decided something; decide again next step
+  }
+  target_ = best;
+  target_m_ = b;
+  target_normal_ = shelfFront(*shelfUnitAt(plan_, b.x(), b.y()), b.head<2>()).normal;
+  events.push_back(fmt("target block at (%.3f, %.3f, %.3f)", b.x(), b.y(), b.z()));
+  startLeg(view, *path, best_pose.yaw_rad);
+  return true;
+}
+
+bool AutonomousMission::explore(const MissionView& view, std::vector<std::string>& events) {
+  if (!exploring_) return false;
+  // Covered when both the lidar map and the camera's view of the shelf fronts reach the goal.
+  const double cov = coverage(*view.map), seen = view_.coverage();
+  const ExplorationParams& ep = scenario_.exploration;
+  const bool covered = cov >= ep.coverage_goal && seen >= ep.coverage_goal;
+  ExplorationGoal g;
+  if (!covered && view.t_s - start_s_ < ep.budget_s)
+    g = explorer_.next(view_.explorationMap(view.map->cellMap()), view.pose);
+  if (covered || view.t_s - start_s_ >= ep.budget_s || g.done) {
+    exploring_ = false;
+    events.push_back(fmt("exploration over: map coverage %.3f, shelf fronts seen %.3f after %.1f s",
+                         cov, seen, view.t_s - start_s_));
+    return false;
+  }
+  const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m);
+  const auto goal = planner_.nearestValid(g.goal_m, BasePlanner::max_start_shift_m);
+  goals_.push_back(g.goal_m);
+  const auto path = goal ? planner_.plan(here, *goal, view.t_s, "explore") : std::nullopt;
+  if (!path) {
+    events.push_back(
+        fmt("exploration goal (%.2f, %.2f) skipped: no path", g.goal_m.x(), g.goal_m.y()));
+    return true;
+  }
+  target_ = -1;
+  events.push_back(fmt("explore to (%.2f, %.2f), coverage %.3f", g.goal_m.x(), g.goal_m.y(), cov) +
+                   fmt(", shelf fronts seen %.3f", seen, 0.0));
+  startLeg(view, *path, std::nullopt);
+  return true;
+}
+
+void AutonomousMission::decide(const MissionView& view, std::vector<std::string>& events) {
+  const bool collect = !exploring_ || view.t_s - start_s_ >= params_.explore_first_s;
+  if (collect && goForBlock(view, events)) return;
+  if (explore(view, events)) return;
+  // Exploration is over: the remaining targets, then the end.
+  if (goForBlock(view, events)) return;
+  phase_ = Phase::Finished;
+  events.push_back("mission over: " + std::to_string(targets_.collected()) +
+                   " blocks believed collected");
+}
+
+std::optional<GraspRequest> AutonomousMission::closeLook(const MissionView& view) const {
+  const BlockPerception& p = *view.perception;
+  const std::vector<BlockSighting>& seen = p.lastSightings();
+  const BlockSighting* best = nullptr;
+  double best_d = kLookGate_m;
+  for (const BlockSighting& s : seen) {
+    const double d = (s.position_m - target_m_).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = &s;
+    }
+  }
+  if (!best) return std::nullopt;
+  // Relative to the pose the frame was taken from: the base has not moved since.
+  const Pose2& at = p.lastPose();
+  const Pose2 local = at.between({best->position_m.x(), best->position_m.y(), 0.0});
+  GraspRequest r;
+  r.block_base_m = {local.x_m, local.y_m, best->position_m.z() - base_height_m_};
+  const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
+  const Eigen::Vector2d into = -target_normal_;  // the approach points into the shelf
+  r.approach_base = {c * into.x() + s * into.y(), -s * into.x() + c * into.y(), 0.0};
+  return r;
+}
+
+void AutonomousMission::failAttempt(const MissionView& view, const char* why,
+                                    std::vector<std::string>& events) {
+  targets_.markFailed(target_, view.perception->map());
+  events.push_back(std::string("grasp attempt failed: ") + why);
+  if (targets_.status(target_) == TargetStatus::Open) {
+    phase_ = Phase::Look;  // try again from where the base stands
+    look_start_s_ = view.t_s;
+  } else {
+    events.push_back("block given up");
+    phase_ = Phase::Decide;
+  }
+}
+
+MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::string>& events) {
+  MissionOutput out;
+  if (start_s_ < 0.0) start_s_ = view.t_s;
+  if (view.perception->frames() != frames_seen_) {
+    frames_seen_ = view.perception->frames();
+    view_.observe(view.perception->lastPose(), view.perception->lastPan_rad());
+  }
+  switch (phase_) {
+    case Phase::Decide:
+      decide(view, events);
+      out.head = rest_head_;
+      break;
+    case Phase::Drive: {
+      if (view.t_s > leg_deadline_s_) {
+        events.push_back("leg abandoned: over its time");
+        if (target_ >= 0) targets_.markFailed(target_, view.perception->map());
+        phase_ = Phase::Decide;
+        break;
+      }
+      std::string event;
+      out.wheels = follower_.step(view.pose, view.measured, scenario_.sim.control_step_s, &event);
+      if (!event.empty()) events.push_back(std::move(event));
+      if (follower_.done()) {
+        if (target_ < 0) {
+          phase_ = Phase::Decide;
+        } else {
+          phase_ = Phase::Look;
+          look_start_s_ = view.t_s;
+          out.head = lookAt(view.pose, target_m_);
+          events.push_back("close look");
+        }
+      }
+      break;
+    }
+    case Phase::Look: {
+      out.head = lookAt(view.pose, target_m_);
+      const double ready_s = look_start_s_ + params_.look_settle_s;
+      if (view.t_s >= ready_s && view.perception->lastFrame_s() >= ready_s) {
+        if (const std::optional<GraspRequest> r = closeLook(view)) {
+          out.grasp = r;
+          closings_before_ = view.grasp_closings;
+          phase_ = Phase::Grasp;
+          events.push_back(fmt("grasp block at (%.3f, %.3f, %.3f) in base_link",
+                               r->block_base_m.x(), r->block_base_m.y(), r->block_base_m.z()));
+          break;
+        }
+      }
+      if (view.t_s > ready_s + params_.look_timeout_s)
+        failAttempt(view, "block not in view", events);
+      break;
+    }
+    case Phase::Grasp:
+      if (view.grasp_closings == closings_before_) {
+        failAttempt(view, "no arm motion reached the block", events);
+      } else if (view.last_grasp_believed) {
+        targets_.markCollected(target_, view.perception->map());
+        events.push_back("block believed collected");
+        phase_ = Phase::Decide;
+      } else {
+        failAttempt(view, "gripper closed on nothing", events);
+      }
+      break;
+    case Phase::Finished:
+      break;
+  }
+  return out;
+}
+
+}  // namespace ab

@@ -1,0 +1,101 @@
+// The autonomous pick mission (mission.strategy: autonomous): explore the store with frontier
+// goals while the camera maps blocks; whenever a mapped block is a target, plan to a pre-grasp
+// pose beside its shelf, drive there, turn the head to it, take a close look (a fresh sighting
+// relative to where the base stands now, so drift since the block was first mapped cancels),
+// grasp it by IK, drop it in the basket, and go on until exploration is over and every mapped
+// block was tried, or time runs out. It decides; RobotStack runs the arm and keeps the beliefs.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/arm/grasp_machine.hpp"
+#include "core/io/commands.hpp"
+#include "core/io/readings.hpp"
+#include "core/mapping/explorer.hpp"
+#include "core/mapping/occupancy_grid.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/stack/base_planner.hpp"
+#include "core/stack/block_perception.hpp"
+#include "core/stack/block_targets.hpp"
+#include "core/stack/route_follower.hpp"
+#include "core/stack/view_coverage.hpp"
+
+namespace ab {
+
+// What the mission reads each control step.
+struct MissionView {
+  double t_s = 0.0;
+  Pose2 pose;  // the world-frame belief
+  WheelSpeeds measured;
+  const OccupancyGrid* map = nullptr;  // the built map (mapping.enabled)
+  const BlockPerception* perception = nullptr;
+  int grasp_closings = 0;            // gripper closings so far (GraspMachine::attempts)
+  bool last_grasp_believed = false;  // the gripper stalled on something in the last closing
+};
+
+struct MissionOutput {
+  WheelCommand wheels;
+  std::optional<GraspRequest> grasp;  // start this grasp now (the base is commanded to rest)
+  std::optional<HeadCommand> head;
+};
+
+class AutonomousMission {
+ public:
+  // `base_height_m`: base_link above the floor (block heights are world z). The seeds drive the
+  // planner's and the explorer's draws. `keep_plans`: keep every plan for pictures.
+  AutonomousMission(const Scenario& scenario, double base_height_m, std::uint64_t plan_seed,
+                    std::uint64_t explore_seed, bool keep_plans);
+
+  // One control step while no grasp runs; mission events are appended to `events`.
+  MissionOutput step(const MissionView& view, std::vector<std::string>& events);
+
+  bool finished() const { return phase_ == Phase::Finished; }
+  BasePlanner& planner() { return planner_; }
+  const std::vector<Eigen::Vector2d>& explorationGoals() const { return goals_; }
+  // Every leg's planned path, joined in the order driven (for cross-track error).
+  const std::vector<Eigen::Vector2d>& drivenPaths() const { return driven_; }
+
+ private:
+  enum class Phase { Decide, Drive, Look, Grasp, Finished };
+
+  void decide(const MissionView& view, std::vector<std::string>& events);
+  bool goForBlock(const MissionView& view, std::vector<std::string>& events);
+  bool explore(const MissionView& view, std::vector<std::string>& events);
+  void startLeg(const MissionView& view, const std::vector<Eigen::Vector2d>& path,
+                std::optional<double> heading_rad);
+  std::optional<GraspRequest> closeLook(const MissionView& view) const;
+  HeadCommand lookAt(const Pose2& base, const Eigen::Vector3d& block_m) const;
+  double coverage(const OccupancyGrid& map) const;
+  void failAttempt(const MissionView& view, const char* why, std::vector<std::string>& events);
+
+  const Scenario& scenario_;
+  AutonomyParams params_;
+  World plan_;
+  double base_height_m_;
+  HeadCommand rest_head_;
+  BasePlanner planner_;
+  Explorer explorer_;
+  RouteFollower follower_;
+  BlockTargets targets_;
+  ViewCoverage view_;
+  int frames_seen_ = 0;
+  std::vector<std::uint8_t> reachable_;  // plan free space reachable from the start
+  std::size_t reachable_cells_ = 0;
+  bool exploring_ = true;
+  double start_s_ = -1.0;
+  Phase phase_ = Phase::Decide;
+  int target_ = -1;  // block map entry of the current trip, -1 while exploring
+  Eigen::Vector3d target_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d target_normal_ = Eigen::Vector2d::Zero();  // its shelf front's outward normal
+  double leg_deadline_s_ = 0.0;
+  double look_start_s_ = 0.0;
+  int closings_before_ = 0;  // gripper closings when the current grasp began
+  std::vector<Eigen::Vector2d> goals_;
+  std::vector<Eigen::Vector2d> driven_;
+};
+
+}  // namespace ab

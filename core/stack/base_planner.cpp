@@ -1,0 +1,89 @@
+// The base's path planning on the store plan; see base_planner.hpp.
+#include "core/stack/base_planner.hpp"
+
+#include <cmath>
+
+#include "core/mapping/true_map.hpp"
+#include "core/planning/cspace.hpp"
+#include "core/stack/block_perception.hpp"
+
+namespace ab {
+namespace {
+
+BinaryGrid planGrid(const Scenario& s) {
+  const World plan = storePlan(s.world);
+  return rasterizeWorld(plan, floorGeometry(plan, s.mapping.resolution_m));
+}
+
+}  // namespace
+
+BasePlanner::BasePlanner(const Scenario& scenario, std::uint64_t seed, bool keep_plans)
+    : params_(scenario.planner),
+      raw_(planGrid(scenario)),
+      graph_(inflateGrid(raw_, scenario.robot.base.footprint_radius_m + scenario.planner.margin_m)),
+      rng_(seed, Stream::Stack),
+      keep_plans_(keep_plans),
+      collect_graph_(keep_plans && scenario.planner.name != "bitstar" &&
+                     scenario.planner.name != "abitstar") {}
+
+bool BasePlanner::valid(const Eigen::Vector2d& p_m) const {
+  return pointFreeWorld(graph_.cspace(), p_m);
+}
+
+std::optional<Eigen::Vector2d> BasePlanner::nearestValid(const Eigen::Vector2d& p_m,
+                                                         double radius_m) const {
+  if (valid(p_m)) return p_m;
+  // Free cell centres in rings of growing radius; the first ring with one gives the nearest
+  // (up to half a cell), ties to the first in scan order.
+  const GridGeometry& g = graph_.cspace().geometry;
+  const int cx = g.cellX(p_m.x()), cy = g.cellY(p_m.y());
+  const int rings = static_cast<int>(std::ceil(radius_m / g.resolution_m));
+  for (int r = 1; r <= rings; ++r) {
+    std::optional<Eigen::Vector2d> best;
+    double best_d = radius_m;
+    for (int iy = cy - r; iy <= cy + r; ++iy)
+      for (int ix = cx - r; ix <= cx + r; ++ix) {
+        if (std::max(std::abs(ix - cx), std::abs(iy - cy)) != r) continue;
+        if (!g.contains(ix, iy) || graph_.cspace().blocked(ix, iy)) continue;
+        const Eigen::Vector2d c(g.origin_x_m + (ix + 0.5) * g.resolution_m,
+                                g.origin_y_m + (iy + 0.5) * g.resolution_m);
+        const double d = (c - p_m).norm();
+        if (d <= best_d) {
+          best_d = d;
+          best = c;
+        }
+      }
+    if (best) return best;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<Eigen::Vector2d>> BasePlanner::plan(const Eigen::Vector2d& from_m,
+                                                              const Eigen::Vector2d& goal_m,
+                                                              double t_s,
+                                                              const std::string& purpose) {
+  PlanRequest request;
+  request.start_m = nearestValid(from_m, max_start_shift_m).value_or(from_m);
+  request.goal_m = goal_m;
+  request.seed = rng_.next();
+  request.collect_graph = collect_graph_;
+  PlanResult r = planPath(graph_, params_, request);
+  std::optional<std::vector<Eigen::Vector2d>> path;
+  const double step_m = raw_.geometry.resolution_m;
+  PathQuality smoothed, raw;
+  if (r.solved) {
+    smoothed = pathQuality(r.smoothed_path_m, r.optimal.length_m, raw_, step_m);
+    quality_.addSolved(smoothed, r.iterations, r.collision_checks);
+    path = r.smoothed_path_m;
+  } else {
+    quality_.addFailure(r.iterations, r.collision_checks);
+  }
+  if (keep_plans_) {
+    if (r.solved) raw = pathQuality(r.raw_path_m, r.optimal.length_m, raw_, step_m);
+    OmplRun run = omplRun(r, raw, smoothed);
+    plans_.push_back({t_s, purpose, std::move(r), std::move(run)});
+  }
+  return path;
+}
+
+}  // namespace ab

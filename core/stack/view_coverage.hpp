@@ -1,0 +1,48 @@
+// What the head camera has looked at: the front strips of the store plan's shelf units (where
+// blocks stand), each cell marked seen once a frame had it within range and field of view from
+// its open side. Unseen strips are the camera's frontiers: lidar alone maps a 15 m aisle from
+// its end, long before the camera (blocks are found within a few metres) has seen its shelves.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/geom/grid_map.hpp"
+#include "core/geom/pose2.hpp"
+#include "core/mapping/cell_map.hpp"
+#include "core/scenario/camera_params.hpp"
+#include "core/scenario/world.hpp"
+
+namespace ab {
+
+class ViewCoverage {
+ public:
+  // Strip cells: centres inside a unit's footprint within strip_depth_m of its front face.
+  ViewCoverage(const World& plan, const GridGeometry& geometry, const CameraParams& camera,
+               double range_m, double strip_depth_m = 0.25);
+
+  // One frame from `base` (world frame) with the head panned by `pan_rad`: marks the strip
+  // cells within range_m of the camera, inside 90 % of its horizontal field of view, on the
+  // front side of their face. Occlusion is ignored (aisles are open between the fronts).
+  void observe(const Pose2& base, double pan_rad);
+
+  // `lidar` with the unseen strip cells as Unknown: frontier search then finds the aisle beside
+  // them as it finds the edge of the unmapped floor.
+  CellMap explorationMap(const CellMap& lidar) const;
+  double coverage() const;  // seen strip cells / strip cells (1 without shelves)
+
+ private:
+  struct StripCell {
+    std::size_t index;
+    Eigen::Vector2d center_m;
+    Eigen::Vector2d normal;  // the face's outward normal
+  };
+  std::vector<StripCell> cells_;
+  std::vector<std::uint8_t> seen_;
+  std::size_t seen_count_ = 0;
+  double half_fov_rad_;
+  double range_m_;
+};
+
+}  // namespace ab
