@@ -1,8 +1,16 @@
 # bench/: the aislebench command line tool (bench/cli/) and the speed benchmarks (bench_*.cpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+# The pictures of `aislebench render` (map, plans, top view) as a library of their own, so
+# tests/cli_*_test.cpp can check their pixels without the tool.
+set(cli_drawing ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_canvas.cpp
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_map.cpp
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_plans.cpp)
+list(REMOVE_ITEM cli_sources ${cli_drawing})
+add_library(ab_cli STATIC ${cli_drawing})
+target_link_libraries(ab_cli PUBLIC aislebench_core OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)
 add_executable(aislebench ${cli_sources})
 # The libraries are linked here too so their version headers are visible to build_info.cpp.
-target_link_libraries(aislebench PRIVATE aislebench_core CLI11::CLI11 box2d::box2d
+target_link_libraries(aislebench PRIVATE ab_cli aislebench_core CLI11::CLI11 box2d::box2d
                       SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core TBB::tbb
                       nlohmann_json::nlohmann_json)
 target_include_directories(aislebench PRIVATE ${OMPL_INCLUDE_DIRS})

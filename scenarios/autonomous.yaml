@@ -21,8 +21,15 @@ control:
   # The seed's bearing controller turns on the spot at every bend of a planned path; pure
   # pursuit follows the smoothed path.
   controller: pure_pursuit
+  # At a pre-grasp pose: creep onto the point within 2 cm, then turn to the pose's heading.
+  stop_position_tolerance_m: 0.02
 mission:
   strategy: autonomous
+planner:
+  # 0.1 m beyond the 0.272 m footprint: room for path following, and the 0.76 m gap between
+  # the west wall and the table (too narrow to follow a path through) is closed.
+  margin_m: 0.1
 exploration:
   coverage_goal: 0.95
   budget_s: 1500
+  inflation_radius_m: 0.45

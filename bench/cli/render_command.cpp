@@ -1,16 +1,19 @@
-// `aislebench render [SCENARIO] --episode K -o DIR`: PNG pictures of one episode. The episode
-// runs as `run` would; its true path is then replayed through the head camera and the robot's
-// perception: camera frames with the detected blobs and their block ids, and a top view of the
-// store with the true and the believed (mapped, from odometry) block positions. One function
-// per picture, so more pictures can be added beside them.
+// `aislebench render [SCENARIO] --episode K -o DIR [--what camera,top,map,plans]`: PNG pictures
+// of one episode. The episode runs as `run` would; its true path is then replayed through the
+// head camera and the robot's perception: camera frames with the detected blobs and their block
+// ids, and a top view of the store with the true and the believed (mapped, from odometry) block
+// positions. The map and plan pictures (render_map, render_plans) are drawn from the trace.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <system_error>
 
 #include "bench/cli/commands.hpp"
+#include "bench/cli/render_canvas.hpp"
+#include "bench/cli/render_map.hpp"
+#include "bench/cli/render_plans.hpp"
 #include "core/batch/episode.hpp"
 #include "core/camera/head_camera.hpp"
 #include "core/camera/llvmpipe_settings.hpp"
@@ -28,7 +31,28 @@ struct RenderArgs {
   std::string output;
   std::vector<std::string> sets;
   int every = 25;  // control steps between camera frames (25 x 32 ms = 0.8 s)
+  std::vector<std::string> what = {"all"};
 };
+
+// Which pictures to write (--what).
+struct PictureSet {
+  bool camera = false;  // camera_NNNN.png
+  bool top = false;     // top_view.png
+  bool map = false;     // map_built_vs_true.png, frontiers.png
+  bool plans = false;   // plan_NNN.png, plans_all.png
+};
+
+PictureSet pictureSet(const std::vector<std::string>& what) {
+  PictureSet p;
+  for (const std::string& w : what) {
+    const bool all = w == "all";
+    p.camera |= all || w == "camera";
+    p.top |= all || w == "top";
+    p.map |= all || w == "map";
+    p.plans |= all || w == "plans";
+  }
+  return p;
+}
 
 // What the pictures are drawn from: the scenario, the episode's blocks and its trace.
 struct EpisodeReplay {
@@ -37,14 +61,34 @@ struct EpisodeReplay {
   EpisodeTrace trace;
 };
 
-void writePng(const std::filesystem::path& path, const cv::Mat& bgr) {
-  if (!cv::imwrite(path.string(), bgr))
-    throw InputError(path.string(), 0, "-o", "cannot write the picture");
+// One camera frame, 4x enlarged, its detections boxed and labelled with the block they match (or
+// '?' for a false positive).
+void writeCameraFrame(const CameraImage& img, const std::vector<Blob>& blobs,
+                      const std::vector<BlockView>& visible, const std::filesystem::path& file) {
+  std::vector<ImageDetection> dets;
+  for (const Blob& b : blobs) dets.push_back({b.u_px, b.v_px});
+  const FrameMatch m = matchDetections(visible, dets);
+  cv::Mat rgb(img.height_px, img.width_px, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::resize(bgr, bgr, {}, 4.0, 4.0, cv::INTER_NEAREST);  // 240 x 135 is small to look at
+  for (std::size_t d = 0; d < blobs.size(); ++d) {
+    std::string label = "?";
+    for (const auto& [det, block] : m.hits)
+      if (det == static_cast<int>(d)) label = std::to_string(block);
+    const cv::Rect box(blobs[d].box.x * 4 - 2, blobs[d].box.y * 4 - 2, blobs[d].box.width * 4 + 4,
+                       blobs[d].box.height * 4 + 4);
+    const cv::Scalar colour = label == "?" ? cv::Scalar(0, 0, 255) : cv::Scalar(255, 0, 255);
+    cv::rectangle(bgr, box, colour, 2);
+    cv::putText(bgr, label, {box.x, box.y - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
+  }
+  writePng(file, bgr);
 }
 
-// Camera frames along the true path; detections boxed, labelled with the block they match
-// (or '?' for a false positive). Returns the block map built from the odometry pose.
-BlockMap writeCameraFrames(const EpisodeReplay& r, int every, const std::filesystem::path& dir) {
+// The camera along the true path, every `every` control steps; frames are written when `write`
+// is set. Returns the block map built from the odometry pose (the top view draws it).
+BlockMap replayCamera(const EpisodeReplay& r, int every, bool write,
+                      const std::filesystem::path& dir) {
   const Scenario& s = r.scenario;
   CameraRenderer renderer(s.robot.camera.width_px, s.robot.camera.height_px);
   renderer.loadScene(s.world, r.blocks);
@@ -59,68 +103,37 @@ BlockMap writeCameraFrames(const EpisodeReplay& r, int every, const std::filesys
     const CameraImage img =
         camera.capture(r.trace.truth[i].pose, r.trace.truth[i].t_s, joints, rng, &visible);
     const std::vector<Blob> blobs = detectBlobs(img, s.perception);
-    std::vector<ImageDetection> dets;
-    for (const Blob& b : blobs) dets.push_back({b.u_px, b.v_px});
-    const FrameMatch m = matchDetections(visible, dets);
-    cv::Mat rgb(img.height_px, img.width_px, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    cv::resize(bgr, bgr, {}, 4.0, 4.0, cv::INTER_NEAREST);  // 240 x 135 is small to look at
-    for (std::size_t d = 0; d < blobs.size(); ++d) {
-      if (const auto sighting =
-              localizer.locate(r.trace.odometry[i].pose, joints, blobs[d].u_px, blobs[d].v_px))
+    for (const Blob& b : blobs)
+      if (const auto sighting = localizer.locate(r.trace.odometry[i].pose, joints, b.u_px, b.v_px))
         map.add(*sighting);
-      std::string label = "?";
-      for (const auto& [det, block] : m.hits)
-        if (det == static_cast<int>(d)) label = std::to_string(block);
-      const cv::Rect box(blobs[d].box.x * 4 - 2, blobs[d].box.y * 4 - 2, blobs[d].box.width * 4 + 4,
-                         blobs[d].box.height * 4 + 4);
-      const cv::Scalar colour = label == "?" ? cv::Scalar(0, 0, 255) : cv::Scalar(255, 0, 255);
-      cv::rectangle(bgr, box, colour, 2);
-      cv::putText(bgr, label, {box.x, box.y - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
-    }
+    if (!write) continue;
     char name[64];
     std::snprintf(name, sizeof name, "camera_%04d.png", written++);
-    writePng(dir / name, bgr);
+    writeCameraFrame(img, blobs, visible, dir / name);
   }
   return map;
+}
+
+std::vector<Eigen::Vector2d> positions(const std::vector<StampedPose2>& poses) {
+  std::vector<Eigen::Vector2d> p;
+  p.reserve(poses.size());
+  for (const StampedPose2& s : poses) p.emplace_back(s.pose.x_m, s.pose.y_m);
+  return p;
 }
 
 // Top view: shelves grey, true blocks green, mapped blocks red crosses, the true path blue and
 // the odometry path orange. 50 px per metre, x right, y up.
 void writeTopView(const EpisodeReplay& r, const BlockMap& map, const std::filesystem::path& file) {
-  const World& w = r.scenario.world;
-  constexpr double kScale = 50.0;
-  const double x0 = w.floor_center_m[0] - 0.5 * w.floor_size_m[0];
-  const double y1 = w.floor_center_m[1] + 0.5 * w.floor_size_m[1];
-  cv::Mat img(static_cast<int>(w.floor_size_m[1] * kScale),
-              static_cast<int>(w.floor_size_m[0] * kScale), CV_8UC3, cv::Scalar(235, 235, 235));
-  auto px = [&](double x, double y) {
-    return cv::Point(static_cast<int>((x - x0) * kScale), static_cast<int>((y1 - y) * kScale));
-  };
-  for (const ShelfUnit& u : w.shelves) {
-    const cv::RotatedRect rr(cv::Point2f(px(u.center_m[0], u.center_m[1])),
-                             cv::Size2f(static_cast<float>(u.size_m[0] * kScale),
-                                        static_cast<float>(u.size_m[1] * kScale)),
-                             static_cast<float>(-u.yaw_rad * 180.0 / 3.141592653589793));
-    cv::Point2f c[4];
-    rr.points(c);
-    std::vector<cv::Point> poly(c, c + 4);
-    cv::fillConvexPoly(img, poly, cv::Scalar(160, 160, 160));
-  }
-  auto path = [&](const std::vector<StampedPose2>& poses, const cv::Scalar& colour) {
-    for (std::size_t i = 1; i < poses.size(); ++i)
-      cv::line(img, px(poses[i - 1].pose.x_m, poses[i - 1].pose.y_m),
-               px(poses[i].pose.x_m, poses[i].pose.y_m), colour, 1);
-  };
-  path(r.trace.truth, cv::Scalar(200, 80, 0));
-  path(r.trace.odometry, cv::Scalar(0, 140, 255));
+  TopView view(r.scenario.world, cv::Scalar(235, 235, 235));
+  drawShelves(view, r.scenario.world, cv::Scalar(160, 160, 160));
+  drawPolyline(view, positions(r.trace.truth), cv::Scalar(200, 80, 0), 1);
+  drawPolyline(view, positions(r.trace.odometry), cv::Scalar(0, 140, 255), 1);
   for (const Block& b : r.blocks)
-    cv::circle(img, px(b.center_m[0], b.center_m[1]), 6, cv::Scalar(0, 160, 0), 2);
+    cv::circle(view.image(), view.px(b.center_m[0], b.center_m[1]), 6, cv::Scalar(0, 160, 0), 2);
   for (const MappedBlock& m : map.blocks())
-    cv::drawMarker(img, px(m.position_m.x(), m.position_m.y()), cv::Scalar(0, 0, 220),
+    cv::drawMarker(view.image(), view.px(m.position_m.x(), m.position_m.y()), cv::Scalar(0, 0, 220),
                    cv::MARKER_CROSS, 12, 2);
-  writePng(file, img);
+  writePng(file, view.image());
 }
 
 int renderCommand(const RenderArgs& args) {
@@ -143,8 +156,13 @@ int renderCommand(const RenderArgs& args) {
     std::cerr << "aislebench: episode ended with an error: " << ep.row.message << "\n";
   const EpisodeReplay replay{s, drawEpisodeSetup(s, ep.row.seed).blocks, std::move(ep.trace)};
   const std::filesystem::path dir(args.output);
-  const BlockMap map = writeCameraFrames(replay, args.every, dir);
-  writeTopView(replay, map, dir / "top_view.png");
+  const PictureSet what = pictureSet(args.what);
+  if (what.camera || what.top) {
+    const BlockMap map = replayCamera(replay, args.every, what.camera, dir);
+    if (what.top) writeTopView(replay, map, dir / "top_view.png");
+  }
+  if (what.map) writeMapPictures(s, replay.trace, dir, std::cerr);
+  if (what.plans) writePlanPictures(s, replay.trace, dir, std::cerr);
   return kExitOk;
 }
 
@@ -165,6 +183,12 @@ Command addRenderCommand(CLI::App& app, const Context&) {
       ->allow_extra_args(false);
   sub->add_option("--every", args->every, "Control steps between camera frames")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--what", args->what,
+                  "Pictures to write, comma-separated: camera (frames), top (top view), map "
+                  "(built vs true map, frontiers), plans (each plan, all plans), all")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"all", "camera", "top", "map", "plans"}))
       ->capture_default_str();
   return {sub, [args] { return renderCommand(*args); }};
 }

@@ -24,7 +24,7 @@ class EpisodeLoop {
               WorkerResources* resources)
       : scenario_(scenario),
         arm_(tiagoSteelArm()),
-        world_(scenario, setup, arm_, armHoldCommand(scenario.arm),
+        world_(scenario, setup, arm_, armHoldCommand(scenario.arm, scenario.mission.strategy),
                cameraRenderer(setup.robot.camera, resources)),
         stack_(scenario, arm_, setup.seed, keep_trace),
         keep_trace_(keep_trace) {
@@ -63,6 +63,8 @@ class EpisodeLoop {
       }
       world_.command(cmd);
       const int in_basket = world_.armTruth().blocksInBasket();
+      const int collisions = world_.base().collisions();
+      const int arm_collisions = world_.armTruth().collisions();
       for (int k = 0; k < substeps_; ++k) {
         world_.step();
         const Pose2 now = world_.base().truth().pose;
@@ -71,6 +73,15 @@ class EpisodeLoop {
         distance_m_ += std::hypot(now.x_m - last.x_m, now.y_m - last.y_m);
         last = now;
       }
+      if (world_.base().collisions() > collisions) {
+        const Pose2 at = world_.base().truth().pose;
+        char text[80];
+        std::snprintf(text, sizeof text, "base collision at (%.3f, %.3f, %.3f)", at.x_m, at.y_m,
+                      at.yaw_rad);
+        addEvent(text);
+      }
+      if (world_.armTruth().collisions() > arm_collisions)
+        addEvent("arm collision: " + world_.armTruth().lastCollisionLink());
       if (world_.armTruth().blocksInBasket() > in_basket) {
         last_block_s_ = world_.time_s();
         addEvent("block in basket");
@@ -81,7 +92,9 @@ class EpisodeLoop {
         char text[96];
         std::snprintf(text, sizeof text, "grasp outcome %s: block %d, %.4f m from the grasp point",
                       g.reason.c_str(), g.block, g.miss_m);
-        addEvent(text);
+        addEvent(g.reason == "collision"
+                     ? text + std::string(" (") + world_.armTruth().lastCollisionLink() + ")"
+                     : std::string(text));
       }
     }
     run.odometry_end = stack_.odometryPose();

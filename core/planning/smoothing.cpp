@@ -1,6 +1,8 @@
 // Path smoothers (see smoothing.hpp).
 #include "core/planning/smoothing.hpp"
 
+#include <cmath>
+
 #include "core/planning/cspace.hpp"
 #include "core/planning/ompl_setup.hpp"
 #include "core/planning/seeded_ompl.hpp"
@@ -40,6 +42,11 @@ std::vector<Eigen::Vector2d> smoothPath(const BinaryGrid& cspace,
   SeededSimplifier simplifier(si, simplifier_seed);
   const auto steps = static_cast<unsigned int>(params.smoother_steps);
   if (kind == SmootherKind::Shortcut) {
+    // OMPL's automatic step count is the path's state count, so a raw RRT path of three
+    // far-apart states would get three tries. Interpolated first (a state every 4 cells), the
+    // shortcutter has states along every segment to cut between, and as many tries.
+    const double spacing_m = 4.0 * cspace.geometry.resolution_m;
+    p.interpolate(static_cast<unsigned int>(std::ceil(p.length() / spacing_m)) + 1);
     simplifier.reduceVertices(p, steps);
     simplifier.shortcutPath(p, steps);
   } else {

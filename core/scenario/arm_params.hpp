@@ -38,6 +38,9 @@ struct ArmParams {
   ArmPreset grab_high{2.68, 0.3, -1.0, -0.32, -2.07, 1.2, 2.07};
   ArmPreset grab_low{2.68, -0.4, -1.0, -0.32, -2.07, 1.2, 2.07};
   ArmPreset basket{1.6, 1.02, 0.0, 2.29, -2.07, 1.39, 2.07};
+  // The autonomous mission drives with the arm tucked (PAL's TIAGo "home" pose; its wrist stays
+  // within the base's footprint, where the basket preset reaches 0.52 m ahead of base_link).
+  ArmPreset tuck{0.2, -1.34, -0.2, 1.94, -1.57, 1.37, 0.0};
   double joint_tolerance_rad = 1e-3;   // a move is done when every joint is this close
   double stop_speed_tol_rad_s = 1e-3;  // "both wheel speeds zero", from encoder deltas
   double pre_grasp_offset_m = 0.25;    // ik: pre-grasp point this far back along the approach

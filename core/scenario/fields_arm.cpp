@@ -16,6 +16,7 @@ Table armFields(ArmParams& a) {
       arrayField("arm.presets.grab_high", a.grab_high, joint),
       arrayField("arm.presets.grab_low", a.grab_low, joint),
       arrayField("arm.presets.basket", a.basket, joint),
+      arrayField("arm.presets.tuck", a.tuck, joint),
       realField("arm.joint_tolerance_rad", a.joint_tolerance_rad, positive()),
       realField("arm.stop_speed_tol_rad_s", a.stop_speed_tol_rad_s, nonNegative()),
       realField("arm.pre_grasp_offset_m", a.pre_grasp_offset_m, closed(0.0, 0.5)),

@@ -18,6 +18,8 @@ constexpr double kPanAxisX_m = 0.128;
 constexpr double kCameraZ_m = 1.42;
 // A close-look sighting is the target when it lies this near the target's mapped position.
 constexpr double kLookGate_m = 0.3;
+// Returns to earlier exploration goals when no frontier is reachable (see explore()).
+constexpr int kMaxRecoveries = 3;
 
 std::string fmt(const char* f, double a, double b, double c = 0.0) {
   char s[128];
@@ -47,6 +49,9 @@ AutonomousMission::AutonomousMission(const Scenario& scenario, double base_heigh
       targets_(params_),
       view_(plan_, floorGeometry(plan_, scenario.mapping.resolution_m), scenario.robot.camera,
             params_.view_range_m) {
+  tuck_.joints[0] = scenario.arm.torso_m;
+  for (int i = 0; i < 7; ++i) tuck_.joints[i + 1] = scenario.arm.tuck[i];
+  tuck_.finger_m = scenario.arm.finger_open_m;
   // The robot's own coverage estimate: observed cells of the plan's free space that is
   // reachable from its given start (it knows the plan, not the true map).
   const Pose2& s = scenario.robot.start;
@@ -133,13 +138,28 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
   ExplorationGoal g;
   if (!covered && view.t_s - start_s_ < ep.budget_s)
     g = explorer_.next(view_.explorationMap(view.map->cellMap()), view.pose);
+  const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m);
+  // Frontiers left but none reachable from here (the explorer's reachable space is narrower
+  // than the planner's: seen cells only, the wider exploration inflation): back to an earlier
+  // exploration goal, which was reachable, and look again from there.
+  if (!covered && g.done && g.frontiers > 0 && recoveries_ < kMaxRecoveries && goals_.size() >= 2) {
+    const Eigen::Vector2d back =
+        goals_[goals_.size() - 2 - static_cast<std::size_t>(recoveries_) % (goals_.size() - 1)];
+    ++recoveries_;
+    if (const auto path = planner_.plan(here, back, view.t_s, "explore")) {
+      events.push_back(fmt("no reachable frontier here: back to (%.2f, %.2f)", back.x(), back.y()));
+      target_ = -1;
+      startLeg(view, *path, std::nullopt);
+      return true;
+    }
+  }
   if (covered || view.t_s - start_s_ >= ep.budget_s || g.done) {
     exploring_ = false;
     events.push_back(fmt("exploration over: map coverage %.3f, shelf fronts seen %.3f after %.1f s",
-                         cov, seen, view.t_s - start_s_));
+                         cov, seen, view.t_s - start_s_) +
+                     ", " + std::to_string(g.frontiers) + " frontiers left");
     return false;
   }
-  const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m);
   const auto goal = planner_.nearestValid(g.goal_m, BasePlanner::max_start_shift_m);
   goals_.push_back(g.goal_m);
   const auto path = goal ? planner_.plan(here, *goal, view.t_s, "explore") : std::nullopt;
@@ -191,16 +211,45 @@ std::optional<GraspRequest> AutonomousMission::closeLook(const MissionView& view
 }
 
 void AutonomousMission::failAttempt(const MissionView& view, const char* why,
-                                    std::vector<std::string>& events) {
+                                    std::vector<std::string>& events, bool move_base) {
   targets_.markFailed(target_, view.perception->map());
   events.push_back(std::string("grasp attempt failed: ") + why);
-  if (targets_.status(target_) == TargetStatus::Open) {
+  if (targets_.status(target_) != TargetStatus::Open) {
+    events.push_back("block given up");
+    stow(view);
+    return;
+  }
+  if (!move_base) {
     phase_ = Phase::Look;  // try again from where the base stands
     look_start_s_ = view.t_s;
-  } else {
-    events.push_back("block given up");
-    phase_ = Phase::Decide;
+    return;
   }
+  // The arm found no way to the block from here: the next attempt stands a little further
+  // along the shelf front (alternately back and ahead), after the arm is tucked.
+  const int k = targets_.attempts(target_);
+  AutonomyParams shifted = params_;
+  shifted.block_ahead_m += (k % 2 == 1 ? -0.1 : 0.1) * ((k + 1) / 2);
+  const auto valid = [this](const Eigen::Vector2d& p) { return planner_.valid(p); };
+  repose_ = shelfPregraspPose(target_m_.head<2>(),
+                              *shelfUnitAt(plan_, target_m_.x(), target_m_.y()), shifted, valid);
+  stow(view);
+}
+
+bool AutonomousMission::driveToRepose(const MissionView& view, std::vector<std::string>& events) {
+  const Pose2 goal = *repose_;
+  repose_.reset();
+  const auto path =
+      planner_.plan({view.pose.x_m, view.pose.y_m}, {goal.x_m, goal.y_m}, view.t_s, "pregrasp");
+  if (!path) return false;
+  events.push_back(fmt("new pre-grasp pose (%.3f, %.3f, %.3f)", goal.x_m, goal.y_m, goal.yaw_rad));
+  startLeg(view, *path, goal.yaw_rad);
+  return true;
+}
+
+// After a grasp the arm is over the basket: tuck it before the base drives on.
+void AutonomousMission::stow(const MissionView& view) {
+  phase_ = Phase::Stow;
+  stow_start_s_ = view.t_s;
 }
 
 MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::string>& events) {
@@ -256,15 +305,31 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
     }
     case Phase::Grasp:
       if (view.grasp_closings == closings_before_) {
-        failAttempt(view, "no arm motion reached the block", events);
+        failAttempt(view, "no arm motion reached the block", events, true);
       } else if (view.last_grasp_believed) {
         targets_.markCollected(target_, view.perception->map());
         events.push_back("block believed collected");
-        phase_ = Phase::Decide;
+        stow(view);
       } else {
         failAttempt(view, "gripper closed on nothing", events);
       }
       break;
+    case Phase::Stow: {
+      out.arm = tuck_;
+      double off = 0.0;
+      for (std::size_t i = 0; i < tuck_.joints.size(); ++i)
+        off = std::max(off, std::abs(view.arm.joints[i] - tuck_.joints[i]));
+      // The grasp machine's own move timeout bounds the wait.
+      if ((off < scenario_.arm.joint_tolerance_rad && !view.arm.moving) ||
+          view.t_s - stow_start_s_ > scenario_.arm.move_timeout_s) {
+        phase_ = Phase::Decide;
+        if (repose_ && !driveToRepose(view, events)) {
+          targets_.giveUp(target_, view.perception->map());
+          events.push_back("block given up: no path to a new pre-grasp pose");
+        }
+      }
+      break;
+    }
     case Phase::Finished:
       break;
   }

@@ -33,6 +33,7 @@ struct MissionView {
   WheelSpeeds measured;
   const OccupancyGrid* map = nullptr;  // the built map (mapping.enabled)
   const BlockPerception* perception = nullptr;
+  ArmReading arm;                    // the arm's joint readings
   int grasp_closings = 0;            // gripper closings so far (GraspMachine::attempts)
   bool last_grasp_believed = false;  // the gripper stalled on something in the last closing
 };
@@ -41,6 +42,7 @@ struct MissionOutput {
   WheelCommand wheels;
   std::optional<GraspRequest> grasp;  // start this grasp now (the base is commanded to rest)
   std::optional<HeadCommand> head;
+  std::optional<ArmCommand> arm;
 };
 
 class AutonomousMission {
@@ -60,7 +62,7 @@ class AutonomousMission {
   const std::vector<Eigen::Vector2d>& drivenPaths() const { return driven_; }
 
  private:
-  enum class Phase { Decide, Drive, Look, Grasp, Finished };
+  enum class Phase { Decide, Drive, Look, Grasp, Stow, Finished };
 
   void decide(const MissionView& view, std::vector<std::string>& events);
   bool goForBlock(const MissionView& view, std::vector<std::string>& events);
@@ -70,13 +72,20 @@ class AutonomousMission {
   std::optional<GraspRequest> closeLook(const MissionView& view) const;
   HeadCommand lookAt(const Pose2& base, const Eigen::Vector3d& block_m) const;
   double coverage(const OccupancyGrid& map) const;
-  void failAttempt(const MissionView& view, const char* why, std::vector<std::string>& events);
+  // One failed attempt: retry in place, or (move_base) from a pose shifted along the front.
+  void failAttempt(const MissionView& view, const char* why, std::vector<std::string>& events,
+                   bool move_base = false);
+  bool driveToRepose(const MissionView& view, std::vector<std::string>& events);
+  void stow(const MissionView& view);
 
   const Scenario& scenario_;
   AutonomyParams params_;
   World plan_;
   double base_height_m_;
   HeadCommand rest_head_;
+  ArmCommand tuck_;
+  double stow_start_s_ = 0.0;
+  std::optional<Pose2> repose_;  // after the stow: drive here for the next attempt
   BasePlanner planner_;
   Explorer explorer_;
   RouteFollower follower_;
@@ -86,6 +95,7 @@ class AutonomousMission {
   std::vector<std::uint8_t> reachable_;  // plan free space reachable from the start
   std::size_t reachable_cells_ = 0;
   bool exploring_ = true;
+  int recoveries_ = 0;
   double start_s_ = -1.0;
   Phase phase_ = Phase::Decide;
   int target_ = -1;  // block map entry of the current trip, -1 while exploring

@@ -20,10 +20,11 @@ std::uint64_t stackSeed(std::uint64_t episode_seed, int k) {
 
 }  // namespace
 
-ArmCommand armHoldCommand(const ArmParams& arm) {
+ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
+  const ArmPreset& q = mission == MissionKind::Autonomous ? arm.tuck : arm.basket;
   ArmCommand c;
   c.joints[0] = arm.torso_m;
-  for (int i = 0; i < 7; ++i) c.joints[i + 1] = arm.basket[i];
+  for (int i = 0; i < 7; ++i) c.joints[i + 1] = q[i];
   c.finger_m = arm.finger_open_m;
   return c;
 }
@@ -33,7 +34,8 @@ RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint6
     : scenario_(scenario),
       odometry_(scenario.odometry),
       follower_(scenario.control, scenario.odometry),
-      grasp_(arm, scenario.arm, armHoldCommand(scenario.arm), stackSeed(episode_seed, 0)),
+      grasp_(arm, scenario.arm, armHoldCommand(scenario.arm, scenario.mission.strategy),
+             stackSeed(episode_seed, 0)),
       model_(scenario, scenario.robot.start, stackSeed(episode_seed, 1)) {
   if (scenario.robot.camera.enabled)
     perception_.emplace(scenario.world, scenario.robot.camera, scenario.perception);
@@ -91,11 +93,13 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     view.measured = odometry_.measuredSpeeds();
     view.map = model_.map();
     view.perception = &*perception_;
+    view.arm = sensors.arm();
     view.grasp_closings = grasp_.attempts();
     view.last_grasp_believed = grasp_.lastGraspBelieved();
     MissionOutput out = mission_->step(view, events);
     applied_ = out.wheels;
     cmd.head = out.head;
+    cmd.arm = out.arm;
     if (out.grasp) grasp_.begin(*out.grasp, encoders_.t_s);
   } else if (grasp_.idle()) {
     std::string event;

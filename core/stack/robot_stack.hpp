@@ -71,8 +71,9 @@ class RobotStack {
   double lidar_min_range_m_ = std::numeric_limits<double>::infinity();
 };
 
-// The arm command in force while the base drives: the seed's basket preset, gripper open.
-ArmCommand armHoldCommand(const ArmParams& arm);
+// The arm command in force while the base drives, gripper open: the seed's basket preset, or
+// for the autonomous mission the tuck preset.
+ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission = MissionKind::Waypoints);
 
 // The mission's waypoints (odometry frame) as a route: grasp waypoints (action ≥ 0) are stops.
 std::vector<RoutePoint> waypointRoute(const MissionParams& mission);
