@@ -12,20 +12,25 @@ Field waypointsField(std::vector<Waypoint>& ref) {
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
     ref.clear();
     if (n.IsNull()) return;
-    if (!n.IsSequence()) r.fail(n, key, "expected a list of [x, y] or [x, y, action]");
+    if (!n.IsSequence())
+      r.fail(n, key, "expected a list of [x, y], [x, y, action] or [x, y, action, heading]");
     for (std::size_t i = 0; i < n.size(); ++i) {
       const YAML::Node e = n[i];
       const Reader er = r.child(e);
       const std::string k = key + "[" + std::to_string(i) + "]";
-      if (!e.IsSequence() || e.size() < 2 || e.size() > 3) {
-        er.fail(e, k, "a waypoint is [x_m, y_m] or [x_m, y_m, action]");
+      if (!e.IsSequence() || e.size() < 2 || e.size() > 4) {
+        er.fail(e, k,
+                "a waypoint is [x_m, y_m], [x_m, y_m, action] or [x_m, y_m, action, heading_rad]");
       }
       Waypoint w;
       w.x_m = er.child(e[0]).real(e[0], k, anyValue());
       w.y_m = er.child(e[1]).real(e[1], k, anyValue());
-      if (e.size() == 3) {
+      if (e.size() >= 3) {
         const Reader ar = er.child(e[2]);
         w.action = ar.integer(e[2], k, closed(-1, 1));  // -1 turn only, 1 high block, 0 low block
+      }
+      if (e.size() == 4) {  // the heading to stop at, odometry frame
+        w.heading_rad = er.child(e[3]).real(e[3], k, closed(-6.283185307179586, 6.283185307179586));
       }
       ref.push_back(w);
     }
@@ -33,7 +38,9 @@ Field waypointsField(std::vector<Waypoint>& ref) {
   f.text = [&ref] {
     std::string s;
     for (const Waypoint& w : ref) {
-      s += "[" + numberText(w.x_m) + "," + numberText(w.y_m) + "," + std::to_string(w.action) + "]";
+      s += "[" + numberText(w.x_m) + "," + numberText(w.y_m) + "," + std::to_string(w.action);
+      if (w.heading_rad) s += "," + numberText(*w.heading_rad);  // absent: the 3-element text
+      s += "]";
     }
     return s;
   };
@@ -94,6 +101,12 @@ Table scenarioFields(Scenario& s) {
       realField("control.lookahead_m", c.lookahead_m, pos),
       realField("control.heading_kp", c.heading_kp, nonneg),
       realField("control.max_accel_m_s2", c.max_accel_m_s2, pos),
+      realField("control.stop_position_tolerance_m", c.stop_position_tolerance_m, nonneg),
+      realField("control.stop_heading_tolerance_rad", c.stop_heading_tolerance_rad, pos),
+      realField("control.stop_turn_gain", c.stop_turn_gain, pos),
+      realField("control.creep_gain", c.creep_gain, pos),
+      realField("control.creep_speed_rad_s", c.creep_speed_rad_s, pos),
+      realField("control.stop_min_speed_rad_s", c.stop_min_speed_rad_s, nonneg),
 
       enumField("mission.strategy", m.strategy,
                 {{"waypoints", MissionKind::Waypoints},
@@ -102,12 +115,13 @@ Table scenarioFields(Scenario& s) {
       waypointsField(m.waypoints),
       realField("mission.square.side_m", m.square.side_m, pos),
       intField("mission.square.runs_per_direction", m.square.runs_per_direction, closed(1, 1000)),
-      enumField("mission.autonomous.order", m.autonomous.order,
-                {{"nearest", BlockOrder::Nearest}, {"tour", BlockOrder::Tour}}),
-      realField("mission.autonomous.standoff_m", m.autonomous.standoff_m, pos),
+      realField("mission.autonomous.front_clearance_m", m.autonomous.front_clearance_m, pos),
+      realField("mission.autonomous.block_ahead_m", m.autonomous.block_ahead_m, anyValue()),
       intField("mission.autonomous.attempts_per_block", m.autonomous.attempts_per_block,
                closed(1, 100)),
       intField("mission.autonomous.min_sightings", m.autonomous.min_sightings, closed(1, 1000)),
+      realField("mission.autonomous.view_range_m", m.autonomous.view_range_m, pos),
+      realField("mission.autonomous.leg_speed_m_s", m.autonomous.leg_speed_m_s, pos),
       realField("mission.autonomous.look_settle_s", m.autonomous.look_settle_s, nonneg),
       realField("mission.autonomous.look_timeout_s", m.autonomous.look_timeout_s, pos),
       realField("mission.autonomous.explore_first_s", m.autonomous.explore_first_s, nonneg),

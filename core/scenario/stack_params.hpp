@@ -2,6 +2,7 @@
 // and how it drives. None of these change the simulated world.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,18 @@ struct ControlParams {
   double lookahead_m = 0.4;                // pure pursuit
   double heading_kp = 3.0;                 // pure pursuit: turn rate per rad of heading error on the spot
   double max_accel_m_s2 = 0.4;             // the better controller's speed ramp
+  // Stops with a heading (grasp poses), for either controller: after coming to rest, creep onto
+  // the point while it is farther than stop_position_tolerance_m (0 = stay where the controller
+  // stopped), then turn on the spot to the heading until within stop_heading_tolerance_rad.
+  // Both moves are proportional (gains in 1/s: yaw rate per rad, speed per m left) and slow
+  // next to the wheels' lag, between stop_min_speed_rad_s and turn_speed_rad_s /
+  // creep_speed_rad_s of wheel speed.
+  double stop_position_tolerance_m = 0.0;
+  double stop_heading_tolerance_rad = 0.003;
+  double stop_turn_gain = 0.7;
+  double creep_gain = 1.0;
+  double creep_speed_rad_s = 1.0;
+  double stop_min_speed_rad_s = 0.02;
 };
 
 enum class MissionKind { Waypoints, Square, Autonomous };
@@ -43,6 +56,9 @@ struct Waypoint {
   double x_m = 0.0;  // odometry frame: origin = start pose, x forward
   double y_m = 0.0;
   int action = -1;
+  // Optional 4th element: the heading to turn to on arrival (odometry frame, rad). A waypoint
+  // with a heading is a stop even when its action is -1.
+  std::optional<double> heading_rad;
 };
 
 struct SquareParams {
@@ -50,14 +66,17 @@ struct SquareParams {
   int runs_per_direction = 5;
 };
 
-enum class BlockOrder { Nearest, Tour };
-
 // The autonomous mission (core/stack/autonomous_mission.hpp): explore, map blocks, collect them.
 struct AutonomyParams {
-  BlockOrder order = BlockOrder::Nearest;  // next block: nearest by path, or a greedy+2-opt tour
-  double standoff_m = 0.75;       // pre-grasp pose: base centre this far from the block
-  int attempts_per_block = 2;     // grasp attempts before a block is given up
+  // Pre-grasp pose: the base faces along the shelf front with the shelf on its left (where the
+  // arm reaches, as at the seed's grab stops), its centre front_clearance_m from the front and
+  // the block block_ahead_m ahead of it.
+  double front_clearance_m = 0.45;
+  double block_ahead_m = 0.5;
+  int attempts_per_block = 3;     // grasp attempts before a block is given up
   int min_sightings = 2;          // a mapped block is a target after this many sightings
+  double view_range_m = 2.5;      // a shelf front counts as seen by the camera within this
+  double leg_speed_m_s = 0.2;     // a drive leg is abandoned after path length / this + 30 s
   double look_settle_s = 0.6;     // at the pre-grasp pose: wait this long before the close look
   double look_timeout_s = 4.0;    // no sighting of the block by then: the attempt fails
   double explore_first_s = 0.0;   // explore at least this long before collecting blocks

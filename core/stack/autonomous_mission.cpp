@@ -146,7 +146,9 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
     const Eigen::Vector2d back =
         goals_[goals_.size() - 2 - static_cast<std::size_t>(recoveries_) % (goals_.size() - 1)];
     ++recoveries_;
-    if (const auto path = planner_.plan(here, back, view.t_s, "explore")) {
+    const auto valid_back = planner_.nearestValid(back, BasePlanner::max_start_shift_m);
+    if (const auto path =
+            valid_back ? planner_.plan(here, *valid_back, view.t_s, "explore") : std::nullopt) {
       events.push_back(fmt("no reachable frontier here: back to (%.2f, %.2f)", back.x(), back.y()));
       target_ = -1;
       startLeg(view, *path, std::nullopt);

@@ -1,22 +1,41 @@
 // Route following; see route_follower.hpp.
 #include "core/stack/route_follower.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ab {
 namespace {
 // Wheels count as stopped below this measured speed (encoder ticks make "exactly 0" too strict).
 constexpr double kStoppedRadS = 0.02;
+// A stop's fine moves are bounded so that a base that cannot settle (pushed, blocked) still ends
+// its stop: at most this many moves, each at most this long.
+constexpr int kMaxFineMoves = 12;
+constexpr double kMoveLimitS = 30.0;
+// A creep ends this close to its goal along the line: the last millimetre is left to the
+// wheels' coasting after the (by then tiny) command goes to zero.
+constexpr double kCreepDoneM = 0.001;
+// The creep turns to the heading first when it is this far off, steers onto the heading's line
+// over this look-ahead with at most this angle and this yaw-rate gain (1/s), and backs off this
+// far for a run-up when a lateral offset is left with the point too near along the line.
+constexpr double kCreepAlignRad = 0.2;
+constexpr double kCreepLookaheadM = 0.04;
+constexpr double kMaxSteerRad = 0.5;
+constexpr double kCreepSteerGain = 2.0;
+constexpr double kRunUpM = 0.1;
 }  // namespace
 
 RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams& odometry)
-    : control_(control), controller_(makeController(control, odometry)) {}
+    : control_(control),
+      wheel_radius_m_(odometry.wheel_radius_m),
+      track_m_(odometry.track_m),
+      controller_(makeController(control, odometry)) {}
 
 void RouteFollower::start(std::vector<RoutePoint> route, const Point2& from) {
   route_ = std::move(route);
   index_ = 0;
   segment_start_ = from;
-  halting_ = false;
+  phase_ = Phase::Drive;
   reached_ = 0;
   stopped_action_.reset();
   controller_->beginSegment();
@@ -35,16 +54,106 @@ bool RouteFollower::reachedCurrent(const Pose2& pose) const {
          std::hypot(dx, dy) < 2.0 * control_.lookahead_m;
 }
 
+WheelCommand RouteFollower::wheels(double v_m_s, double yaw_rate_rad_s) const {
+  return {(v_m_s - 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_,
+          (v_m_s + 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_};
+}
+
+WheelCommand RouteFollower::turnCommand(double error_rad) const {
+  // Wheel speed of a spin at the proportional yaw rate. The rate is kept slow next to the
+  // slower wheel's lag (gain × tau well under 1), so the turn creeps onto the heading instead
+  // of coasting past it; the minimum keeps the last fraction of a degree from taking forever.
+  const double rate = control_.stop_turn_gain * std::abs(error_rad);
+  const double wheel = std::clamp(rate * 0.5 * track_m_ / wheel_radius_m_,
+                                  control_.stop_min_speed_rad_s, control_.turn_speed_rad_s);
+  return error_rad > 0.0 ? WheelCommand{-wheel, wheel} : WheelCommand{wheel, -wheel};
+}
+
+void RouteFollower::beginMove(Phase phase) {
+  phase_ = phase;
+  move_time_s_ = 0.0;
+  ++moves_;
+}
+
+RouteFollower::LineOffset RouteFollower::lineOffset(const Pose2& pose) const {
+  const RoutePoint& p = route_[index_ - 1];
+  const double c = std::cos(*p.heading_rad), s = std::sin(*p.heading_rad);
+  const double dx = pose.x_m - p.at.x_m, dy = pose.y_m - p.at.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+WheelCommand RouteFollower::settle(const Pose2& pose, double dt_s, std::string* event) {
+  const RoutePoint& p = route_[index_ - 1];
+  if (p.heading_rad && moves_ < kMaxFineMoves) {
+    const double heading_error = wrapAngle(*p.heading_rad - pose.yaw_rad);
+    const LineOffset off = lineOffset(pose);
+    const double tol = control_.stop_position_tolerance_m;
+    if (tol > 0.0 && std::hypot(off.along_m, off.lateral_m) > tol) {
+      if (std::abs(heading_error) > kCreepAlignRad) {
+        beginMove(Phase::Turn);  // square to the line first; the creep follows
+      } else {
+        // Creep along the heading's line onto the point, steering out the lateral offset on
+        // the way; with the robot less than half a run-up behind the point (or past it) for
+        // that, back off to a run-up first.
+        const bool run_up = std::abs(off.lateral_m) > 0.5 * tol && off.along_m > -0.5 * kRunUpM;
+        creep_to_m_ = run_up ? -kRunUpM : 0.0;
+        beginMove(Phase::Creep);
+      }
+      return fineMove(pose, dt_s);
+    }
+    if (std::abs(heading_error) > control_.stop_heading_tolerance_rad) {
+      beginMove(Phase::Turn);
+      return fineMove(pose, dt_s);
+    }
+  }
+  phase_ = Phase::Drive;
+  stopped_action_ = p.action;
+  if (event) *event = "stopped at point " + std::to_string(index_ - 1);
+  return {};
+}
+
+WheelCommand RouteFollower::fineMove(const Pose2& pose, double dt_s) {
+  move_time_s_ += dt_s;
+  const double heading_rad = *route_[index_ - 1].heading_rad;
+  if (phase_ == Phase::Turn) {
+    const double error_rad = wrapAngle(heading_rad - pose.yaw_rad);
+    if (std::abs(error_rad) > control_.stop_heading_tolerance_rad && move_time_s_ < kMoveLimitS)
+      return turnCommand(error_rad);
+    phase_ = Phase::Halt;
+    return {};
+  }
+  // Creep: a speed proportional to what is left along the line (forwards or backwards), the
+  // yaw steered to bring the lateral offset to zero over a short look-ahead.
+  const LineOffset off = lineOffset(pose);
+  const double left_m = creep_to_m_ - off.along_m;
+  if (std::abs(left_m) <= kCreepDoneM || move_time_s_ >= kMoveLimitS) {
+    phase_ = Phase::Halt;
+    return {};
+  }
+  const double dir = left_m > 0.0 ? 1.0 : -1.0;
+  const double speed_m_s = std::clamp(control_.creep_gain * std::abs(left_m),
+                                      control_.stop_min_speed_rad_s * wheel_radius_m_,
+                                      control_.creep_speed_rad_s * wheel_radius_m_);
+  // Forwards the nose turns towards the line; backwards away from it, so the tail swings in.
+  const double steer_rad =
+      std::clamp(std::atan(off.lateral_m / kCreepLookaheadM), -kMaxSteerRad, kMaxSteerRad);
+  const double yaw_error = wrapAngle(heading_rad - dir * steer_rad - pose.yaw_rad);
+  return wheels(dir * speed_m_s, kCreepSteerGain * yaw_error);
+}
+
 WheelCommand RouteFollower::step(const Pose2& pose, const WheelSpeeds& measured, double dt_s,
                                  std::string* event) {
-  if (halting_) {
-    if (std::abs(measured.left_rad_s) < kStoppedRadS &&
-        std::abs(measured.right_rad_s) < kStoppedRadS) {
-      halting_ = false;
-      stopped_action_ = route_[index_ - 1].action;
-      if (event) *event = "stopped at point " + std::to_string(index_ - 1);
-    }
-    return {};
+  switch (phase_) {
+    case Phase::Halt:
+      if (std::abs(measured.left_rad_s) >= kStoppedRadS ||
+          std::abs(measured.right_rad_s) >= kStoppedRadS)
+        return {};
+      return settle(pose, dt_s, event);
+    case Phase::Creep:
+    case Phase::Turn:
+      return fineMove(pose, dt_s);
+    case Phase::Drive:
+      break;
   }
   if (index_ >= route_.size()) return {};
   if (reachedCurrent(pose)) {
@@ -53,10 +162,15 @@ WheelCommand RouteFollower::step(const Pose2& pose, const WheelSpeeds& measured,
       *event = "reached point " + std::to_string(index_) + " action " + std::to_string(p.action);
     ++reached_;
     segment_start_ = p.at;
-    halting_ = p.stop || index_ + 1 == route_.size();
+    const bool halt = p.stop || index_ + 1 == route_.size();
     ++index_;
     controller_->beginSegment();
-    if (halting_ || index_ >= route_.size()) return {};
+    if (halt) {
+      phase_ = Phase::Halt;
+      moves_ = 0;
+      return {};
+    }
+    if (index_ >= route_.size()) return {};
   }
   const RoutePoint& p = route_[index_];
   ControlInput in;

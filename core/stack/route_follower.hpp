@@ -1,5 +1,6 @@
 // Drives a route of points in the odometry frame with a controller: segment by segment, coming
-// to rest (both measured wheel speeds zero, the seed's Stop state) where a point asks for it.
+// to rest (both measured wheel speeds zero, the seed's Stop state) where a point asks for it,
+// and at a stop with a heading settling onto the point's pose with slow fine moves.
 #pragma once
 
 #include <memory>
@@ -17,8 +18,9 @@ struct RoutePoint {
   bool stop = false;  // come to rest here before going on (grasp waypoints, the route's end)
   int action = -1;    // the seed's waypoint action, carried for the mission
   // A stop point with a heading (route frame): after arriving, turn on the spot to it before
-  // coming to rest (a grasp needs the base square to the shelf).
-  std::optional<double> heading_rad;
+  // coming to rest (a grasp needs the base square to the shelf). With
+  // control.stop_position_tolerance_m > 0 the robot first creeps onto the point as well.
+  std::optional<double> heading_rad = std::nullopt;
 };
 
 class RouteFollower {
@@ -31,23 +33,48 @@ class RouteFollower {
   WheelCommand step(const Pose2& pose, const WheelSpeeds& measured, double dt_s,
                     std::string* event);
 
-  bool done() const { return index_ >= route_.size() && !halting_; }
+  bool done() const { return index_ >= route_.size() && phase_ == Phase::Drive; }
   // The action of the point where the robot has just come to rest (once per stop), else
   // nullopt. The mission acts on it (the seed's grasp) before stepping the follower again.
   std::optional<int> takeStop() { return std::exchange(stopped_action_, std::nullopt); }
   int reached() const { return reached_; }
 
  private:
+  // Drive: the controller follows the segment. Halt: zero command until both wheels are at
+  // rest. At a stop with a heading, then (each move ends in Halt): Creep (along the heading's
+  // line through the point, forwards or backwards, steering out the lateral offset) while the
+  // point is farther than the position tolerance; Turn (on the spot to the heading).
+  enum class Phase { Drive, Halt, Creep, Turn };
+  struct LineOffset {
+    double along_m = 0.0;    // ahead of the point along the heading
+    double lateral_m = 0.0;  // left of the heading's line through the point
+  };
+
   bool reachedCurrent(const Pose2& pose) const;
+  // At rest at the current stop: the next fine move, or the end of the stop.
+  WheelCommand settle(const Pose2& pose, double dt_s, std::string* event);
+  WheelCommand fineMove(const Pose2& pose, double dt_s);
+  void beginMove(Phase phase);
+  LineOffset lineOffset(const Pose2& pose) const;  // of the current stop with a heading
+  // Proportional turn on the spot towards `error_rad`, between the minimum and turn speed.
+  WheelCommand turnCommand(double error_rad) const;
+  // Wheel speeds for a forward speed and yaw rate with the believed wheel radius and track.
+  WheelCommand wheels(double v_m_s, double yaw_rate_rad_s) const;
 
   ControlParams control_;
+  double wheel_radius_m_;
+  double track_m_;
   std::unique_ptr<Controller> controller_;
   std::vector<RoutePoint> route_;
   std::size_t index_ = 0;
   Point2 segment_start_;
-  bool halting_ = false;
+  Phase phase_ = Phase::Drive;
   int reached_ = 0;
   std::optional<int> stopped_action_;
+  // The current stop's fine moves.
+  double creep_to_m_ = 0.0;  // the creep's goal along the line (0 = the point, < 0 behind it)
+  double move_time_s_ = 0.0;
+  int moves_ = 0;
 };
 
 }  // namespace ab
