@@ -6,7 +6,7 @@ target_include_directories(ab_camera_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ab_camera_model PUBLIC ab_geom Eigen3::Eigen)
 
 ab_module(camera
-  SOURCES scene_mesh.cpp camera_renderer.cpp llvmpipe_settings.cpp block_visibility.cpp
-          head_camera.cpp
+  SOURCES scene_mesh.cpp part_culling.cpp draw_runs.cpp camera_renderer.cpp llvmpipe_settings.cpp
+          block_visibility.cpp head_camera.cpp
   DEPS ab_camera_model ab_scenario ab_score ab_geom ab_rng ab_io PkgConfig::OSMESA
        Eigen3::Eigen)

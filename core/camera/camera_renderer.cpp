@@ -1,15 +1,16 @@
-// OSMesa context, scene upload as a display list, and the pinhole projection in GL terms; see
-// camera_renderer.hpp.
+// OSMesa context, scene upload as a vertex buffer, per-frame culling to draw ranges, and the
+// pinhole projection in GL terms; see camera_renderer.hpp.
 #include "core/camera/camera_renderer.hpp"
 
+#define GL_GLEXT_PROTOTYPES 1  // buffer objects (GL 1.5) are exported by libOSMesa
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 
 #include <stdexcept>
 #include <string>
 
 #include "core/camera/llvmpipe_settings.hpp"
-#include "core/camera/scene_mesh.hpp"
 
 namespace ab {
 namespace {
@@ -20,6 +21,25 @@ constexpr double kFar_m = 40.0;
 constexpr float kClearRgb[3] = {0.2f, 0.2f, 0.25f};
 
 OSMesaContext ctx(void* p) { return static_cast<OSMesaContext>(p); }
+
+// Fills `vbo` with the vertices' positions, then their colours (the layout bindArrays expects).
+void upload(unsigned vbo, const std::vector<float>& xyz, const std::vector<std::uint8_t>& rgba,
+            GLenum usage) {
+  const auto xyz_bytes = static_cast<GLsizeiptr>(xyz.size() * sizeof(float));
+  const auto rgba_bytes = static_cast<GLsizeiptr>(rgba.size());
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, xyz_bytes + rgba_bytes, nullptr, usage);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, xyz_bytes, xyz.data());
+  glBufferSubData(GL_ARRAY_BUFFER, xyz_bytes, rgba_bytes, rgba.data());
+}
+
+// Points GL's vertex and colour arrays at `vertices` vertices laid out as upload() lays them.
+void bindArrays(unsigned vbo, std::size_t vertices) {
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glVertexPointer(3, GL_FLOAT, 0, nullptr);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0,
+                 reinterpret_cast<const void*>(vertices * 3 * sizeof(float)));
+}
 
 }  // namespace
 
@@ -61,7 +81,8 @@ CameraRenderer::CameraRenderer(int width_px, int height_px)
 CameraRenderer::~CameraRenderer() {
   if (!context_) return;
   makeCurrent();
-  if (list_) glDeleteLists(list_, 1);
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (stream_) glDeleteBuffers(1, &stream_);
   OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
   OSMesaDestroyContext(ctx(context_));
 }
@@ -74,20 +95,13 @@ void CameraRenderer::makeCurrent() {
 }
 
 void CameraRenderer::loadScene(const World& world, const std::vector<Block>& blocks) {
-  const SceneMesh mesh = buildStoreMesh(world, blocks);
+  mesh_ = buildStoreMesh(world, blocks);
   makeCurrent();
-  if (list_) glDeleteLists(list_, 1);
-  list_ = glGenLists(1);
-  // The arrays are read when the list is compiled: the mesh may go away afterwards.
+  if (!vbo_) glGenBuffers(1, &vbo_);
+  if (!stream_) glGenBuffers(1, &stream_);
+  upload(vbo_, mesh_.xyz, mesh_.rgba, GL_STATIC_DRAW);  // GL copies the data
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, mesh.xyz.data());
-  glColorPointer(4, GL_UNSIGNED_BYTE, 0, mesh.rgba.data());
-  glNewList(list_, GL_COMPILE);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.vertices()));
-  glEndList();
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 void CameraRenderer::render(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,
@@ -115,11 +129,37 @@ void CameraRenderer::render(const PinholeIntrinsics& k, const Eigen::Isometry3d&
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(view.data());
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (list_) glCallList(list_);
+  drawParts(k, world_camera, proj * view);
   glFinish();
   out.width_px = width_px_;
   out.height_px = height_px_;
   out.rgba = buffer_;
+}
+
+void CameraRenderer::drawParts(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,
+                               const Eigen::Matrix4d& clip_from_world) {
+  const std::size_t n = mesh_.vertices();
+  parts_drawn_ = 0;
+  if (n == 0) return;
+  if (!culling_) {
+    parts_drawn_ = mesh_.parts.size();
+    bindArrays(vbo_, n);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(n));
+    return;
+  }
+  parts_drawn_ = cullParts(mesh_.parts, k, world_camera, kNear_m, kFar_m, faces_, visible_);
+  buildRunDraws(mesh_, visible_, clip_from_world, stream_xyz_, stream_rgba_, draws_);
+  const std::size_t streamed = stream_xyz_.size() / 3;
+  if (streamed > 0) upload(stream_, stream_xyz_, stream_rgba_, GL_STREAM_DRAW);
+  unsigned bound = 0;
+  for (const RunDraw& d : draws_) {
+    const unsigned vbo = d.from_mesh ? vbo_ : stream_;
+    if (vbo != bound) {
+      bindArrays(vbo, d.from_mesh ? n : streamed);
+      bound = vbo;
+    }
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(d.first), static_cast<GLsizei>(d.count));
+  }
 }
 
 }  // namespace ab

@@ -8,6 +8,9 @@
 #include <vector>
 
 #include "core/camera/camera_model.hpp"
+#include "core/camera/draw_runs.hpp"
+#include "core/camera/part_culling.hpp"
+#include "core/camera/scene_mesh.hpp"
 #include "core/scenario/world.hpp"
 
 namespace ab {
@@ -35,21 +38,41 @@ class CameraRenderer {
   void loadScene(const World& world, const std::vector<Block>& blocks);
 
   // Renders the loaded scene seen by a camera with optical frame `world_camera` (x right, y down,
-  // z forward). `k` must match the renderer's size.
+  // z forward). `k` must match the renderer's size. Parts of the scene that cannot show (outside
+  // the view, or behind a shelf's back panel or a wall) are skipped: the pixels are the same as
+  // drawing everything (part_culling.hpp and draw_runs.hpp say why).
   void render(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,
               RenderedFrame& out);
+
+  // Culling is on by default; off draws every part (tests compare the two).
+  void setCulling(bool on) { culling_ = on; }
+  // Parts of the scene drawn by the last render, of partCount() loaded.
+  std::size_t partsDrawn() const { return parts_drawn_; }
+  std::size_t partCount() const { return mesh_.parts.size(); }
 
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }
 
  private:
   void makeCurrent();
+  void drawParts(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,
+                 const Eigen::Matrix4d& clip_from_world);
 
   int width_px_;
   int height_px_;
   void* context_ = nullptr;  // OSMesaContext, kept opaque so users need no GL headers
   std::vector<std::uint8_t> buffer_;
-  unsigned list_ = 0;  // display list holding the scene's triangles
+  unsigned vbo_ = 0;     // the scene's positions, then its colours
+  unsigned stream_ = 0;  // the same layout, refilled per frame with the culled runs' vertices
+  SceneMesh mesh_;       // kept: culled runs are rebuilt from it
+  bool culling_ = true;
+  std::size_t parts_drawn_ = 0;
+  // Per-frame scratch, kept to avoid allocations.
+  std::vector<OccluderFace> faces_;
+  std::vector<std::uint8_t> visible_;
+  std::vector<float> stream_xyz_;
+  std::vector<std::uint8_t> stream_rgba_;
+  std::vector<RunDraw> draws_;
 };
 
 }  // namespace ab

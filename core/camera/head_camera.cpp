@@ -30,16 +30,21 @@ CameraImage HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJo
   const std::size_t n = static_cast<std::size_t>(image.width_px) * image.height_px;
   image.rgb.resize(3 * n);
   const bool noisy = noise_std_ > 0.0;
+  // Local pointers and copies: byte stores may alias the members, which the compiler would
+  // otherwise reload for every byte.
+  const std::uint8_t* src = frame_.rgba.data();
+  std::uint8_t* dst = image.rgb.data();
+  const double gain = gain_, noise_std = noise_std_;
+  if (gain == 1.0 && !noisy) {  // noise off: the render's RGB as it is
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < 3; ++c) dst[3 * i + c] = src[4 * i + c];
+    return image;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t c = 0; c < 3; ++c) {
-      const std::uint8_t raw = frame_.rgba[4 * i + c];
-      if (gain_ == 1.0 && !noisy) {
-        image.rgb[3 * i + c] = raw;
-        continue;
-      }
-      double v = gain_ * raw;
-      if (noisy) v += noise_std_ * rng.normal();
-      image.rgb[3 * i + c] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+      double v = gain * src[4 * i + c];
+      if (noisy) v += noise_std * rng.normal();
+      dst[3 * i + c] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
     }
   }
   return image;

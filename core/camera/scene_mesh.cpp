@@ -44,7 +44,8 @@ class MeshBuilder {
 
   // A box: centre, half extents along its own axes, rotated by yaw about z.
   void box(const Eigen::Vector3d& c, const Eigen::Vector3d& half, double yaw_rad, const Vec3& rgb,
-           bool emissive = false, std::uint8_t alpha = 0) {
+           bool emissive = false, std::uint8_t alpha = 0, bool occluder = false) {
+    beginPart();
     const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).matrix();
     // Per face: the normal axis and two tangents ordered so that t1 x t2 = n (outward).
     for (int axis = 0; axis < 3; ++axis) {
@@ -58,9 +59,27 @@ class MeshBuilder {
         quad(fc - u - v, fc + u - v, fc + u + v, fc - u + v, wn, rgb, emissive, alpha);
       }
     }
+    MeshPart& part = endPart();
+    part.occluder = occluder;
+    part.center_m = c;
+    part.half_m = half;
+    part.yaw_rad = yaw_rad;
+  }
+
+  void beginPart() { first_ = mesh_.vertices(); }
+
+  // Closes the part opened by beginPart: the vertices added since, and their bounds.
+  MeshPart& endPart() {
+    MeshPart& part = mesh_.parts.emplace_back();
+    part.first_vertex = first_;
+    part.vertex_count = mesh_.vertices() - first_;
+    for (std::size_t i = first_; i < mesh_.vertices(); ++i)
+      part.bounds_m.extend(Eigen::Map<const Eigen::Vector3f>(&mesh_.xyz[3 * i]).cast<double>());
+    return part;
   }
 
  private:
+  std::size_t first_ = 0;
   SceneMesh& mesh_;
 };
 
@@ -96,7 +115,7 @@ void addShelf(MeshBuilder& mb, const ShelfUnit& u) {
     h[length_axis] = 0.5 * length;
     mb.box(v3(u.center_m[0] + c * l[0] - s * l[1], u.center_m[1] + s * l[0] + c * l[1],
               0.5 * u.height_m),
-           v3(h[0], h[1], 0.5 * u.height_m), u.yaw_rad, kShelfBackRgb);
+           v3(h[0], h[1], 0.5 * u.height_m), u.yaw_rad, kShelfBackRgb, false, 0, true);
   }
   for (const double side : {-1.0, 1.0})
     local(0.0, side * (0.5 * length - 0.5 * t), 0.5 * u.height_m, 0.5 * depth, 0.5 * t,
@@ -107,9 +126,10 @@ void addShelf(MeshBuilder& mb, const ShelfUnit& u) {
     local(0.0, 0.0, board - 0.5 * t, 0.5 * depth, 0.5 * length, 0.5 * t);
 }
 
-void addFlatBox(MeshBuilder& mb, const BoxObstacle& b, const Vec3& rgb) {
+void addFlatBox(MeshBuilder& mb, const BoxObstacle& b, const Vec3& rgb, bool occluder) {
   mb.box(v3(b.center_m[0], b.center_m[1], 0.5 * b.height_m),
-         v3(0.5 * b.size_m[0], 0.5 * b.size_m[1], 0.5 * b.height_m), b.yaw_rad, rgb);
+         v3(0.5 * b.size_m[0], 0.5 * b.size_m[1], 0.5 * b.height_m), b.yaw_rad, rgb, false, 0,
+         occluder);
 }
 
 }  // namespace
@@ -132,12 +152,16 @@ SceneMesh buildStoreMesh(const World& world, const std::vector<Block>& blocks) {
     mb.box(v3(it.center_m[0], it.center_m[1], it.center_m[2]),
            v3(0.5 * it.size_m[0], 0.5 * it.size_m[1], 0.5 * it.size_m[2]), 0.0, it.color_rgb);
   for (const ShelfUnit& u : world.shelves) addShelf(mb, u);
-  for (const BoxObstacle& t : world.tables) addFlatBox(mb, t, kTableRgb);
-  for (const BoxObstacle& w : world.walls) addFlatBox(mb, w, kWallRgb);
+  for (const BoxObstacle& t : world.tables) addFlatBox(mb, t, kTableRgb, false);
+  for (const BoxObstacle& w : world.walls) addFlatBox(mb, w, kWallRgb, true);
   const double hx = 0.5 * world.floor_size_m[0], hy = 0.5 * world.floor_size_m[1];
   const double x0 = world.floor_center_m[0], y0 = world.floor_center_m[1];
+  mb.beginPart();
   mb.quad(v3(x0 - hx, y0 - hy, 0), v3(x0 + hx, y0 - hy, 0), v3(x0 + hx, y0 + hy, 0),
           v3(x0 - hx, y0 + hy, 0), v3(0, 0, 1), kFloorRgb, false, 0);
+  MeshPart& floor = mb.endPart();
+  floor.center_m = v3(x0, y0, 0.0);
+  floor.half_m = v3(hx, hy, 0.0);
   return mesh;
 }
 
