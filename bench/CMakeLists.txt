@@ -47,4 +47,6 @@ foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE aislebench_core benchmark::benchmark)
+  # Benchmarks that load a shipped scenario file find it here.
+  target_compile_definitions(${name} PRIVATE AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
