@@ -20,10 +20,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
+# GCC's manual: "sanitizers tend to increase the rate of false positive warnings, most notably
+# those around -Wmaybe-uninitialized" (seen inside libstdc++'s <regex> at -O1 with ASan), so that
+# warning is off in the sanitizer builds only.
 option(AISLEBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(AISLEBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # ThreadSanitizer for the parallel runner (scripts/sanitize runs the runner's tests and a -j 4
@@ -35,6 +41,9 @@ if(AISLEBENCH_TSAN)
   endif()
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(box2d 2.4 REQUIRED)

@@ -1,6 +1,7 @@
 // End-to-end tests of the built aislebench tool: byte-identical CSVs for any -j, from run to
 // run and across --shard splits once merged; --episode rows; exit 2 with file:line:key on bad
-// input. Runs AB_TOOL on AB_SOURCE_DIR/scenarios/ci.yaml.
+// input; a CVODE failure as status=error rows. Runs AB_TOOL on AB_SOURCE_DIR/scenarios/ci.yaml
+// (AB_E2E_EPISODES episodes if set).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 
 #include "core/batch/csv_reader.hpp"
 #include "core/batch/result_csv.hpp"
+#include "e2e_episode_count.hpp"
 
 namespace {
 
@@ -65,8 +67,12 @@ class E2e : public ::testing::Test {
   }
 
   // `aislebench run ci.yaml extra... -o NAME`, expecting success; returns the CSV bytes.
+  // AB_E2E_EPISODES, when set, gives the episode count unless `extra` has its own -n.
   static std::string runCi(const std::string& name, const std::vector<std::string>& extra) {
     std::vector<std::string> args = {"run", ci()};
+    const std::string n = ab::test::e2eEpisodes();
+    if (!n.empty() && std::find(extra.begin(), extra.end(), "-n") == extra.end())
+      args.insert(args.end(), {"-n", n});
     args.insert(args.end(), extra.begin(), extra.end());
     const std::string out = (dir_ / name).string();
     args.insert(args.end(), {"-o", out});
@@ -135,6 +141,23 @@ TEST_F(E2e, SingleEpisodeWritesTheBatchRows) {
     if (row[episode_col] == "1") expected += ab::csvLine(row) + "\n";
   ASSERT_NE(expected, ab::csvLine(table.header) + "\n") << "ci.yaml needs at least 2 episodes";
   EXPECT_EQ(single, expected);
+}
+
+// A wheel lag of 1 ns passes the schema (it is positive) but makes the wheel ODE so stiff that
+// CVODE runs out of steps within a physics step: every row is status=error with CVODE's flag in
+// the message, and the tool exits 3.
+TEST_F(E2e, SolverFailureBecomesAnErrorRow) {
+  const fs::path out = dir_ / "stiff.csv";
+  const Result r =
+      tool({"run", ci(), "-n", "1", "--set", "robot.wheels.tau_left_s=1e-9", "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const ab::CsvTable table = ab::parseCsv(readFile(out), "stiff.csv");
+  ASSERT_FALSE(table.rows.empty());
+  for (const auto& row : table.rows) {
+    EXPECT_EQ(row[table.requireColumn("status")], "error");
+    const std::string& message = row[table.requireColumn("message")];
+    EXPECT_EQ(message.rfind("CVODE: CVode failed with CV_TOO_MUCH_WORK (-1): ", 0), 0u) << message;
+  }
 }
 
 // Expects `run <args>` to exit 2 and stderr to match `pattern` (an ECMAScript regex).

@@ -1,6 +1,7 @@
 // End-to-end fault test of the built tool (AB_TOOL): a batch killed by SIGKILL or stopped by
 // SIGINT at seeded random moments, several times over, then `run --resume`d, must end with a CSV
 // byte-identical to an uninterrupted run; SIGINT exits 130 and says how to resume.
+// AB_E2E_EPISODES, when set, replaces the 5 episodes per configuration.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "core/rng/rng.hpp"
+#include "e2e_episode_count.hpp"
 
 namespace {
 
@@ -43,10 +45,10 @@ class Resume : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   std::vector<std::string> runArgs(const std::string& out, bool resume) const {
+    const std::string ci = std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml";
+    const std::string n = ab::test::e2eEpisodes("5");
     std::vector<std::string> args = {
-        AB_TOOL, "run", std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml",
-        "-n",    "5",   "-j",
-        "2",     "-o",  (dir_ / out).string()};
+        AB_TOOL, "run", ci, "-n", n, "-j", "2", "-o", (dir_ / out).string()};
     if (resume) args.push_back("--resume");
     return args;
   }

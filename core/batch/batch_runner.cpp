@@ -22,8 +22,29 @@
 #include "core/scenario/input_error.hpp"
 #include "core/score/metrics.hpp"
 
+#if defined(__SANITIZE_THREAD__)
+#include <sanitizer/tsan_interface.h>
+#endif
+
 namespace ab {
 namespace {
+
+// TBB orders what the caller did before parallel_for before every task, and every task before
+// parallel_for returns, but it does so inside libtbb.so, which ThreadSanitizer does not
+// instrument: without these annotations TSan reports the rows' slots, the plan and memory
+// recycled between batches as races. In a TSan build they state the same order to it (on the
+// address of the batch's counter); in any other build they are nothing.
+void tsanRelease([[maybe_unused]] void* sync) {
+#if defined(__SANITIZE_THREAD__)
+  __tsan_release(sync);
+#endif
+}
+
+void tsanAcquire([[maybe_unused]] void* sync) {
+#if defined(__SANITIZE_THREAD__)
+  __tsan_acquire(sync);
+#endif
+}
 
 EpisodeRow errorRow(const ScenarioSet& set, RowRef ref, std::string message) {
   EpisodeRow row;
@@ -119,12 +140,14 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
     // One set of worker resources (the camera's GL context) per thread of the arena.
     tbb::enumerable_thread_specific<WorkerResources> resources;
     tbb::task_arena arena(jobs);
+    tsanRelease(&done);
     arena.execute([&] {
       // Grain 1 with the simple partitioner: episodes are long and uneven, so every row is its
       // own task and idle workers steal single rows.
       tbb::parallel_for(
           tbb::blocked_range<std::size_t>(0, todo.size(), 1),
           [&](const tbb::blocked_range<std::size_t>& range) {
+            tsanAcquire(&done);
             for (std::size_t k = range.begin(); k != range.end(); ++k) {
               if (options.stop && options.stop->load()) {
                 skipped.fetch_add(1);
@@ -144,9 +167,11 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
                 }
               }
             }
+            tsanRelease(&done);
           },
           tbb::simple_partitioner());
     });
+    tsanAcquire(&done);
   }
   BatchResult result;
   result.not_run = skipped.load();

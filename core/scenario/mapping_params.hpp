@@ -36,6 +36,12 @@ struct MappingParams {
   MapSource source = MapSource::Lidar;
   MapRule rule = MapRule::LogOdds;
   double resolution_m = 0.05;
+  // A sweep is added only after the believed pose has moved this far or turned this much since
+  // the last sweep added (gmapping's linearUpdate / angularUpdate; 0 and 0 = every sweep). At
+  // rest, or creeping, the sweeps repeat what the map already holds, and adding a sweep is the
+  // mission's largest cost (667 beams of ~100 cells each).
+  double update_min_d_m = 0.0;
+  double update_min_a_rad = 0.0;
   SeedRuleParams seed;
   LogOddsParams logodds;
 };
@@ -46,16 +52,24 @@ struct LocalizationParams {
   LocalizationMethod method = LocalizationMethod::Odometry;
   LocalizationMap map = LocalizationMap::Known;
   int particles = 500;
-  double alpha1 = 0.2;  // rotation noise from rotation
-  double alpha2 = 0.2;  // rotation noise from translation
-  // amcl's defaults are 0.2 for all four. The translation terms are lower here: along a 15 m
-  // aisle the lidar cannot see the aisle's ends, so nothing corrects a random walk in x, and
-  // that walk's variance (alpha3 * distance * update step) grows with every filter run.
-  double alpha3 = 0.02;         // translation noise from translation
-  double alpha4 = 0.05;         // translation noise from rotation
-  double init_std_xy_m = 0.05;  // spread of the initial particles about the believed start
+  // Motion noise: per filter step a heading error of variance alpha1 turn^2 + alpha2 trans^2 and
+  // a distance error of variance alpha3 trans^2 + alpha4 turn^2 (core/mapping/motion_model.hpp).
+  // amcl's defaults (0.2 each) are sized for real wheels that slip; this robot's encoders are
+  // exact, and what its odometry gets wrong (a wheel diameter or track error of a few percent)
+  // is far smaller. Much more noise than the odometry's real error is not harmless: along an
+  // aisle longer than the lidar's range nothing fixes the position along the aisle, and there
+  // the belief random-walks with every resampling by an amount set by this noise (with amcl's
+  // values it wandered up to 0.5 m on the seed's route while odometry stayed within 6 mm). Raise
+  // them for odometry that errs more, e.g. odometry.source: commands.
+  double alpha1 = 0.005;   // heading from turning: std 7 % of the turn
+  double alpha2 = 0.001;   // heading from driving: std 0.032 * step length (rad per m)
+  double alpha3 = 0.0001;  // distance from driving: std 1 % of the step
+  double alpha4 = 1e-5;    // distance from turning: std 3 mm per rad
+  // Spread of the initial particles about the believed start, on the known map only: the built
+  // map is drawn in the believed start's frame, where that pose is exact by definition.
+  double init_std_xy_m = 0.05;
   double init_std_yaw_rad = 0.02;
-  int beams = 60;            // beams used per update (evenly subsampled)
+  int beams = 60;            // beams scored per update, evenly spread over the usable ones
   double sigma_hit_m = 0.1;  // likelihood field's Gaussian
   double z_hit = 0.95;
   double z_rand = 0.05;
@@ -63,7 +77,15 @@ struct LocalizationParams {
   double update_min_d_m = 0.1;       // filter update after this much travel...
   double update_min_a_rad = 0.1;     // ...or this much turning (amcl's update_min_d / _a)
   double resample_neff_ratio = 0.5;  // resample when N_eff < ratio * particles
-  int map_refresh_updates = 10;  // built map: rebuild the likelihood field every this many updates
+  // Recovery (amcl's recovery_alpha_slow / _fast; 0 turns it off): slow and fast averages of how
+  // well the sweeps fit; while the fast one is below the slow one, that share of the resampled
+  // particles is drawn afresh about the estimate with this spread.
+  double recovery_alpha_slow = 0.001;
+  double recovery_alpha_fast = 0.1;
+  double recovery_std_xy_m = 0.2;
+  double recovery_std_yaw_rad = 0.1;
+  // Built map: rebuild the likelihood field from the grid every this many updates (sweeps).
+  int map_refresh_updates = 10;
 };
 
 struct ExplorationParams {

@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace ab {
 
@@ -36,16 +38,22 @@ namespace {
 // exceed this, so the relative tolerance never loosens with the distance driven.
 constexpr double kMaxIntegratedAngle_rad = 64.0;
 
+// A non-finite derivative (a NaN command, a diverging state) is reported as a recoverable
+// right-hand-side failure: CVODE retries with a smaller step and, if that cannot help, returns
+// CV_FIRST_RHSFUNC_ERR or CV_REPTD_RHSFUNC_ERR, which advance() turns into an exception instead
+// of NaNs flowing into the physics.
 int cvRhs(sunrealtype, N_Vector y, N_Vector ydot, void* user) {
   static_cast<const DriveOde*>(user)->derivatives(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-  return 0;
+  const double* d = N_VGetArrayPointer(ydot);
+  return std::all_of(d, d + DriveOde::kSize, [](double v) { return std::isfinite(v); }) ? 0 : 1;
 }
 
-void check(int flag, const char* what) {
-  if (flag < 0)
-    throw std::runtime_error(std::string("CVODE: ") + what + " failed, flag " +
-                             std::to_string(flag));
+// CVODE reports the details of an error (the time, the step size) through its error handler;
+// the last message is kept for the exception rather than printed to stderr.
+void cvErrHandler(int error_code, const char*, const char*, char* msg, void* data) {
+  if (error_code < 0) *static_cast<std::string*>(data) = msg;
 }
+
 }  // namespace
 
 struct DriveOde::Cvode {
@@ -54,6 +62,7 @@ struct DriveOde::Cvode {
   N_Vector abstol = nullptr;
   SUNNonlinearSolver nls = nullptr;
   void* mem = nullptr;
+  std::string last_error;  // CVODE's last error message (cvErrHandler)
   ~Cvode() {
     if (mem != nullptr) CVodeFree(&mem);
     if (nls != nullptr) SUNNonlinSolFree(nls);
@@ -80,7 +89,8 @@ DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
 
   cv_ = std::make_unique<Cvode>();
   {
-    check(SUNContext_Create(nullptr, &cv_->ctx), "SUNContext_Create");
+    if (SUNContext_Create(nullptr, &cv_->ctx) != 0)
+      throw std::runtime_error("CVODE: SUNContext_Create failed");
     cv_->y = N_VNew_Serial(kSize, cv_->ctx);
     cv_->abstol = N_VNew_Serial(kSize, cv_->ctx);
     if (cv_->y == nullptr || cv_->abstol == nullptr)
@@ -93,19 +103,31 @@ DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
     tol[kDvx] = tol[kDvy] = settings.abs_tol_sway_rate_m_s;
     cv_->mem = CVodeCreate(CV_ADAMS, cv_->ctx);
     if (cv_->mem == nullptr) throw std::runtime_error("CVODE: CVodeCreate failed");
-    check(CVodeInit(cv_->mem, cvRhs, 0.0, cv_->y), "CVodeInit");
-    check(CVodeSetUserData(cv_->mem, this), "CVodeSetUserData");
-    check(CVodeSVtolerances(cv_->mem, settings.rel_tol, cv_->abstol), "CVodeSVtolerances");
+    cvCheck(CVodeSetErrHandlerFn(cv_->mem, cvErrHandler, &cv_->last_error), "CVodeSetErrHandlerFn");
+    cvCheck(CVodeInit(cv_->mem, cvRhs, 0.0, cv_->y), "CVodeInit");
+    cvCheck(CVodeSetUserData(cv_->mem, this), "CVodeSetUserData");
+    cvCheck(CVodeSVtolerances(cv_->mem, settings.rel_tol, cv_->abstol), "CVodeSVtolerances");
     cv_->nls = SUNNonlinSol_FixedPoint(cv_->y, 0, cv_->ctx);
     if (cv_->nls == nullptr) throw std::runtime_error("CVODE: SUNNonlinSol_FixedPoint failed");
-    check(CVodeSetNonlinearSolver(cv_->mem, cv_->nls), "CVodeSetNonlinearSolver");
-    check(CVodeSetMaxNumSteps(cv_->mem, 20000), "CVodeSetMaxNumSteps");
+    cvCheck(CVodeSetNonlinearSolver(cv_->mem, cv_->nls), "CVodeSetNonlinearSolver");
+    cvCheck(CVodeSetMaxNumSteps(cv_->mem, settings.max_steps), "CVodeSetMaxNumSteps");
     if (settings.init_step_s > 0.0)
-      check(CVodeSetInitStep(cv_->mem, settings.init_step_s), "CVodeSetInitStep");
+      cvCheck(CVodeSetInitStep(cv_->mem, settings.init_step_s), "CVodeSetInitStep");
   }
 }
 
 DriveOde::~DriveOde() = default;
+
+void DriveOde::cvCheck(int flag, const char* what) const {
+  if (flag >= 0) return;
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS 6
+  std::string text =
+      std::string("CVODE: ") + what + " failed with " + name + " (" + std::to_string(flag) + ")";
+  std::free(name);
+  const std::string detail = std::exchange(cv_->last_error, {});
+  if (!detail.empty()) text += ": " + detail;
+  throw std::runtime_error(text);
+}
 
 void DriveOde::derivatives(const double* y, double* ydot) const {
   for (int w = 0; w < 2; ++w) {
@@ -140,7 +162,7 @@ void DriveOde::restart() {
   const DriveOdeStats before = stats();
   steps_before_ = before.steps;
   rhs_before_ = before.rhs_evals;
-  check(CVodeReInit(cv_->mem, t_s_, cv_->y), "CVodeReInit");
+  cvCheck(CVodeReInit(cv_->mem, t_s_, cv_->y), "CVodeReInit");
   need_restart_ = false;
   ++reinits_;
 }
@@ -151,9 +173,9 @@ void DriveOde::advance(double t_end_s) {
     need_restart_ = true;
   }
   if (need_restart_) restart();
-  check(CVodeSetStopTime(cv_->mem, t_end_s), "CVodeSetStopTime");
+  cvCheck(CVodeSetStopTime(cv_->mem, t_end_s), "CVodeSetStopTime");
   sunrealtype t_reached = t_s_;
-  check(CVode(cv_->mem, t_end_s, cv_->y, &t_reached, CV_NORMAL), "CVode");
+  cvCheck(CVode(cv_->mem, t_end_s, cv_->y, &t_reached, CV_NORMAL), "CVode");
   const double* y = N_VGetArrayPointer(cv_->y);
   std::copy(y, y + kSize, y_.begin());
   t_s_ = t_end_s;
@@ -170,8 +192,8 @@ void DriveOde::stopAt(double t_s) {
 DriveOdeStats DriveOde::stats() const {
   DriveOdeStats s;
   long steps = 0, rhs = 0;
-  CVodeGetNumSteps(cv_->mem, &steps);
-  CVodeGetNumRhsEvals(cv_->mem, &rhs);
+  cvCheck(CVodeGetNumSteps(cv_->mem, &steps), "CVodeGetNumSteps");
+  cvCheck(CVodeGetNumRhsEvals(cv_->mem, &rhs), "CVodeGetNumRhsEvals");
   s.steps = steps_before_ + steps;
   s.rhs_evals = rhs_before_ + rhs;
   s.reinits = reinits_;

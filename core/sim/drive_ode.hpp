@@ -35,6 +35,9 @@ struct DriveOdeSettings {
   double abs_tol_sway_rate_m_s = 1e-5;
   bool restart_on_jumps = true;  // CVodeReInit where an input jumps
   double init_step_s = 0.0;      // first internal step after a restart; 0 = CVODE's estimate
+  // Internal steps allowed per physics step; ~4 are typical, so reaching it means the system
+  // became stiff or ill-posed (e.g. an absurdly small wheel lag) and advance() throws.
+  long max_steps = 20000;
 };
 
 class DriveOde {
@@ -47,7 +50,9 @@ class DriveOde {
   // New inputs for the coming step. `jump` = they changed discontinuously (a new command, a new
   // forcing draw): the integrator restarts there instead of stepping its history across a kink.
   void setInputs(const DriveInputs& inputs, bool jump);
-  // Integrates from the current time to exactly t_end_s (a stop time: never past it).
+  // Integrates from the current time to exactly t_end_s (a stop time: never past it). A solver
+  // failure throws std::runtime_error("CVODE: CVode failed with CV_... (flag): message"); the
+  // episode turns it into a status=error row.
   void advance(double t_end_s);
   // Wheels stopped and torso at rest at time t_s; wheel angles are kept.
   void stopAt(double t_s);
@@ -72,6 +77,8 @@ class DriveOde {
 
  private:
   void restart();
+  // Throws std::runtime_error naming `what`, the flag and CVODE's message if flag < 0.
+  void cvCheck(int flag, const char* what) const;
 
   struct Cvode;  // SUNDIALS handles
   std::unique_ptr<Cvode> cv_;

@@ -1,21 +1,26 @@
 // Localisation and mapping beliefs; see world_model.hpp.
 #include "core/stack/world_model.hpp"
 
+#include <cmath>
+
 #include "core/mapping/true_map.hpp"
 #include "core/stack/block_perception.hpp"
 
 namespace ab {
 
 WorldModel::WorldModel(const Scenario& scenario, const Pose2& given_start, std::uint64_t seed)
-    : given_start_(given_start), refresh_every_(scenario.localization.map_refresh_updates) {
+    : given_start_(given_start),
+      refresh_every_(scenario.localization.map_refresh_updates),
+      update_min_d_m_(scenario.mapping.update_min_d_m),
+      update_min_a_rad_(scenario.mapping.update_min_a_rad) {
   const bool lidar = scenario.robot.lidar.enabled;
   const GridGeometry geometry = floorGeometry(scenario.world, scenario.mapping.resolution_m);
   if (lidar && scenario.mapping.enabled) map_.emplace(geometry, scenario.mapping);
   if (lidar && scenario.localization.method == LocalizationMethod::Mcl) {
     mcl_.emplace(scenario.localization, given_start, seed);
     if (scenario.localization.map == LocalizationMap::Known) {
-      // The store plan the robot is given (walls, shelves, tables), as a grid.
-      mcl_->setMap(rasterizeWorld(storePlan(scenario.world), geometry));
+      // The store plan the robot is given (walls, shelves, tables), its boxes' exact faces.
+      mcl_->setMap(storePlan(scenario.world), geometry);
     } else {
       if (!map_) map_.emplace(geometry, scenario.mapping);
       mcl_on_built_map_ = true;
@@ -26,14 +31,26 @@ WorldModel::WorldModel(const Scenario& scenario, const Pose2& given_start, std::
 void WorldModel::update(const Pose2& odometry_pose, const LidarScan* scan) {
   odometry_ = odometry_pose;
   if (mcl_) {
-    if (mcl_on_built_map_ && scan &&
-        (!mcl_->hasMap() || mcl_runs_since_refresh_ >= refresh_every_)) {
-      if (map_) mcl_->setMap(map_->obstacles());
-      mcl_runs_since_refresh_ = 0;
+    // The built map's likelihood field is rebuilt every refresh_every_ sweeps added to the map
+    // (the filter itself scores nothing until the first rebuild).
+    if (mcl_on_built_map_ && scan && map_ && sweeps_since_refresh_ >= refresh_every_) {
+      mcl_->setMap(map_->cellMap());
+      sweeps_since_refresh_ = 0;
     }
-    if (mcl_->update(odometry_pose, scan)) ++mcl_runs_since_refresh_;
+    mcl_->update(odometry_pose, scan);
   }
-  if (map_ && scan) map_->integrate(*scan, pose());
+  if (map_ && scan && sweepIsNews()) {
+    last_mapped_ = pose();
+    map_->integrate(*scan, *last_mapped_);
+    ++sweeps_since_refresh_;
+  }
+}
+
+bool WorldModel::sweepIsNews() const {
+  if (!last_mapped_) return true;
+  const Pose2 moved = last_mapped_->between(pose());
+  return std::hypot(moved.x_m, moved.y_m) >= update_min_d_m_ ||
+         std::abs(moved.yaw_rad) >= update_min_a_rad_;
 }
 
 Pose2 WorldModel::pose() const { return mcl_ ? mcl_->estimate() : given_start_.compose(odometry_); }

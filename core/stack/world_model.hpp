@@ -33,9 +33,14 @@ class WorldModel {
   Pose2 odometry_;
   std::optional<MonteCarloLocalizer> mcl_;
   std::optional<OccupancyGrid> map_;
-  int mcl_runs_since_refresh_ = 0;
+  int sweeps_since_refresh_ = 0;  // sweeps added to the map since the field was rebuilt
   bool mcl_on_built_map_ = false;
   int refresh_every_ = 10;
+  // Map updates (mapping.update_min_*): the pose the last sweep was added at.
+  bool sweepIsNews() const;
+  double update_min_d_m_;
+  double update_min_a_rad_;
+  std::optional<Pose2> last_mapped_;
 };
 
 }  // namespace ab

@@ -1,0 +1,91 @@
+// CVODE failures in the drive dynamics: each one throws a std::runtime_error that names the
+// CVODE function and its flag (the episode turns it into a status=error row), never NaNs.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "core/sim/drive_ode.hpp"
+#include "core/sim/sim_world.hpp"
+#include "core/sim/store_fixture.hpp"
+
+namespace ab {
+namespace {
+
+// The text of the std::runtime_error that `f` throws, or "" if it throws nothing.
+template <typename F>
+std::string errorText(F&& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+RobotParams quietRobot() {
+  RobotParams r;
+  r.noise_enabled = false;  // no sway: only the wheels
+  return r;
+}
+
+// One internal step allowed: reaching a stop time 1 s away from rest needs more, so CVode
+// returns CV_TOO_MUCH_WORK (-1) and says that mxstep steps were taken.
+TEST(SimDriveOdeFailure, TooManyStepsNamesCVodeAndItsFlag) {
+  DriveOdeSettings settings;
+  settings.max_steps = 1;
+  DriveOde ode(quietRobot(), settings);
+  ode.setInputs({.cmd_left_rad_s = 5.0, .cmd_right_rad_s = 5.0}, true);
+  const std::string text = errorText([&] { ode.advance(1.0); });
+  EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_TOO_MUCH_WORK (-1): ", 0), 0u) << text;
+  EXPECT_NE(text.find("mxstep"), std::string::npos) << text;
+}
+
+// The same settings with enough steps succeed: the failure above is the step limit alone.
+TEST(SimDriveOdeFailure, DefaultStepLimitReachesTheStopTime) {
+  DriveOde ode(quietRobot());
+  ode.setInputs({.cmd_left_rad_s = 5.0, .cmd_right_rad_s = 5.0}, true);
+  EXPECT_EQ(errorText([&] { ode.advance(1.0); }), "");
+  EXPECT_GT(ode.wheelSpeed(0), 0.0);
+}
+
+// A NaN command makes the right-hand side non-finite at CVODE's first call after the restart:
+// CV_FIRST_RHSFUNC_ERR (-9) instead of NaN wheel speeds.
+TEST(SimDriveOdeFailure, NonFiniteCommandIsARightHandSideFailure) {
+  DriveOde ode(quietRobot());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ode.setInputs({.cmd_left_rad_s = nan, .cmd_right_rad_s = 1.0}, true);
+  const std::string text = errorText([&] { ode.advance(0.016); });
+  EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_FIRST_RHSFUNC_ERR (-9)", 0), 0u) << text;
+}
+
+// A stop time behind the current time is refused by CVodeSetStopTime (CV_ILL_INPUT, -22) once
+// the integrator has stepped.
+TEST(SimDriveOdeFailure, StopTimeInThePastIsIllegalInput) {
+  DriveOde ode(quietRobot());
+  ode.setInputs({.cmd_left_rad_s = 1.0, .cmd_right_rad_s = 1.0}, true);
+  ode.advance(0.016);
+  const std::string text = errorText([&] { ode.advance(0.008); });
+  EXPECT_EQ(text.rfind("CVODE: CVodeSetStopTime failed with CV_ILL_INPUT (-22)", 0), 0u) << text;
+}
+
+// From a scenario: a wheel lag of 1 ns (valid to the schema: it is positive) makes the wheel
+// equation so stiff that Adams with fixed-point iteration converges only for steps of ~tau: the
+// 20000 steps allowed cover ~1e-5 s, not a 16 ms physics step, so CVode runs out of steps (it
+// shrinks the step on each convergence failure, so the failure is the step count). The
+// simulator throws instead of going on.
+TEST(SimDriveOdeFailure, AbsurdWheelLagStopsTheSimulatorWithACvodeError) {
+  Scenario s = seedStoreScenario();
+  s.robot.noise_enabled = false;
+  s.robot.wheels.tau_left_s = 1e-9;
+  SimWorld sim(s, fixtureSetup(s, 1));
+  sim.command({0.5, 0.5});
+  const std::string text = errorText([&] {
+    for (int i = 0; i < 60; ++i) sim.step();  // ~1 s
+  });
+  EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_TOO_MUCH_WORK (-1): ", 0), 0u) << text;
+}
+
+}  // namespace
+}  // namespace ab
