@@ -23,6 +23,10 @@ control:
   controller: pure_pursuit
   # At a pre-grasp pose: creep onto the point within 2 cm, then turn to the pose's heading.
   stop_position_tolerance_m: 0.02
+  # The defaults keep the base off the shelves under the 6:1 wheel lag (issue 5's collisions):
+  # from rest it turns on the spot first (align_first_rad: 0.3), it slows to a stop's speed at
+  # sharp turns (corner_slow_rad: 0.8), and legs to pre-grasp poses end along the shelf front
+  # (mission.autonomous.approach_m: 0.6).
 mission:
   strategy: autonomous
 planner:

@@ -231,7 +231,7 @@ TEST_F(CliRenderFiles, MissingDataGivesOneNotePerPictureKind) {
             "aislebench render: map_built_vs_true.png and frontiers.png skipped: the episode kept "
             "no built map\n"
             "aislebench render: plan_NNN.png and plans_all.png skipped: the episode made no plans "
-            "(only the autonomous mission plans; mission.strategy is another)\n");
+            "(only the autonomous and plan_queries missions plan; mission.strategy is another)\n");
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 

@@ -2,9 +2,11 @@
 // matching, and both controllers driving an ideal unicycle (exact kinematics) along a route.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/stack/bearing_controller.hpp"
+#include "core/stack/pursuit_controller.hpp"
 #include "core/stack/route_follower.hpp"
 
 namespace ab {
@@ -97,6 +99,72 @@ void driveRoute(ControllerKind kind) {
 TEST(RouteFollower, BearingControllerDrivesTheSquareRoute) { driveRoute(ControllerKind::Bearing); }
 TEST(RouteFollower, PursuitControllerDrivesTheSquareRoute) {
   driveRoute(ControllerKind::PurePursuit);
+}
+
+// From rest, a look-ahead point 45° off the heading (under the 0.8 rad turn-on-the-spot
+// threshold while moving) is first turned to on the spot; at 0.2 rad the base drives off.
+TEST(PursuitController, FromRestTurnsOnTheSpotAboveTheAlignAngle) {
+  ControlParams c;
+  OdometryParams o;
+  ControlInput in;
+  in.target = {1.0, 1.0};
+  in.segment_start = {0.0, 0.0};
+  in.dt_s = 0.032;
+  PursuitController turned(c, o);
+  WheelCommand cmd = turned.step(in);
+  EXPECT_LT(cmd.left_rad_s, 0.0);
+  EXPECT_GT(cmd.right_rad_s, 0.0);
+  EXPECT_NEAR(cmd.left_rad_s, -cmd.right_rad_s, 1e-12);
+  // The old behaviour (align_first_rad at the moving threshold): an arc, both wheels forward.
+  ControlParams arc = c;
+  arc.align_first_rad = 0.8;
+  cmd = PursuitController(arc, o).step(in);
+  EXPECT_GT(cmd.left_rad_s, 0.0);
+  EXPECT_GT(cmd.right_rad_s, cmd.left_rad_s);
+  in.target = {1.0, std::tan(0.2)};
+  cmd = PursuitController(c, o).step(in);
+  EXPECT_GT(cmd.left_rad_s, 0.0);
+  EXPECT_GT(cmd.right_rad_s, cmd.left_rad_s);
+}
+
+// The forward speed (from the command of an ideal robot) when the follower passes the corner
+// of a route turning 90° at (2, 0), and how far past the corner's line x = 2 the base gets.
+struct CornerPass {
+  double speed_m_s = -1.0;
+  double max_x_m = 0.0;
+};
+CornerPass passCorner(const ControlParams& c) {
+  OdometryParams o;
+  RouteFollower follower(c, o);
+  follower.start({{{2.0, 0.0}}, {{2.0, 2.0}, true}}, {0.0, 0.0});
+  IdealRobot robot;
+  WheelCommand last;
+  CornerPass out;
+  for (int i = 0; i < 5000 && !follower.done(); ++i) {
+    last = follower.step(robot.pose, {last.left_rad_s, last.right_rad_s}, 0.032, nullptr);
+    robot.apply(last, 0.032);
+    out.max_x_m = std::max(out.max_x_m, robot.pose.x_m);
+    if (follower.reached() == 1 && out.speed_m_s < 0.0)
+      out.speed_m_s = 0.5 * o.wheel_radius_m * (last.left_rad_s + last.right_rad_s);
+  }
+  EXPECT_TRUE(follower.done());
+  return out;
+}
+
+// A turn sharper than corner_slow_rad is approached as a stop: the stop's ramp leaves at most
+// 2/s × 0.05 m = 0.1 m/s within the 0.05 m goal tolerance (plus what the wheel loops add), and
+// the base turns where the corner is. Without it the base passes at the full 0.49 m/s and
+// then needs v² / 2a = 0.3 m to stop, which carries it that far past the corner.
+TEST(RouteFollower, SlowsDownForASharpTurn) {
+  ControlParams c;
+  c.controller = ControllerKind::PurePursuit;
+  const CornerPass slow = passCorner(c);
+  EXPECT_LT(slow.speed_m_s, 0.12);
+  EXPECT_LT(slow.max_x_m, 2.05);
+  c.corner_slow_rad = 2.0;  // above the 90° turn: passed at speed
+  const CornerPass fast = passCorner(c);
+  EXPECT_GT(fast.speed_m_s, 0.45);
+  EXPECT_GT(fast.max_x_m, 2.2);
 }
 
 }  // namespace

@@ -81,3 +81,45 @@ TEST(Pregrasp, ShelfUnitAt) {
 
 }  // namespace
 }  // namespace ab
+
+namespace ab {
+namespace {
+
+// A pose at the origin facing +x along a front at y = 0.45 (the shelf on the left).
+TEST(PregraspApproach, BehindThePoseOnTheFrontsLine) {
+  const Pose2 pose{0.0, 0.0, 0.0};
+  // From behind and below (an aisle's far side, x < 0): 0.6 m behind the pose.
+  const auto behind = shelfApproachPoint(pose, {-2.0, -1.5}, 0.6, anywhere);
+  ASSERT_TRUE(behind.has_value());
+  EXPECT_NEAR(behind->x(), -0.6, 1e-12);
+  EXPECT_NEAR(behind->y(), 0.0, 1e-12);
+  // From ahead, even on the line: behind all the same, so the base arrives facing +x.
+  for (const Eigen::Vector2d& from : {Eigen::Vector2d(3.0, -1.0), Eigen::Vector2d(0.2, 0.0)}) {
+    const auto a = shelfApproachPoint(pose, from, 0.6, anywhere);
+    ASSERT_TRUE(a.has_value());
+    EXPECT_NEAR(a->x(), -0.6, 1e-12);
+  }
+  // Already on the line behind the pose within 0.1 m, not farther than the approach (+0.1 m):
+  // no approach point, the way on is along the front already; beyond it, one again.
+  EXPECT_FALSE(shelfApproachPoint(pose, {-0.65, 0.09}, 0.6, anywhere));
+  EXPECT_TRUE(shelfApproachPoint(pose, {-0.75, 0.09}, 0.6, anywhere));
+  EXPECT_TRUE(shelfApproachPoint(pose, {-0.65, 0.11}, 0.6, anywhere));
+  EXPECT_FALSE(shelfApproachPoint(pose, {0.1, -0.05}, 0.6, anywhere));  // 0.1 m past it
+  EXPECT_FALSE(shelfApproachPoint(pose, {-2.0, -1.5}, 0.0, anywhere));
+}
+
+TEST(PregraspApproach, TurnedPoseAndBlockedSegments) {
+  const Pose2 pose{1.0, 2.0, kPi / 2};  // facing +y
+  // Everything below y = 1.55 is blocked: 0.6 m behind (y = 1.4) is not free, 0.3 m is.
+  const auto free_above = [](const Eigen::Vector2d& q) { return q.y() > 1.55; };
+  const auto half = shelfApproachPoint(pose, {0.0, 0.0}, 0.6, free_above);
+  ASSERT_TRUE(half.has_value());
+  EXPECT_NEAR(half->x(), 1.0, 1e-12);
+  EXPECT_NEAR(half->y(), 1.7, 1e-12);
+  // A blocked stretch between an approach point and the pose also rules the point out.
+  const auto gap = [](const Eigen::Vector2d& q) { return std::abs(q.y() - 1.8) > 0.02; };
+  EXPECT_FALSE(shelfApproachPoint(pose, {0.0, 0.0}, 0.6, gap));
+}
+
+}  // namespace
+}  // namespace ab

@@ -33,5 +33,6 @@ Command addPlotCommand(CLI::App& app, const Context& context);
 Command addArmCommand(CLI::App& app, const Context& context);
 Command addImportCommand(CLI::App& app, const Context& context);
 Command addRenderCommand(CLI::App& app, const Context& context);
+Command addSummarizeCommand(CLI::App& app, const Context& context);
 
 }  // namespace ab::cli

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
         addRunCommand(app, context), addMergeCommand(app, context), addListCommand(app, context),
         addCompareCommand(app, context), addCheckCommand(app, context), addPlotCommand(app, context),
         addArmCommand(app, context), addImportCommand(app, context),
-        addRenderCommand(app, context)};
+        addRenderCommand(app, context), addSummarizeCommand(app, context)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -127,9 +127,11 @@ void writePlanPictures(const Scenario& scenario, const EpisodeTrace& trace,
   if (trace.plans.empty()) {
     notes << "aislebench render: plan_NNN.png and plans_all.png skipped: the episode made no "
              "plans"
-          << (scenario.mission.strategy == MissionKind::Autonomous
+          << (scenario.mission.strategy == MissionKind::Autonomous ||
+                      scenario.mission.strategy == MissionKind::PlanQueries
                   ? ""
-                  : " (only the autonomous mission plans; mission.strategy is another)")
+                  : " (only the autonomous and plan_queries missions plan; mission.strategy is "
+                    "another)")
           << "\n";
     return;
   }

@@ -13,6 +13,7 @@
 #include "core/batch/episode_world.hpp"
 #include "core/batch/mission_scoring.hpp"
 #include "core/score/metrics.hpp"
+#include "core/stack/plan_queries.hpp"
 #include "core/stack/robot_stack.hpp"
 
 namespace ab {
@@ -190,6 +191,18 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
   row.metrics.assign(metricRegistry().size(), std::numeric_limits<double>::quiet_NaN());
   try {
     const EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
+    // Planner-only studies: no world, no driving; only the plan columns are measured (the others
+    // stay NaN, written empty like any column an episode does not measure).
+    if (scenario.mission.strategy == MissionKind::PlanQueries) {
+      const Pose2& start = setup.robot.start;
+      PlanQueriesResult q =
+          runPlanQueries(scenario, {start.x_m, start.y_m}, stackSeed(setup.seed, 2),
+                         stackSeed(setup.seed, 4), keep_trace);
+      fill(row, planScores(q.quality));
+      if (keep_trace) out.trace.plans = std::move(q.plans);
+      row.status = EpisodeStatus::Ok;
+      return out;
+    }
     // Without a worker's resources (a single episode, a test) the episode makes its own.
     std::optional<WorkerResources> own;
     if (!resources) resources = &own.emplace();

@@ -123,12 +123,6 @@ std::string textReport(const RunComparison& c) {
   return out + "\n" + legend();
 }
 
-std::string markdownRow(const std::vector<std::string>& cells) {
-  std::string s = "|";
-  for (const std::string& cell : cells) s += " " + cell + " |";
-  return s + "\n";
-}
-
 std::string markdownReport(const RunComparison& c) {
   std::string out = "**base** `" + c.base_path + "` vs **candidate** `" + c.candidate_path + "` (" +
                     settingsLine(c) + ")\n";

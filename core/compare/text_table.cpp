@@ -26,6 +26,12 @@ std::string alignedTable(const std::vector<std::vector<std::string>>& rows) {
   return out;
 }
 
+std::string markdownRow(const std::vector<std::string>& cells) {
+  std::string s = "|";
+  for (const std::string& cell : cells) s += " " + cell + " |";
+  return s + "\n";
+}
+
 std::string formatNumber(const char* format, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, value);

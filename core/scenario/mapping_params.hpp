@@ -38,10 +38,11 @@ struct MappingParams {
   double resolution_m = 0.05;
   // A sweep is added only after the believed pose has moved this far or turned this much since
   // the last sweep added (gmapping's linearUpdate / angularUpdate; 0 and 0 = every sweep). At
-  // rest, or creeping, the sweeps repeat what the map already holds, and adding a sweep is the
-  // mission's largest cost (667 beams of ~100 cells each).
-  double update_min_d_m = 0.0;
-  double update_min_a_rad = 0.0;
+  // rest, or creeping, the sweeps repeat what the map already holds, and adding a sweep was the
+  // autonomous mission's largest cost (667 beams of ~100 cells each at 10 Hz): 0.1 m / 0.1 rad
+  // cut its CPU time by 38 % with the same coverage and accuracy over 20 seeds.
+  double update_min_d_m = 0.1;
+  double update_min_a_rad = 0.1;
   SeedRuleParams seed;
   LogOddsParams logodds;
 };

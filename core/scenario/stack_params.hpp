@@ -35,6 +35,13 @@ struct ControlParams {
   double lookahead_m = 0.4;                // pure pursuit
   double heading_kp = 3.0;                 // pure pursuit: turn rate per rad of heading error on the spot
   double max_accel_m_s2 = 0.4;             // the better controller's speed ramp
+  // Pure pursuit near shelves: from rest it turns on the spot first while the look-ahead point
+  // is more than align_first_rad off the heading (else only above 0.8 rad), and it ramps its
+  // speed down to pass-through points where the route turns by more than corner_slow_rad, as
+  // to a stop (the turn there is on the spot; arriving at speed would carry the base past).
+  // A stop's ramp plans with half of max_accel_m_s2, which a lagging wheel can follow.
+  double align_first_rad = 0.3;
+  double corner_slow_rad = 0.8;
   // Stops with a heading (grasp poses), for either controller: after coming to rest, creep onto
   // the point while it is farther than stop_position_tolerance_m (0 = stay where the controller
   // stopped), then turn on the spot to the heading until within stop_heading_tolerance_rad.
@@ -49,7 +56,7 @@ struct ControlParams {
   double stop_min_speed_rad_s = 0.02;
 };
 
-enum class MissionKind { Waypoints, Square, Autonomous };
+enum class MissionKind { Waypoints, Square, Autonomous, PlanQueries };
 
 // Waypoint actions from the seed: -1 turn only, 1 grab the high block, 0 grab the low block.
 struct Waypoint {
@@ -73,6 +80,11 @@ struct AutonomyParams {
   // the block block_ahead_m ahead of it.
   double front_clearance_m = 0.45;
   double block_ahead_m = 0.5;
+  // A leg to a pre-grasp pose ends along the shelf front: it is planned to an approach point
+  // approach_m behind the pose on the front's line, and its last segment runs parallel to the
+  // front onto the pose in the pose's heading instead of pointing into the shelf (0 = plan
+  // straight to the pose).
+  double approach_m = 0.6;
   int attempts_per_block = 3;     // grasp attempts before a block is given up
   int min_sightings = 2;          // a mapped block is a target after this many sightings
   double view_range_m = 2.5;      // a shelf front counts as seen by the camera within this
@@ -82,11 +94,19 @@ struct AutonomyParams {
   double explore_first_s = 0.0;   // explore at least this long before collecting blocks
 };
 
+// Planner-only studies (mission.strategy: plan_queries, core/stack/plan_queries.hpp): seeded
+// goals on the store plan's configuration space, each planned from the one before; no driving.
+struct QueryParams {
+  int count = 20;               // plan queries per episode
+  double min_distance_m = 3.0;  // each goal at least this far (straight line) from its start
+};
+
 struct MissionParams {
   MissionKind strategy = MissionKind::Waypoints;
   std::vector<Waypoint> waypoints;
   SquareParams square;
   AutonomyParams autonomous;
+  QueryParams queries;
 };
 
 struct SimParams {

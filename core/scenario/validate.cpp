@@ -76,6 +76,15 @@ void validateScenario(const Scenario& s, const ParseState& state) {
     if (s.arm.strategy != ArmStrategy::Ik) fail("arm.strategy", std::string("must be ik") + need);
   }
 
+  // Plan queries need no camera, arm or map, only room for goals that far apart.
+  if (s.mission.strategy == MissionKind::PlanQueries) {
+    const double diagonal_m = std::hypot(w.floor_size_m[0], w.floor_size_m[1]);
+    if (s.mission.queries.min_distance_m >= diagonal_m)
+      fail("mission.queries.min_distance_m",
+           "min_distance_m (" + numberText(s.mission.queries.min_distance_m) +
+               ") must be below the floor's diagonal (" + numberText(diagonal_m) + ")");
+  }
+
   if (s.randomize.blocks) {
     const std::size_t slots = shelfSlots(w, layoutBlockSize(w)).size();
     if (static_cast<std::size_t>(s.randomize.block_count) > slots) {

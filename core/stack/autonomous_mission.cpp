@@ -87,6 +87,17 @@ void AutonomousMission::startLeg(const MissionView& view, const std::vector<Eige
   phase_ = Phase::Drive;
 }
 
+std::optional<std::vector<Eigen::Vector2d>> AutonomousMission::planToPregrasp(
+    const MissionView& view, const Pose2& pose) {
+  const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m), at(pose.x_m, pose.y_m);
+  const auto valid = [this](const Eigen::Vector2d& p) { return planner_.valid(p); };
+  const std::optional<Eigen::Vector2d> approach =
+      shelfApproachPoint(pose, here, params_.approach_m, valid);
+  auto path = planner_.plan(here, approach.value_or(at), view.t_s, "pregrasp");
+  if (path && approach) path->push_back(at);  // the last segment, along the front
+  return path;
+}
+
 bool AutonomousMission::goForBlock(const MissionView& view, std::vector<std::string>& events) {
   const BlockMap& map = view.perception->map();
   const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m);
@@ -115,7 +126,7 @@ bool AutonomousMission::goForBlock(const MissionView& view, std::vector<std::str
   }
   if (best < 0) return false;
   const Eigen::Vector3d b = map.blocks()[static_cast<std::size_t>(best)].position_m;
-  const auto path = planner_.plan(here, {best_pose.x_m, best_pose.y_m}, view.t_s, "pregrasp");
+  const auto path = planToPregrasp(view, best_pose);
   if (!path) {
     targets_.giveUp(best, map);
     events.push_back(fmt("block at (%.3f, %.3f, %.3f) given up: no path", b.x(), b.y(), b.z()));
@@ -240,8 +251,7 @@ void AutonomousMission::failAttempt(const MissionView& view, const char* why,
 bool AutonomousMission::driveToRepose(const MissionView& view, std::vector<std::string>& events) {
   const Pose2 goal = *repose_;
   repose_.reset();
-  const auto path =
-      planner_.plan({view.pose.x_m, view.pose.y_m}, {goal.x_m, goal.y_m}, view.t_s, "pregrasp");
+  const auto path = planToPregrasp(view, goal);
   if (!path) return false;
   events.push_back(fmt("new pre-grasp pose (%.3f, %.3f, %.3f)", goal.x_m, goal.y_m, goal.yaw_rad));
   startLeg(view, *path, goal.yaw_rad);

@@ -67,6 +67,10 @@ class AutonomousMission {
   void decide(const MissionView& view, std::vector<std::string>& events);
   bool goForBlock(const MissionView& view, std::vector<std::string>& events);
   bool explore(const MissionView& view, std::vector<std::string>& events);
+  // A path to a pre-grasp pose whose last segment runs along the shelf front (through the
+  // approach point, autonomy.approach_m), or nullopt.
+  std::optional<std::vector<Eigen::Vector2d>> planToPregrasp(const MissionView& view,
+                                                             const Pose2& pose);
   void startLeg(const MissionView& view, const std::vector<Eigen::Vector2d>& path,
                 std::optional<double> heading_rad);
   std::optional<GraspRequest> closeLook(const MissionView& view) const;

@@ -23,9 +23,10 @@ namespace ab {
 // One plan the robot made (world frame), kept for pictures.
 struct PlanTrace {
   double t_s = 0.0;
-  std::string purpose;  // "explore" (to a frontier goal) or "pregrasp" (to a block)
-  PlanResult plan;      // raw, smoothed and exact paths, and the planner's tree or roadmap
-  OmplRun ompl;         // the same plan as a run of OMPL's benchmark log (--ompl-log)
+  // "explore" (to a frontier goal), "pregrasp" (to a block) or "query" (plan_queries)
+  std::string purpose;
+  PlanResult plan;  // raw, smoothed and exact paths, and the planner's tree or roadmap
+  OmplRun ompl;     // the same plan as a run of OMPL's benchmark log (--ompl-log)
 };
 
 class BasePlanner {

@@ -47,4 +47,30 @@ std::optional<Pose2> shelfPregraspPose(const Eigen::Vector2d& block_m, const She
   return std::nullopt;
 }
 
+std::optional<Eigen::Vector2d> shelfApproachPoint(
+    const Pose2& pose, const Eigen::Vector2d& from, double approach_m,
+    const std::function<bool(const Eigen::Vector2d&)>& valid) {
+  if (approach_m <= 0.0) return std::nullopt;
+  const Eigen::Vector2d at(pose.x_m, pose.y_m);
+  const Eigen::Vector2d heading(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+  const Eigen::Vector2d d = from - at;
+  const double along = d.dot(heading);
+  const double lateral = d.x() * heading.y() - d.y() * heading.x();
+  constexpr double kOnLineM = 0.1;
+  // On the line already, behind the pose or a little past it (a new attempt's pose shifted
+  // along the front): the way there is along the front as it is.
+  if (std::abs(lateral) < kOnLineM && along < 1.5 * kOnLineM && along >= -approach_m - kOnLineM)
+    return std::nullopt;
+  // The segment is checked at the plan's resolution or finer.
+  constexpr double kStepM = 0.025;
+  for (double length_m : {approach_m, 0.5 * approach_m}) {
+    const Eigen::Vector2d a = at - length_m * heading;
+    const int n = static_cast<int>(std::ceil(length_m / kStepM));
+    bool free = true;
+    for (int i = 0; i <= n && free; ++i) free = valid(a + (at - a) * (static_cast<double>(i) / n));
+    if (free) return a;
+  }
+  return std::nullopt;
+}
+
 }  // namespace ab

@@ -33,4 +33,16 @@ std::optional<Pose2> shelfPregraspPose(const Eigen::Vector2d& block_m, const She
                                        const AutonomyParams& params,
                                        const std::function<bool(const Eigen::Vector2d&)>& valid);
 
+// Where a leg to `pose` should arrive from so that its last segment runs along the shelf front
+// in the pose's heading: the point `approach_m` behind the pose on its heading's line, when it
+// and the segment to the pose are valid (halved once when not). Always behind, so that the
+// base arrives facing the heading: a half turn at the pose itself, with the lagging wheel
+// swinging the base sideways, can take it the 0.18 m into the shelf front. nullopt when
+// approach_m is 0, when `from` (the base's position) is already on that line within 0.1 m,
+// behind the pose (up to approach_m + 0.1 m) or at most 0.15 m past it, or when no valid
+// approach point is found.
+std::optional<Eigen::Vector2d> shelfApproachPoint(
+    const Pose2& pose, const Eigen::Vector2d& from, double approach_m,
+    const std::function<bool(const Eigen::Vector2d&)>& valid);
+
 }  // namespace ab

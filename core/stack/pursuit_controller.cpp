@@ -20,6 +20,12 @@ Point2 lookaheadPoint(const Point2& a, const Point2& b, const Pose2& p, double l
 
 constexpr double kSpinEnterRad = 0.8;  // turn on the spot above this heading error ...
 constexpr double kSpinExitRad = 0.05;  // ... until it is below this one
+// Approaching a stop the speed ramp plans with this share of max_accel_m_s2: the set-point can
+// follow the full rate, but a wheel with a 0.6 s lag cannot (its PI loop saturates), and
+// planned with the full rate the base reaches the point at 0.33 m/s instead of 0.1 m/s. The
+// final gain (1/s) leaves 0.1 m/s within the 0.05 m goal tolerance.
+constexpr double kStopDecelShare = 0.5;
+constexpr double kFinalGain = 2.0;
 
 }  // namespace
 
@@ -29,13 +35,26 @@ WheelCommand PursuitController::step(const ControlInput& in) {
   const double alpha_rad = wrapAngle(std::atan2(dy, dx) - in.pose.yaw_rad);
   const double to_target_m = std::hypot(in.target.x_m - in.pose.x_m, in.target.y_m - in.pose.y_m);
 
-  if (std::abs(alpha_rad) > kSpinEnterRad) spinning_ = true;
+  // From rest (a leg's start, after a stop) an arc towards a look-ahead point well off the
+  // heading swings the base sideways before it straightens out, and with unequal wheel lag the
+  // faster wheel first turns it the wrong way: near a shelf that is a collision. So from rest
+  // the base turns on the spot first above the smaller align_first_rad.
+  const bool at_rest = speed_m_s_ <= params_.max_accel_m_s2 * in.dt_s;
+  if (std::abs(alpha_rad) > kSpinEnterRad ||
+      (at_rest && std::abs(alpha_rad) > params_.align_first_rad))
+    spinning_ = true;
   if (std::abs(alpha_rad) < kSpinExitRad) spinning_ = false;
 
   const double max_speed_m_s = params_.drive_speed_rad_s * wheel_radius_m_;
   double v_target = spinning_ ? 0.0 : max_speed_m_s * std::cos(alpha_rad);
-  if (in.stop_at_target)  // the speed from which the ramp can still stop at the target
-    v_target = std::min(v_target, std::sqrt(2.0 * params_.max_accel_m_s2 * to_target_m));
+  // The speed from which the ramp can still stop at the target, and over the last stretch at
+  // most kFinalGain × the distance left: once the target is reached the command drops to zero
+  // and the lagging wheel coasts on for about its time constant, arcing the base past the point.
+  if (in.stop_at_target) {
+    const double decel_m_s2 = kStopDecelShare * params_.max_accel_m_s2;
+    v_target =
+        std::min({v_target, std::sqrt(2.0 * decel_m_s2 * to_target_m), kFinalGain * to_target_m});
+  }
   const double dv = params_.max_accel_m_s2 * in.dt_s;
   speed_m_s_ = std::clamp(v_target, speed_m_s_ - dv, speed_m_s_ + dv);
 

@@ -7,18 +7,12 @@
 #include "core/rng/rng.hpp"
 
 namespace ab {
-namespace {
-
-// The k-th seed of the stack's parts (0 = IK restarts, 1 = particle filter, 2 = planner,
-// 3 = explorer), drawn in a fixed order from the episode's Stack stream.
 std::uint64_t stackSeed(std::uint64_t episode_seed, int k) {
   Rng rng(episode_seed, Stream::Stack);
   std::uint64_t s = rng.next();
   for (int i = 0; i < k; ++i) s = rng.next();
   return s;
 }
-
-}  // namespace
 
 ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
   const ArmPreset& q = mission == MissionKind::Autonomous ? arm.tuck : arm.basket;

@@ -71,6 +71,10 @@ class RobotStack {
   double lidar_min_range_m_ = std::numeric_limits<double>::infinity();
 };
 
+// The k-th seed of the stack's parts, drawn in a fixed order from the episode's Stack stream:
+// 0 = IK restarts, 1 = particle filter, 2 = planner, 3 = explorer, 4 = plan-query goals.
+std::uint64_t stackSeed(std::uint64_t episode_seed, int k);
+
 // The arm command in force while the base drives, gripper open: the seed's basket preset, or
 // for the autonomous mission the tuck preset.
 ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission = MissionKind::Waypoints);

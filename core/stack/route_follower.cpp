@@ -29,7 +29,14 @@ RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams&
     : control_(control),
       wheel_radius_m_(odometry.wheel_radius_m),
       track_m_(odometry.track_m),
+      odometry_(odometry),
       controller_(makeController(control, odometry)) {}
+
+void RouteFollower::restartController() {
+  // A fresh controller: the speed set-point and wheel loops of the last move are stale once the
+  // base has come to rest (pure pursuit would otherwise resume at its arrival speed).
+  controller_ = makeController(control_, odometry_);
+}
 
 void RouteFollower::start(std::vector<RoutePoint> route, const Point2& from) {
   route_ = std::move(route);
@@ -38,7 +45,7 @@ void RouteFollower::start(std::vector<RoutePoint> route, const Point2& from) {
   phase_ = Phase::Drive;
   reached_ = 0;
   stopped_action_.reset();
-  controller_->beginSegment();
+  restartController();
 }
 
 bool RouteFollower::reachedCurrent(const Pose2& pose) const {
@@ -52,6 +59,16 @@ bool RouteFollower::reachedCurrent(const Pose2& pose) const {
   const double len = std::hypot(sx, sy);
   return len > 1e-9 && (-dx * sx - dy * sy) / len >= 0.0 &&
          std::hypot(dx, dy) < 2.0 * control_.lookahead_m;
+}
+
+bool RouteFollower::sharpTurnAhead() const {
+  if (index_ + 1 >= route_.size()) return false;
+  const Point2& a = segment_start_;
+  const Point2& b = route_[index_].at;
+  const Point2& c = route_[index_ + 1].at;
+  const double in_rad = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+  const double out_rad = std::atan2(c.y_m - b.y_m, c.x_m - b.x_m);
+  return std::abs(wrapAngle(out_rad - in_rad)) > control_.corner_slow_rad;
 }
 
 WheelCommand RouteFollower::wheels(double v_m_s, double yaw_rate_rad_s) const {
@@ -107,6 +124,7 @@ WheelCommand RouteFollower::settle(const Pose2& pose, double dt_s, std::string* 
     }
   }
   phase_ = Phase::Drive;
+  restartController();
   stopped_action_ = p.action;
   if (event) *event = "stopped at point " + std::to_string(index_ - 1);
   return {};
@@ -177,7 +195,7 @@ WheelCommand RouteFollower::step(const Pose2& pose, const WheelSpeeds& measured,
   in.pose = pose;
   in.segment_start = segment_start_;
   in.target = p.at;
-  in.stop_at_target = p.stop || index_ + 1 == route_.size();
+  in.stop_at_target = p.stop || index_ + 1 == route_.size() || sharpTurnAhead();
   in.measured = measured;
   in.dt_s = dt_s;
   return controller_->step(in);

@@ -50,7 +50,11 @@ class RouteFollower {
     double lateral_m = 0.0;  // left of the heading's line through the point
   };
 
+  void restartController();  // at a route's start and when a stop ends: the base is at rest
   bool reachedCurrent(const Pose2& pose) const;
+  // The route turns by more than control.corner_slow_rad at the current (pass-through) point:
+  // the controller approaches it as a stop, the follower does not halt there.
+  bool sharpTurnAhead() const;
   // At rest at the current stop: the next fine move, or the end of the stop.
   WheelCommand settle(const Pose2& pose, double dt_s, std::string* event);
   WheelCommand fineMove(const Pose2& pose, double dt_s);
@@ -64,6 +68,7 @@ class RouteFollower {
   ControlParams control_;
   double wheel_radius_m_;
   double track_m_;
+  OdometryParams odometry_;
   std::unique_ptr<Controller> controller_;
   std::vector<RoutePoint> route_;
   std::size_t index_ = 0;

@@ -1,0 +1,36 @@
+// `aislebench summarize RUN.csv [--metrics m1,m2,...] [--format markdown|csv]`: one row per
+// configuration with row counts by status and each metric's mean (path_ratio also its median).
+#include <iostream>
+#include <memory>
+
+#include "bench/cli/commands.hpp"
+#include "core/compare/run_summary.hpp"
+#include "core/scenario/input_error.hpp"
+
+namespace ab::cli {
+
+Command addSummarizeCommand(CLI::App& app, const Context&) {
+  struct Args {
+    std::string run, format = "markdown";
+    std::vector<std::string> metrics = defaultSummaryMetrics();
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+      "summarize", "Summarise one run per configuration: row counts and metric means");
+  sub->add_option("run", args->run, "Run CSV")->required();
+  sub->add_option("--metrics", args->metrics, "Comma-separated metric columns")
+      ->delimiter(',')
+      ->capture_default_str();
+  sub->add_option("--format", args->format, "markdown | csv")
+      ->check(CLI::IsMember({"markdown", "md", "csv"}))
+      ->capture_default_str();
+  return {sub, [args] {
+            if (args->metrics.empty())
+              throw InputError("--metrics", 0, "", "name at least one metric");
+            const RunSummary summary = summarizeRun(loadRun(args->run), args->metrics);
+            std::cout << (args->format == "csv" ? summaryCsv(summary) : summaryMarkdown(summary));
+            return kExitOk;
+          }};
+}
+
+}  // namespace ab::cli

@@ -1,0 +1,116 @@
+// Per-configuration summary of one run; see run_summary.hpp.
+#include "core/compare/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/batch/result_csv.hpp"
+#include "core/compare/text_table.hpp"
+#include "core/scenario/input_error.hpp"
+
+namespace ab {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool withMedian(const std::string& metric) { return metric == "path_ratio"; }
+
+MetricSummary summarizeValues(std::vector<double> values) {
+  MetricSummary s;
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }),
+               values.end());
+  s.measured = values.size();
+  if (values.empty()) {
+    s.mean = s.median = kNaN;
+    return s;
+  }
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return s;
+}
+
+// Five significant digits reads well for ratios and rates; large counts get all their digits.
+std::string cell(double value, const std::string& empty) {
+  if (std::isnan(value)) return empty;
+  return formatNumber(std::abs(value) >= 1e5 ? "%.0f" : "%.5g", value);
+}
+
+std::vector<std::vector<std::string>> tableRows(const RunSummary& s, const std::string& empty) {
+  std::vector<std::string> header = s.parameters;
+  for (const char* count : {"ok", "timeout", "error"}) header.emplace_back(count);
+  for (const std::string& m : s.metrics) {
+    header.push_back(m + " mean");
+    if (withMedian(m)) header.push_back(m + " median");
+  }
+  std::vector<std::vector<std::string>> rows{header};
+  for (const ConfigSummary& c : s.configs) {
+    std::vector<std::string> row = c.key;
+    for (std::size_t count : {c.ok, c.timeout, c.error}) row.push_back(std::to_string(count));
+    for (std::size_t i = 0; i < s.metrics.size(); ++i) {
+      row.push_back(cell(c.metrics[i].mean, empty));
+      if (withMedian(s.metrics[i])) row.push_back(cell(c.metrics[i].median, empty));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<std::string> defaultSummaryMetrics() {
+  return {"path_ratio",         "path_aol_rad_per_m", "plan_failures",
+          "planner_iterations", "collision_checks",   "path_cusps"};
+}
+
+RunSummary summarizeRun(const RunTable& table, const std::vector<std::string>& metrics) {
+  std::vector<int> columns;
+  for (const std::string& m : metrics) {
+    const int c = table.metricColumn(m);
+    if (c < 0)
+      throw InputError(table.path, 0, "--metrics",
+                       "unknown metric '" + m + "': the run has no such column");
+    columns.push_back(c);
+  }
+  RunSummary s;
+  s.parameters = table.parameters;
+  s.metrics = metrics;
+  for (const RowGroup& g : groupRows(table, table.parameters)) {
+    ConfigSummary c;
+    c.key = g.key;
+    for (std::size_t r : g.rows) {
+      const std::string& status = table.rows[r].status;
+      (status == "ok" ? c.ok : status == "timeout" ? c.timeout : c.error) += 1;
+    }
+    for (int column : columns) {
+      std::vector<double> values;
+      for (std::size_t r : g.rows)
+        values.push_back(table.rows[r].values[static_cast<std::size_t>(column)]);
+      c.metrics.push_back(summarizeValues(std::move(values)));
+    }
+    s.configs.push_back(std::move(c));
+  }
+  return s;
+}
+
+std::string summaryMarkdown(const RunSummary& summary) {
+  const std::vector<std::vector<std::string>> rows = tableRows(summary, "-");
+  std::string out;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    out += markdownRow(rows[r]);
+    if (r == 0) out += markdownRow(std::vector<std::string>(rows[0].size(), "---"));
+  }
+  return out;
+}
+
+std::string summaryCsv(const RunSummary& summary) {
+  std::string out;
+  for (const std::vector<std::string>& row : tableRows(summary, "")) out += csvLine(row) + "\n";
+  return out;
+}
+
+}  // namespace ab
