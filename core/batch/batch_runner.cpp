@@ -3,8 +3,8 @@
 #include "core/batch/batch_runner.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/info.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -33,18 +33,38 @@ namespace {
 // parallel_for returns, but it does so inside libtbb.so, which ThreadSanitizer does not
 // instrument: without these annotations TSan reports the rows' slots, the plan and memory
 // recycled between batches as races. In a TSan build they state the same order to it (on the
-// address of the batch's counter); in any other build they are nothing.
-void tsanRelease([[maybe_unused]] void* sync) {
+// address of the batch's counter, and of each copy of the body: AnnotatedBody); in any other
+// build they are nothing.
+void tsanRelease([[maybe_unused]] const void* sync) {
 #if defined(__SANITIZE_THREAD__)
-  __tsan_release(sync);
+  __tsan_release(const_cast<void*>(sync));
 #endif
 }
 
-void tsanAcquire([[maybe_unused]] void* sync) {
+void tsanAcquire([[maybe_unused]] const void* sync) {
 #if defined(__SANITIZE_THREAD__)
-  __tsan_acquire(sync);
+  __tsan_acquire(const_cast<void*>(sync));
 #endif
 }
+
+// parallel_for's body. TBB copies it into every task it splits off (after the task's range, in
+// the same constructor) and hands the task to another worker inside libtbb; each copy
+// announces itself, and the worker running it takes that announcement before reading its
+// range or the per-row function, so TSan sees the hand-off TBB makes unseen.
+template <class RunRow>
+class AnnotatedBody {
+ public:
+  explicit AnnotatedBody(const RunRow& run) : run_(&run) { tsanRelease(this); }
+  AnnotatedBody(const AnnotatedBody& other) : run_(other.run_) { tsanRelease(this); }
+  AnnotatedBody& operator=(const AnnotatedBody&) = delete;
+  void operator()(const tbb::blocked_range<std::size_t>& range) const {
+    tsanAcquire(this);
+    for (std::size_t k = range.begin(); k != range.end(); ++k) (*run_)(k);
+  }
+
+ private:
+  const RunRow* run_;
+};
 
 EpisodeRow errorRow(const ScenarioSet& set, RowRef ref, std::string message) {
   EpisodeRow row;
@@ -140,36 +160,35 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
     // One set of worker resources (the camera's GL context) per thread of the arena.
     tbb::enumerable_thread_specific<WorkerResources> resources;
     tbb::task_arena arena(jobs);
+    // Row k of `todo`. Everything it touches is released on `done` at its end, for the caller
+    // to acquire once parallel_for returns.
+    const auto run_row = [&](std::size_t k) {
+      tsanAcquire(&done);
+      if (options.stop && options.stop->load()) {
+        skipped.fetch_add(1);
+      } else {
+        const std::size_t i = todo[k];
+        EpisodeRow row = runRow(set, plan[i], episode, options.trace_sink, options.require_finite,
+                                &resources.local());
+        if (options.row_sink) options.row_sink(row);
+        slots[i] = std::move(row);
+        const std::size_t now = done.fetch_add(1) + 1;
+        if (options.progress) {
+          try {
+            options.progress(now, plan.size());
+          } catch (...) {
+            // Progress display must never change or abort a batch.
+          }
+        }
+      }
+      tsanRelease(&done);
+    };
     tsanRelease(&done);
     arena.execute([&] {
       // Grain 1 with the simple partitioner: episodes are long and uneven, so every row is its
       // own task and idle workers steal single rows.
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, todo.size(), 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            tsanAcquire(&done);
-            for (std::size_t k = range.begin(); k != range.end(); ++k) {
-              if (options.stop && options.stop->load()) {
-                skipped.fetch_add(1);
-                continue;
-              }
-              const std::size_t i = todo[k];
-              EpisodeRow row = runRow(set, plan[i], episode, options.trace_sink,
-                                      options.require_finite, &resources.local());
-              if (options.row_sink) options.row_sink(row);
-              slots[i] = std::move(row);
-              const std::size_t now = done.fetch_add(1) + 1;
-              if (options.progress) {
-                try {
-                  options.progress(now, plan.size());
-                } catch (...) {
-                  // Progress display must never change or abort a batch.
-                }
-              }
-            }
-            tsanRelease(&done);
-          },
-          tbb::simple_partitioner());
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+                        AnnotatedBody<decltype(run_row)>(run_row), tbb::simple_partitioner());
     });
     tsanAcquire(&done);
   }
