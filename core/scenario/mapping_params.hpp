@@ -40,7 +40,8 @@ struct MappingParams {
   // the last sweep added (gmapping's linearUpdate / angularUpdate; 0 and 0 = every sweep). At
   // rest, or creeping, the sweeps repeat what the map already holds, and adding a sweep was the
   // autonomous mission's largest cost (667 beams of ~100 cells each at 10 Hz): 0.1 m / 0.1 rad
-  // cut its CPU time by 38 % with the same coverage and accuracy over 20 seeds.
+  // cut its CPU time by 38 % over 20 seeds at the same coverage (0.990); accuracy stays set by
+  // whether an episode collides (0.990 median over 50 seeds once collisions were fixed).
   double update_min_d_m = 0.1;
   double update_min_a_rad = 0.1;
   SeedRuleParams seed;
