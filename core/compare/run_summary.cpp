@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/batch/result_csv.hpp"
+#include "core/compare/check.hpp"
 #include "core/compare/text_table.hpp"
 #include "core/scenario/input_error.hpp"
 
@@ -28,9 +30,7 @@ MetricSummary summarizeValues(std::vector<double> values) {
   double sum = 0.0;
   for (double v : values) sum += v;
   s.mean = sum / static_cast<double>(values.size());
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  s.median = median(std::move(values));
   return s;
 }
 
