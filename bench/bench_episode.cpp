@@ -7,6 +7,8 @@
 
 #include "core/batch/episode.hpp"
 #include "core/batch/worker_resources.hpp"
+#include "core/camera/llvmpipe_settings.hpp"
+#include "core/perception/opencv_threads.hpp"
 #include "core/scenario/load.hpp"
 #include "core/score/metrics.hpp"
 
@@ -36,6 +38,7 @@ void runEpisodes(benchmark::State& state, const ab::Scenario& scenario) {
     sim_s += out.row.metrics[static_cast<std::size_t>(sim_time)];
     collected += out.row.metrics[static_cast<std::size_t>(blocks)];
     ++episodes;
+    if (out.row.status == ab::EpisodeStatus::Error) state.SkipWithError(out.row.message.c_str());
     benchmark::DoNotOptimize(out.row.metrics.data());
   }
   // kIsRate divides by wall time; summed over threads it is the whole machine's throughput.
@@ -52,4 +55,14 @@ BENCHMARK(BM_AutonomousEpisode)->Unit(benchmark::kMillisecond)->UseRealTime()->I
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the CLI's main: the camera's rasteriser pinned before any GL context exists, and OpenCV
+// kept in the episode's thread.
+int main(int argc, char** argv) {
+  ab::applyLlvmpipeSettings();
+  ab::runOpenCvSerially();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,15 +1,20 @@
 // Mapping, localisation and exploration on the built-in store: the cost of one map update per
-// sweep (both rules), one MCL run, one frontier extraction and one exploration goal; and, run
-// once each, the figures as counters (map scores along the seed's route, MCL vs odometry
-// on a drifting robot, coverage of frontier exploration), driving ab::SimWorld as episodes do.
+// sweep (both rules; one sweep repeated, and a route's sweeps), one MCL run, one frontier
+// extraction and one exploration goal; and, run once each, the figures as counters (map
+// scores along the seed's route, MCL vs odometry on a drifting robot, coverage of frontier
+// exploration), driving ab::SimWorld as episodes do.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "core/mapping/explorer.hpp"
 #include "core/mapping/frontiers.hpp"
+#include "core/mapping/grid_search.hpp"
+#include "core/mapping/likelihood_field.hpp"
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/mapping/particle_filter.hpp"
 #include "core/mapping/true_map.hpp"
@@ -65,6 +70,9 @@ class Drive {
     return scoreMap(truth_, map_.obstacles(), map_.observedMask(), region_);
   }
   const OccupancyGrid& map() const { return map_; }
+  // Keep every sweep added to the map, with the pose it was added at.
+  void record() { record_ = true; }
+  const std::vector<std::pair<LidarScan, Pose2>>& sweeps() const { return sweeps_; }
 
   // Follows `route` (world frame) until done or `until_s`; sums squared position errors.
   bool follow(std::vector<RoutePoint> route, double until_s) {
@@ -77,7 +85,10 @@ class Drive {
       const LidarScan* scan = sim_.lidar();
       if (mcl_) mcl_->update(odometry_.pose(), scan);
       const Pose2 pose = belief();
-      if (scan) map_.integrate(*scan, pose);
+      if (scan) {
+        map_.integrate(*scan, pose);
+        if (record_) sweeps_.push_back({*scan, pose});
+      }
       const Pose2 t = truth(), o = odometryWorld();
       odo_sq_ += std::pow(o.x_m - t.x_m, 2) + std::pow(o.y_m - t.y_m, 2);
       belief_sq_ += std::pow(pose.x_m - t.x_m, 2) + std::pow(pose.y_m - t.y_m, 2);
@@ -113,6 +124,8 @@ class Drive {
   WheelCommand applied_;
   double odo_sq_ = 0.0, belief_sq_ = 0.0;
   long samples_ = 0;
+  bool record_ = false;
+  std::vector<std::pair<LidarScan, Pose2>> sweeps_;
 };
 
 // The seed's waypoints (odometry frame) mapped into the world through the start pose.
@@ -134,6 +147,25 @@ void BM_MapUpdate(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "seed rule, 667 rays" : "logodds, 667 rays");
 }
 BENCHMARK(BM_MapUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The sweeps of the first 30 s of the seed route, one after the other into a fresh map: unlike
+// BM_MapUpdate's one sweep over and over, each beam's cell pattern is new to the CPU's branch
+// predictor, as in an episode.
+void BM_MapUpdateRoute(benchmark::State& state) {
+  Scenario s = store();
+  s.mapping.rule = state.range(0) == 0 ? MapRule::Seed : MapRule::LogOdds;
+  Drive d(s, 1, false);
+  d.record();
+  d.follow(seedRouteWorld(s), 30.0);
+  const GridGeometry g = floorGeometry(s.world, s.mapping.resolution_m);
+  for (auto _ : state) {
+    OccupancyGrid map(g, s.mapping);
+    for (const auto& [scan, pose] : d.sweeps()) map.integrate(scan, pose);
+    benchmark::DoNotOptimize(map.value(0, 0));
+  }
+  state.counters["sweeps"] = static_cast<double>(d.sweeps().size());
+}
+BENCHMARK(BM_MapUpdateRoute)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_MclUpdate(benchmark::State& state) {
   Scenario s = store();
@@ -182,6 +214,28 @@ void BM_ExplorationGoal(benchmark::State& state) {
                                      : "information gain");
 }
 BENCHMARK(BM_ExplorationGoal)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Path distances over the whole store's free space, inflated as exploration does (the late
+// searches of an exploration run); arg 1 reuses the buffers as the explorer does.
+void BM_GridDijkstra(benchmark::State& state) {
+  const Scenario& s = store();
+  const GridGeometry g = floorGeometry(s.world, s.mapping.resolution_m);
+  const BinaryGrid blocked = inflate(rasterizeWorld(s.world, g), 0.45);
+  const int sx = g.cellX(s.robot.start.x_m), sy = g.cellY(s.robot.start.y_m);
+  GridDijkstra search;
+  PathField field;
+  for (auto _ : state) {
+    if (state.range(0) == 1)
+      search.run(blocked, sx, sy, field);
+    else
+      field = gridDijkstra(blocked, sx, sy);
+    benchmark::DoNotOptimize(field.distance_m.data());
+  }
+  std::size_t reached = 0;
+  for (std::size_t i = 0; i < g.cells(); ++i) reached += field.reachable(i) ? 1 : 0;
+  state.counters["cells_reached"] = static_cast<double>(reached);
+}
+BENCHMARK(BM_GridDijkstra)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void report(benchmark::State& state, const Drive& d) {
   const MapScores m = d.scores();

@@ -10,6 +10,7 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
 #include "core/camera/llvmpipe_settings.hpp"
+#include "core/perception/opencv_threads.hpp"
 #include "core/scenario/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   // Mesa reads its driver settings once, at the first GL context, and setenv is not
   // thread-safe: set them before any worker thread exists (byte-identical camera frames).
   ab::applyLlvmpipeSettings();
+  ab::runOpenCvSerially();  // the batch runner owns the cores
   // OMPL prints an Info line per plan; only its errors belong on a batch's stderr.
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   try {

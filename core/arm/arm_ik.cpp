@@ -21,10 +21,19 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+// At most 9 task rows (position, approach, finger axis): sized at run time as before, but
+// stored inline, so an iteration allocates nothing.
+constexpr int kMaxTaskRows = 9;
+using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTaskRows, 1>;
+using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, kArmJointCount, 0, kMaxTaskRows,
+                                   kArmJointCount>;
+using TaskSquare =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskRows, kMaxTaskRows>;
+
 // The stacked task: position rows, then three rows per direction constraint.
 struct Task {
-  Eigen::VectorXd error;
-  Eigen::MatrixXd jac;
+  TaskVector error;
+  TaskJacobian jac;
   double position_error_m = 0.0;
   double angle_error_rad = 0.0;
 };
@@ -33,7 +42,7 @@ Task evaluate(const ArmModel& model, const IkTarget& target, const JointVector& 
   const ArmFrames f = forwardKinematics(model, q);
   const GraspJacobian j = graspJacobian(model, f);
   const int rows = 3 + (target.approach ? 3 : 0) + (target.finger_axis ? 3 : 0);
-  Task t{Eigen::VectorXd(rows), Eigen::MatrixXd(rows, kArmJointCount)};
+  Task t{TaskVector(rows), TaskJacobian(rows, kArmJointCount)};
   t.error.head<3>() = target.position_m - f.grasp.translation();
   t.jac.topRows<3>() = j.topRows<3>();
   t.position_error_m = t.error.head<3>().norm();
@@ -55,11 +64,11 @@ JointVector step(const Task& t, const JointVector& q, const JointVector& lo, con
                  std::array<bool, kArmJointCount> free, const IkOptions& o) {
   JointVector dq = JointVector::Zero();
   for (int pass = 0; pass < kArmJointCount; ++pass) {
-    Eigen::MatrixXd j = t.jac;
+    TaskJacobian j = t.jac;
     for (int i = 0; i < kArmJointCount; ++i)
       if (!free[i]) j.col(i).setZero();
-    const Eigen::MatrixXd a =
-        j * j.transpose() + o.damping * o.damping * Eigen::MatrixXd::Identity(j.rows(), j.rows());
+    const TaskSquare a =
+        j * j.transpose() + o.damping * o.damping * TaskSquare::Identity(j.rows(), j.rows());
     dq = j.transpose() * a.ldlt().solve(t.error);
     bool changed = false;
     for (int i = 0; i < kArmJointCount; ++i) {

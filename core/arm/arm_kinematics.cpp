@@ -8,7 +8,7 @@ ArmFrames forwardKinematics(const ArmModel& model, const JointVector& q) {
   Eigen::Isometry3d parent = model.base_to_torso;
   for (int i = 0; i < kArmJointCount; ++i) {
     const JointSpec& j = model.joints[i];
-    Eigen::Isometry3d t = parent * urdfOrigin(j.xyz_m, j.rpy_rad);
+    Eigen::Isometry3d t = parent * j.origin;
     if (j.prismatic) {
       t.translate(q[i] * j.axis);
     } else {

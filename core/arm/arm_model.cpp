@@ -16,7 +16,9 @@ namespace {
 
 JointSpec joint(std::string name, Eigen::Vector3d xyz, Eigen::Vector3d rpy, Eigen::Vector3d axis,
                 double lower, double upper, double velocity, bool prismatic = false) {
-  return {std::move(name), xyz, rpy, axis.normalized(), lower, upper, velocity, prismatic};
+  JointSpec j{std::move(name), xyz, rpy, axis.normalized(), lower, upper, velocity, prismatic};
+  j.origin = urdfOrigin(xyz, rpy);
+  return j;
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ struct JointSpec {
   double upper = 0.0;
   double velocity = 0.0;  // m/s or rad/s
   bool prismatic = false;
+  // urdfOrigin(xyz_m, rpy_rad), computed once: forward kinematics runs thousands of times per
+  // grasp and would otherwise rebuild the same rotation each time.
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
 };
 
 struct ArmModel {

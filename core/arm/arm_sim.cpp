@@ -51,15 +51,30 @@ bool ArmSim::touching(const JointVector& q, const Eigen::Isometry3d& base,
     caps_finger_m_ = finger_m_;
     caps_valid_ = true;
   }
+  // The capsules in the world and their joint bounds: a solid outside those bounds touches no
+  // capsule, which drops most of the `near` solids with one box test instead of one per
+  // capsule (this ran ~60 capsule tests per physics step before). The first capsule that
+  // overlaps, in order, is the one reported, as without the filter.
+  world_caps_.clear();
+  Eigen::AlignedBox3d reach;
   for (Capsule c : base_caps_) {
     c.a_m = base * c.a_m;
     c.b_m = base * c.b_m;
-    for (int j : near)
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(c.radius_m);
+    reach.extend(c.a_m.cwiseMin(c.b_m) - r);
+    reach.extend(c.a_m.cwiseMax(c.b_m) + r);
+    world_caps_.push_back(c);
+  }
+  touched_solids_.clear();
+  for (int j : near)
+    if (solids_[j].bounds.intersects(reach)) touched_solids_.push_back(j);
+  if (touched_solids_.empty()) return false;
+  for (const Capsule& c : world_caps_)
+    for (int j : touched_solids_)
       if (overlaps(c, solids_[j])) {
         last_link_ = c.link;
         return true;
       }
-  }
   return false;
 }
 
@@ -70,7 +85,8 @@ void ArmSim::step(double t_s, double dt_s, const Pose2& true_base) {
   const Eigen::Vector3d c = base.translation();
   const Eigen::AlignedBox3d reach(c - Eigen::Vector3d(1.4, 1.4, 1.0),
                                   c + Eigen::Vector3d(1.4, 1.4, 2.0));
-  std::vector<int> near;
+  std::vector<int>& near = near_solids_;
+  near.clear();
   for (int j = 0; j < static_cast<int>(solids_.size()); ++j)
     if (solids_[j].bounds.intersects(reach)) near.push_back(j);
 

@@ -95,6 +95,11 @@ class ArmSim {
   JointVector caps_q_ = JointVector::Zero();
   double caps_finger_m_ = 0.0;
   std::vector<Capsule> base_caps_;
+  // Per-step scratch (kept to avoid allocations): solids near the base, capsules in the world,
+  // solids within the capsules' bounds.
+  std::vector<int> near_solids_;
+  std::vector<Capsule> world_caps_;
+  std::vector<int> touched_solids_;
 };
 
 }  // namespace ab

@@ -9,4 +9,4 @@ ab_module(camera
   SOURCES scene_mesh.cpp part_culling.cpp draw_runs.cpp camera_renderer.cpp llvmpipe_settings.cpp
           block_visibility.cpp head_camera.cpp
   DEPS ab_camera_model ab_scenario ab_score ab_geom ab_rng ab_io PkgConfig::OSMESA
-       Eigen3::Eigen)
+       OpenCV::core OpenCV::imgproc Eigen3::Eigen)

@@ -2,8 +2,16 @@
 #include "core/camera/block_visibility.hpp"
 
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 
 namespace ab {
+namespace {
+// The alpha (id) bytes of two RGBA pixels read as one little-endian 64-bit word.
+constexpr std::uint64_t kIdBytes = 0xFF000000FF000000ull;
+static_assert(std::endian::native == std::endian::little);
+}  // namespace
 
 std::vector<BlockView> visibleBlocks(const RenderedFrame& frame) {
   struct Sum {
@@ -12,9 +20,20 @@ std::vector<BlockView> visibleBlocks(const RenderedFrame& frame) {
   };
   std::array<Sum, 256> sums{};
   const std::size_t w = static_cast<std::size_t>(frame.width_px);
+  const std::uint8_t* px = frame.rgba.data();
   for (int row = 0; row < frame.height_px; ++row) {
     for (std::size_t col = 0; col < w; ++col) {
-      const std::uint8_t id = frame.rgba[4 * (row * w + col) + 3];
+      // Most pixels show no block: skip four at a time while their ids are zero (the sums
+      // still add in raster order, so the result is the same).
+      if (col + 3 < w) {
+        std::uint64_t four[2];
+        std::memcpy(four, px + 4 * (row * w + col), sizeof four);
+        if (((four[0] | four[1]) & kIdBytes) == 0) {
+          col += 3;
+          continue;
+        }
+      }
+      const std::uint8_t id = px[4 * (row * w + col) + 3];
       if (id == 0) continue;
       Sum& s = sums[id];
       ++s.n;

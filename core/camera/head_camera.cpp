@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "core/camera/block_visibility.hpp"
@@ -35,9 +36,10 @@ CameraImage HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJo
   const std::uint8_t* src = frame_.rgba.data();
   std::uint8_t* dst = image.rgb.data();
   const double gain = gain_, noise_std = noise_std_;
-  if (gain == 1.0 && !noisy) {  // noise off: the render's RGB as it is
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t c = 0; c < 3; ++c) dst[3 * i + c] = src[4 * i + c];
+  if (gain == 1.0 && !noisy) {  // noise off: the render's RGB as it is (OpenCV's SIMD copy)
+    const cv::Mat rgba(image.height_px, image.width_px, CV_8UC4, const_cast<std::uint8_t*>(src));
+    cv::Mat rgb(image.height_px, image.width_px, CV_8UC3, dst);
+    cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
     return image;
   }
   for (std::size_t i = 0; i < n; ++i) {

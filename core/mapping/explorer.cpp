@@ -18,7 +18,7 @@ namespace {
 BinaryGrid passable(const CellMap& map, double radius_m) {
   BinaryGrid inflated = inflate(unknownAsObstacle(map), radius_m);
   for (std::size_t i = 0; i < map.cells.size(); ++i)
-    if (map.cells[i] != Cell::Free) inflated.occupied[i] = 1;
+    inflated.occupied[i] |= map.cells[i] != Cell::Free ? 1 : 0;
   return inflated;
 }
 
@@ -65,8 +65,9 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
     out.done = true;
     return out;
   }
-  const PathField field =
-      gridDijkstra(blocked, static_cast<int>(start % g.width), static_cast<int>(start / g.width));
+  search_.run(blocked, static_cast<int>(start % g.width), static_cast<int>(start / g.width),
+              field_);
+  const PathField& field = field_;
   const Eigen::Vector2d robot(pose.x_m, pose.y_m);
   auto skipped = [&](const Eigen::Vector2d& p) {
     if ((p - robot).norm() < params_.min_goal_distance_m) return true;
@@ -80,29 +81,37 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
   // A cluster's candidate goals: reachable cells within the inflation radius plus two cells of
   // one of its cells (the frontier itself borders unknown space, so it is never reachable).
   const int reach_cells = radius_cells + 2;
-  std::vector<std::uint8_t> candidate(g.cells(), 0);
+  // The disk's offsets, once per call instead of once per frontier cell.
+  std::vector<std::pair<int, int>> disk;
+  for (int dy = -reach_cells; dy <= reach_cells; ++dy)
+    for (int dx = -reach_cells; dx <= reach_cells; ++dx)
+      if (dx * dx + dy * dy <= reach_cells * reach_cells) disk.emplace_back(dx, dy);
+  // All zero between calls (each cluster clears what it set); sized on the first call.
+  if (candidate_.size() != g.cells()) candidate_.assign(g.cells(), 0);
   for (const FrontierCluster& c : clusters) {
     std::int64_t cell = -1;
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t f : c.cells) {
       const int fx = static_cast<int>(f % g.width), fy = static_cast<int>(f / g.width);
-      for (int dy = -reach_cells; dy <= reach_cells; ++dy) {
-        for (int dx = -reach_cells; dx <= reach_cells; ++dx) {
-          if (dx * dx + dy * dy > reach_cells * reach_cells || !g.contains(fx + dx, fy + dy))
-            continue;
-          const std::size_t i = g.index(fx + dx, fy + dy);
-          if (candidate[i] || !field.reachable(i)) continue;
-          candidate[i] = 1;  // each cell is judged once per cluster
-          if (skipped(centre(g, i))) continue;
-          const double d = (centre(g, i) - c.centroid_m).norm();
-          if (d < nearest || (d == nearest && static_cast<std::int64_t>(i) < cell)) {
-            nearest = d;
-            cell = static_cast<std::int64_t>(i);
-          }
+      for (const auto& [dx, dy] : disk) {
+        const int ix = fx + dx, iy = fy + dy;
+        if (!g.contains(ix, iy)) continue;
+        const std::size_t i = g.index(ix, iy);
+        if (candidate_[i] || !field.reachable(i)) continue;
+        candidate_[i] = 1;  // each cell is judged once per cluster
+        judged_.push_back(i);
+        const Eigen::Vector2d p(g.centerX(ix), g.centerY(iy));
+        if (skipped(p)) continue;
+        const double d = (p - c.centroid_m).norm();
+        if (d < nearest || (d == nearest && static_cast<std::int64_t>(i) < cell)) {
+          nearest = d;
+          cell = static_cast<std::int64_t>(i);
         }
       }
     }
-    std::fill(candidate.begin(), candidate.end(), 0);
+    // Clearing only the judged cells: a full clear per cluster cost O(cells).
+    for (std::size_t i : judged_) candidate_[i] = 0;
+    judged_.clear();
     if (cell < 0) continue;
     const double path_m = field.distance_m[static_cast<std::size_t>(cell)];
     double score = -path_m;

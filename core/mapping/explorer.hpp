@@ -11,6 +11,7 @@
 
 #include "core/geom/pose2.hpp"
 #include "core/mapping/cell_map.hpp"
+#include "core/mapping/grid_search.hpp"
 #include "core/rng/rng.hpp"
 #include "core/scenario/mapping_params.hpp"
 
@@ -48,6 +49,11 @@ class Explorer {
   ExplorationParams params_;
   Rng rng_;
   std::vector<Eigen::Vector2d> earlier_goals_;
+  // Buffers reused from call to call (they hold no state between calls).
+  GridDijkstra search_;
+  PathField field_;
+  std::vector<std::uint8_t> candidate_;  // cells judged for the current cluster
+  std::vector<std::size_t> judged_;      // their indices, to clear candidate_
 };
 
 }  // namespace ab

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -16,7 +17,7 @@ struct PathField {
   std::vector<double> distance_m;    // +inf where unreachable
   std::vector<std::int32_t> parent;  // predecessor cell index, -1 at the source and unreachable
 
-  bool reachable(std::size_t i) const;
+  bool reachable(std::size_t i) const { return std::isfinite(distance_m[i]); }
 };
 
 // Distances from cell (sx, sy) through cells with passable[i] == 0 (the convention of
@@ -24,6 +25,35 @@ struct PathField {
 // obstacle's corner. The source counts as free even when it is not. Ties are broken by cell
 // index, so the result is deterministic.
 PathField gridDijkstra(const BinaryGrid& blocked, int sx, int sy);
+
+// gridDijkstra with buffers kept between searches (an explorer searches once per goal on a map
+// of one size): run() gives the same field and allocates only when the grid grows.
+class GridDijkstra {
+ public:
+  void run(const BinaryGrid& blocked, int sx, int sy, PathField& out);
+
+ private:
+  struct Open {
+    double d;
+    std::uint32_t i;   // cell index (grids below 2^32 cells): the tie-break
+    std::uint32_t pi;  // the same cell in padded_
+  };
+  // The open entries of one step length, first in first out (head is the front).
+  struct Fifo {
+    std::vector<Open> items;
+    std::size_t head = 0;
+
+    bool empty() const { return head == items.size(); }
+    void push(const Open& e);
+    // Moves the entries at the front with distance d to `out`.
+    void take(double d, std::vector<Open>& out);
+  };
+  // The blocked cells with a ring of blocked cells around the grid, so neighbours need no
+  // bounds checks.
+  std::vector<std::uint8_t> padded_;
+  Fifo straight_, diagonal_;
+  std::vector<Open> ties_;  // the entries at the least open distance
+};
 
 // Cell centres from the source to cell `goal` (empty when unreachable).
 std::vector<Eigen::Vector2d> extractPath(const PathField& field, std::size_t goal);

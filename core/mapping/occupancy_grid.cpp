@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/mapping/ray_traversal.hpp"
 
@@ -14,27 +15,15 @@ OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const MappingParams& 
       value_(geometry.cells(), 0.0),
       observed_(geometry.cells(), 0) {}
 
-bool OccupancyGrid::isOccupied(std::size_t i) const {
-  return params_.rule == MapRule::Seed ? value_[i] > params_.seed.threshold
-                                       : value_[i] > params_.logodds.threshold;
-}
+namespace {
 
-void OccupancyGrid::pass(std::size_t i) {
-  observed_[i] = 1;
-  if (params_.rule == MapRule::LogOdds)
-    value_[i] = std::max(params_.logodds.min, value_[i] + params_.logodds.free);
-}
-
-void OccupancyGrid::hit(std::size_t i) {
-  observed_[i] = 1;
-  if (params_.rule == MapRule::Seed)
-    value_[i] = std::min(params_.seed.cap, value_[i] + params_.seed.increment);
-  else
-    value_[i] = std::min(params_.logodds.max, value_[i] + params_.logodds.occ);
-}
-
-void OccupancyGrid::integrate(const LidarScan& scan, const Pose2& base_pose) {
+// Calls update(i, hit) for every grid cell each beam of the sweep passes (hit = false) or ends in
+// (hit = true), in beam order and along each beam.
+template <class Update>
+void traceSweep(const GridGeometry& g, const LidarScan& scan, const Pose2& base_pose,
+                Update update) {
   const Pose2 sensor = base_pose.compose({scan.mount_x_m, scan.mount_y_m, 0.0});
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
     const double r = scan.ranges_m[k];
     if (std::isnan(r) || r < scan.range_min_m) continue;
@@ -43,14 +32,36 @@ void OccupancyGrid::integrate(const LidarScan& scan, const Pose2& base_pose) {
     const double a =
         sensor.yaw_rad + scan.angle_min_rad + static_cast<double>(k) * scan.angle_increment_rad;
     const double x1 = sensor.x_m + reach * std::cos(a), y1 = sensor.y_m + reach * std::sin(a);
-    const int ex = geometry_.cellX(x1), ey = geometry_.cellY(y1);
-    traverseCells(geometry_, sensor.x_m, sensor.y_m, x1, y1, [&](int ix, int iy) {
-      if (!geometry_.contains(ix, iy)) return;
-      const std::size_t i = geometry_.index(ix, iy);
-      if (is_hit && ix == ex && iy == ey)
-        hit(i);
-      else
-        pass(i);
+    const int ex = g.cellX(x1), ey = g.cellY(y1);
+    // The end cell is hit wherever the walk meets it: in rare rounding cases that is before its
+    // last visit too.
+    const std::size_t hit_at = is_hit && g.contains(ex, ey) ? g.index(ex, ey) : kNone;
+    traverseGridCells(g, sensor.x_m, sensor.y_m, x1, y1,
+                      [&](std::size_t i) { update(i, i == hit_at); });
+  }
+}
+
+}  // namespace
+
+double OccupancyGrid::threshold() const {
+  return params_.rule == MapRule::Seed ? params_.seed.threshold : params_.logodds.threshold;
+}
+
+void OccupancyGrid::integrate(const LidarScan& scan, const Pose2& base_pose) {
+  // One loop per rule, so the per-cell update does not test the rule.
+  double* value = value_.data();
+  std::uint8_t* observed = observed_.data();
+  if (params_.rule == MapRule::Seed) {
+    const SeedRuleParams p = params_.seed;
+    traceSweep(geometry_, scan, base_pose, [=](std::size_t i, bool hit) {
+      observed[i] = 1;  // passed cells keep their value
+      if (hit) value[i] = std::min(p.cap, value[i] + p.increment);
+    });
+  } else {
+    const LogOddsParams p = params_.logodds;
+    traceSweep(geometry_, scan, base_pose, [=](std::size_t i, bool hit) {
+      observed[i] = 1;
+      value[i] = hit ? std::min(p.max, value[i] + p.occ) : std::max(p.min, value[i] + p.free);
     });
   }
 }
@@ -59,8 +70,9 @@ CellMap OccupancyGrid::cellMap() const {
   CellMap m;
   m.geometry = geometry_;
   m.cells.resize(value_.size());
+  const double t = threshold();  // hoisted: the stores to m.cells could alias params_
   for (std::size_t i = 0; i < value_.size(); ++i)
-    m.cells[i] = !observed_[i] ? Cell::Unknown : isOccupied(i) ? Cell::Occupied : Cell::Free;
+    m.cells[i] = !observed_[i] ? Cell::Unknown : value_[i] > t ? Cell::Occupied : Cell::Free;
   return m;
 }
 
@@ -68,7 +80,8 @@ BinaryGrid OccupancyGrid::obstacles() const {
   BinaryGrid g;
   g.geometry = geometry_;
   g.occupied.resize(value_.size());
-  for (std::size_t i = 0; i < value_.size(); ++i) g.occupied[i] = isOccupied(i) ? 1 : 0;
+  const double t = threshold();
+  for (std::size_t i = 0; i < value_.size(); ++i) g.occupied[i] = value_[i] > t ? 1 : 0;
   return g;
 }
 

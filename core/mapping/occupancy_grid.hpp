@@ -41,9 +41,8 @@ class OccupancyGrid {
   const std::vector<std::uint8_t>& observedMask() const { return observed_; }
 
  private:
-  bool isOccupied(std::size_t i) const;
-  void pass(std::size_t i);
-  void hit(std::size_t i);
+  bool isOccupied(std::size_t i) const { return value_[i] > threshold(); }
+  double threshold() const;  // the rule's: seed.threshold or logodds.threshold
 
   GridGeometry geometry_;
   MappingParams params_;

@@ -76,7 +76,10 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
   if (scan)
     for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
   model_.update(odometry_.pose(), scan);
-  if (perception_) {
+  // While the arm works the base stands still and the mission waits, so the head camera is not
+  // read (as a controller disables a camera it does not need): a frame then would only repeat
+  // the last view, and one costs more than the rest of a control step together.
+  if (perception_ && grasp_.idle()) {
     if (const CameraImage* frame = sensors.camera()) perception_->observe(*frame, worldPose());
   }
   RobotCommand cmd;

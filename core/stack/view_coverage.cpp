@@ -1,7 +1,10 @@
 // The camera's coverage of the shelf fronts; see view_coverage.hpp.
 #include "core/stack/view_coverage.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "core/stack/pregrasp.hpp"
 
@@ -16,8 +19,22 @@ constexpr double kCameraAheadOfPan_m = 0.107;
 ViewCoverage::ViewCoverage(const World& plan, const GridGeometry& geometry,
                            const CameraParams& camera, double range_m, double strip_depth_m)
     : half_fov_rad_(0.45 * camera.hfov_rad), range_m_(range_m) {
+  // Only cells near a shelf unit can be on one: mark each unit's bounding square (its half
+  // diagonal around the centre, one cell wider) first, so shelfUnitAt runs on those cells alone
+  // rather than on the whole grid.
+  std::vector<std::uint8_t> near_unit(geometry.cells(), 0);
+  for (const ShelfUnit& u : plan.shelves) {
+    const double r = 0.5 * std::hypot(u.size_m[0], u.size_m[1]) + geometry.resolution_m;
+    const int x0 = std::max(0, geometry.cellX(u.center_m[0] - r));
+    const int x1 = std::min(geometry.width - 1, geometry.cellX(u.center_m[0] + r));
+    const int y0 = std::max(0, geometry.cellY(u.center_m[1] - r));
+    const int y1 = std::min(geometry.height - 1, geometry.cellY(u.center_m[1] + r));
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix) near_unit[geometry.index(ix, iy)] = 1;
+  }
   for (int iy = 0; iy < geometry.height; ++iy)
     for (int ix = 0; ix < geometry.width; ++ix) {
+      if (!near_unit[geometry.index(ix, iy)]) continue;
       const Eigen::Vector2d c(geometry.centerX(ix), geometry.centerY(iy));
       const ShelfUnit* unit = shelfUnitAt(plan, c.x(), c.y());
       if (!unit) continue;
@@ -25,6 +42,8 @@ ViewCoverage::ViewCoverage(const World& plan, const GridGeometry& geometry,
       if (f.depth_m <= strip_depth_m) cells_.push_back({geometry.index(ix, iy), c, f.normal});
     }
   seen_.assign(cells_.size(), 0);
+  unseen_.resize(cells_.size());
+  for (std::size_t i = 0; i < cells_.size(); ++i) unseen_[i] = i;
 }
 
 void ViewCoverage::observe(const Pose2& base, double pan_rad) {
@@ -34,15 +53,21 @@ void ViewCoverage::observe(const Pose2& base, double pan_rad) {
                                               base.y_m + kPanAxisAhead_m * std::sin(base.yaw_rad)) +
                               kCameraAheadOfPan_m * axis;
   const double cos_half = std::cos(half_fov_rad_);
-  for (std::size_t i = 0; i < cells_.size(); ++i) {
-    if (seen_[i]) continue;
+  // Only the cells not seen yet are tested; those seen now leave the list (in order).
+  std::size_t kept = 0;
+  for (const std::size_t i : unseen_) {
     const Eigen::Vector2d v = cells_[i].center_m - cam;
     const double d = v.norm();
-    if (d > range_m_ || d < 1e-9 || v.dot(cells_[i].normal) >= 0.0) continue;
-    if (v.dot(axis) < cos_half * d) continue;
-    seen_[i] = 1;
-    ++seen_count_;
+    const bool in_view = !(d > range_m_ || d < 1e-9 || v.dot(cells_[i].normal) >= 0.0) &&
+                         !(v.dot(axis) < cos_half * d);
+    if (in_view) {
+      seen_[i] = 1;
+      ++seen_count_;
+    } else {
+      unseen_[kept++] = i;
+    }
   }
+  unseen_.resize(kept);
 }
 
 CellMap ViewCoverage::explorationMap(const CellMap& lidar) const {
