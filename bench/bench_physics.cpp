@@ -1,5 +1,6 @@
-// Speed of the simulated robot: one physics step (Box2D + traction + CVODE), one lidar scan with
-// the static ray caster and with Box2D's RayCast, and sim-seconds per wall-second of a loop.
+// Speed of the simulated robot: one physics step (Box2D + traction + CVODE), the CVODE drive
+// dynamics alone, one lidar scan with the static ray caster and with Box2D's RayCast, and
+// sim-seconds per wall-second of a loop.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -7,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/rng/rng.hpp"
 #include "core/sim/drive_ode.hpp"
 #include "core/sim/lidar_model.hpp"
 #include "core/sim/ray_caster.hpp"
@@ -63,6 +65,48 @@ void BM_PhysicsStepConstantCommand(benchmark::State& state) {
   benchmark::DoNotOptimize(sim.truth());
 }
 BENCHMARK(BM_PhysicsStepConstantCommand);
+
+// DriveOde alone on episode-like inputs: the wavy command (a restart every control step), the
+// torso forcing redrawn every 0.1 s (another restart), a base acceleration that moves every
+// step. The counters are CVODE's work per physics step (DriveOdeStats).
+void BM_DriveOdeStep(benchmark::State& state) {
+  const RobotParams robot = benchScenario().robot;
+  DriveOde ode(robot);
+  Rng rng(7);
+  DriveInputs in;
+  long i = 0, next_forcing = 0;
+  for (auto _ : state) {
+    const double t0_s = 0.016 * static_cast<double>(i);
+    bool jump = false;
+    if (i % 2 == 0) {
+      const WheelCommand c = wavyCommand(i);
+      in.cmd_left_rad_s = c.left_rad_s;
+      in.cmd_right_rad_s = c.right_rad_s;
+      jump = true;
+    }
+    if (t0_s / robot.sway.forcing_interval_s + 1e-9 >= static_cast<double>(next_forcing)) {
+      ++next_forcing;
+      in.force_x_n = robot.sway.forcing_std_n * rng.normal();
+      in.force_y_n = robot.sway.forcing_std_n * rng.normal();
+      jump = true;
+    }
+    in.base_accel_x_m_s2 = 0.2 * std::sin(0.5 * t0_s);
+    in.base_accel_y_m_s2 = 0.1 * std::cos(0.9 * t0_s);
+    ode.setInputs(in, jump);
+    ode.advance(t0_s + 0.016);
+    ++i;
+  }
+  const DriveOdeStats st = ode.stats();
+  const auto per_step = [&](long v) {
+    return benchmark::Counter(static_cast<double>(v), benchmark::Counter::kAvgIterations);
+  };
+  state.counters["steps"] = per_step(st.steps);
+  state.counters["rhs"] = per_step(st.rhs_evals);
+  state.counters["err_fails"] = per_step(st.error_test_fails);
+  state.counters["nl_iters"] = per_step(st.nonlin_iters);
+  state.counters["reinits"] = per_step(st.reinits);
+}
+BENCHMARK(BM_DriveOdeStep);
 
 // One full sweep as the SimWorld takes it: fan set-up, ray casting, limits, and range noise
 // when the argument is 1.

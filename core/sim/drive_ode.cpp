@@ -33,6 +33,19 @@ namespace ab {
 // moves by the integrated wheel angles themselves, so encoders and motion stay consistent).
 // Restarting at jumps matters: stepping the Adams history across a kink instead is both
 // slower (error-test failures) and 10-100x less accurate in the wheel angles.
+// Where the time goes (the recorded inputs of an autonomous episode, 77k physics steps of which
+// 47% restart; DriveOdeStats): 3.7 internal steps per physics step on average, ~6 in a step
+// that restarts and ~1.9 in one that does not, 1.4 fixed-point iterations per internal step,
+// 0.13 error-test failures per physics step. A restart costs CVODE's order ramp: it starts at
+// order 1 with cvHin's ~1e-8 s (the folded angles restart at 0 against a 1e-6 rad tolerance
+// while turning at ~5 rad/s), grows that by up to 1e4, then by up to 10 per step while the
+// order rises, and the sway then bounds the step at ~9 ms. Measured not to help (instructions
+// per physics step within a few %, mixed signs between the episode and the hard sequence, or
+// the error bounds above exceeded): a given first step instead of cvHin (the last step size,
+// or 5e-9 .. 1e-4 s), max order 2..5, Anderson acceleration, 1..4 fixed-point iterations, a
+// looser nonlinear convergence coefficient, other step-growth limits, fused vector kernels, and
+// no stop time (3% cheaper, 3x the sway error). The cost per internal step is CVODE's own
+// vector operations on 8 values; the RHS is ~3% of it.
 namespace {
 // The integrated wheel angles are folded into an offset at each restart and whenever they
 // exceed this, so the relative tolerance never loosens with the distance driven.
@@ -159,9 +172,7 @@ void DriveOde::restart() {
     y_[kThetaL + w] = 0.0;
   }
   std::copy(y_.begin(), y_.end(), N_VGetArrayPointer(cv_->y));
-  const DriveOdeStats before = stats();
-  steps_before_ = before.steps;
-  rhs_before_ = before.rhs_evals;
+  before_ = stats();
   cvCheck(CVodeReInit(cv_->mem, t_s_, cv_->y), "CVodeReInit");
   need_restart_ = false;
   ++reinits_;
@@ -191,11 +202,16 @@ void DriveOde::stopAt(double t_s) {
 
 DriveOdeStats DriveOde::stats() const {
   DriveOdeStats s;
-  long steps = 0, rhs = 0;
-  cvCheck(CVodeGetNumSteps(cv_->mem, &steps), "CVodeGetNumSteps");
-  cvCheck(CVodeGetNumRhsEvals(cv_->mem, &rhs), "CVodeGetNumRhsEvals");
-  s.steps = steps_before_ + steps;
-  s.rhs_evals = rhs_before_ + rhs;
+  cvCheck(CVodeGetNumSteps(cv_->mem, &s.steps), "CVodeGetNumSteps");
+  cvCheck(CVodeGetNumRhsEvals(cv_->mem, &s.rhs_evals), "CVodeGetNumRhsEvals");
+  cvCheck(CVodeGetNumErrTestFails(cv_->mem, &s.error_test_fails), "CVodeGetNumErrTestFails");
+  cvCheck(CVodeGetNonlinSolvStats(cv_->mem, &s.nonlin_iters, &s.nonlin_conv_fails),
+          "CVodeGetNonlinSolvStats");
+  s.steps += before_.steps;
+  s.rhs_evals += before_.rhs_evals;
+  s.error_test_fails += before_.error_test_fails;
+  s.nonlin_iters += before_.nonlin_iters;
+  s.nonlin_conv_fails += before_.nonlin_conv_fails;
   s.reinits = reinits_;
   return s;
 }

@@ -19,10 +19,13 @@ struct DriveInputs {
   double force_y_n = 0.0;
 };
 
-// CVODE statistics, for the benchmark.
+// CVODE statistics summed over all restarts, for the benchmark and the accuracy test.
 struct DriveOdeStats {
-  long steps = 0;
-  long rhs_evals = 0;
+  long steps = 0;              // accepted internal steps
+  long rhs_evals = 0;          // right-hand-side calls, cvHin's included
+  long error_test_fails = 0;   // rejected step attempts
+  long nonlin_iters = 0;       // fixed-point iterations
+  long nonlin_conv_fails = 0;  // fixed-point failures (the step is retried smaller)
   long reinits = 0;
 };
 
@@ -94,7 +97,7 @@ class DriveOde {
   bool sway_ = false;
   double mass_kg_ = 1.0, k_ = 0.0, c_ = 0.0;
   long reinits_ = 0;
-  long steps_before_ = 0, rhs_before_ = 0;  // CVODE's counters restart with each ReInit
+  DriveOdeStats before_;  // the counters up to the last ReInit, which restarts CVODE's own
 };
 
 }  // namespace ab

@@ -1,0 +1,141 @@
+// Accuracy and cost of the CVODE drive dynamics at the simulator's tolerances, against a 1e-11
+// reference on a hard input sequence: the error bounds documented in core/sim/drive_ode.cpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/rng/rng.hpp"
+#include "core/sim/drive_ode.hpp"
+
+namespace ab {
+namespace {
+
+constexpr double kStep_s = 0.016;
+
+struct StepInputs {
+  DriveInputs in;
+  bool jump = false;
+};
+
+// 10 s of the worst the episode can give: both wheel commands redrawn over the full speed
+// range every control step (two physics steps), so the acceleration clamp switches on and off
+// inside steps; the torso forcing redrawn every 0.1 s (2 N std); a base acceleration that moves
+// every step without a jump.
+std::vector<StepInputs> hardInputs() {
+  Rng rng(42);
+  std::vector<StepInputs> seq;
+  DriveInputs in;
+  long next_forcing = 0;
+  for (long i = 0; i < 625; ++i) {
+    const double t0_s = static_cast<double>(i) * kStep_s;
+    StepInputs s;
+    if (i % 2 == 0) {
+      in.cmd_left_rad_s = rng.uniform(-10.0, 10.0);
+      in.cmd_right_rad_s = rng.uniform(-10.0, 10.0);
+      s.jump = true;
+    }
+    if (t0_s / 0.1 + 1e-9 >= static_cast<double>(next_forcing)) {
+      in.force_x_n = 2.0 * rng.normal();
+      in.force_y_n = 2.0 * rng.normal();
+      next_forcing = static_cast<long>(std::floor(t0_s / 0.1 + 1e-9)) + 1;
+      s.jump = true;
+    }
+    in.base_accel_x_m_s2 = 0.5 * std::sin(0.7 * t0_s) + 0.05 * rng.normal();
+    in.base_accel_y_m_s2 = 0.3 * std::cos(1.3 * t0_s) + 0.05 * rng.normal();
+    s.in = in;
+    seq.push_back(s);
+  }
+  return seq;
+}
+
+// The seed's wheels (left lag 0.6 s, right 0.1 s) and the default sway.
+RobotParams seedRobot() {
+  RobotParams r;
+  r.wheels.tau_left_s = 0.6;
+  r.wheels.tau_right_s = 0.1;
+  return r;
+}
+
+struct Trajectory {
+  std::vector<double> speed_rad_s, angle_rad, sway_m;  // both wheels / axes, every step
+  DriveOdeStats stats;
+};
+
+Trajectory integrate(const std::vector<StepInputs>& seq, const DriveOdeSettings& settings) {
+  DriveOde ode(seedRobot(), settings);
+  Trajectory tr;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    ode.setInputs(seq[i].in, seq[i].jump);
+    ode.advance(static_cast<double>(i + 1) * kStep_s);
+    for (int k = 0; k < 2; ++k) {
+      tr.speed_rad_s.push_back(ode.wheelSpeed(k));
+      tr.angle_rad.push_back(ode.wheelAngle(k));
+    }
+    tr.sway_m.push_back(ode.swayX());
+    tr.sway_m.push_back(ode.swayY());
+  }
+  tr.stats = ode.stats();
+  return tr;
+}
+
+DriveOdeSettings referenceSettings() {
+  DriveOdeSettings s;
+  s.rel_tol = 1e-11;
+  s.abs_tol_speed_rad_s = 1e-11;
+  s.abs_tol_angle_rad = 1e-12;
+  s.abs_tol_sway_m = 1e-12;
+  s.abs_tol_sway_rate_m_s = 1e-11;
+  s.max_steps = 1000000;
+  return s;
+}
+
+double maxError(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
+// The documented bounds: 6e-4 rad/s, 2e-4 rad of wheel angle, 0.2 mm of sway (measured now:
+// 5.7e-5 rad/s, 7.7e-5 rad, 0.19 mm).
+TEST(SimDriveOdeAccuracy, DefaultsStayWithinTheDocumentedErrors) {
+  const std::vector<StepInputs> seq = hardInputs();
+  const Trajectory ref = integrate(seq, referenceSettings());
+  const Trajectory tr = integrate(seq, DriveOdeSettings{});
+  EXPECT_LT(maxError(tr.speed_rad_s, ref.speed_rad_s), 6e-4);
+  EXPECT_LT(maxError(tr.angle_rad, ref.angle_rad), 2e-4);
+  EXPECT_LT(maxError(tr.sway_m, ref.sway_m), 2e-4);
+}
+
+// Stepping the Adams history across the kinks instead of restarting there loses accuracy in
+// the wheel angles (the drive_ode.cpp comment: 10-100x).
+TEST(SimDriveOdeAccuracy, RestartingAtJumpsKeepsTheWheelAnglesAccurate) {
+  const std::vector<StepInputs> seq = hardInputs();
+  const Trajectory ref = integrate(seq, referenceSettings());
+  DriveOdeSettings no_restart;
+  no_restart.restart_on_jumps = false;
+  const double with = maxError(integrate(seq, DriveOdeSettings{}).angle_rad, ref.angle_rad);
+  const double without = maxError(integrate(seq, no_restart).angle_rad, ref.angle_rad);
+  EXPECT_GT(without, 3.0 * with) << "with " << with << " without " << without;
+}
+
+// One ReInit per step flagged as a jump, and the cost stays where the comment puts it (5.2
+// internal steps per physics step here, where nearly every step restarts; ~4 in an episode):
+// more than 8 would mean restarts or failures where there should be none.
+TEST(SimDriveOdeAccuracy, CostMatchesTheRestartSchedule) {
+  const std::vector<StepInputs> seq = hardInputs();
+  const DriveOdeStats st = integrate(seq, DriveOdeSettings{}).stats;
+  const long jumps =
+      std::count_if(seq.begin(), seq.end(), [](const StepInputs& s) { return s.jump; });
+  EXPECT_EQ(st.reinits, jumps);
+  const double n = static_cast<double>(seq.size());
+  EXPECT_GT(static_cast<double>(st.steps) / n, 1.0);
+  EXPECT_LT(static_cast<double>(st.steps) / n, 8.0);
+  EXPECT_GE(st.nonlin_iters, st.steps);  // every accepted step needs at least one iteration
+  EXPECT_GT(st.rhs_evals, st.nonlin_iters);
+  EXPECT_EQ(st.nonlin_conv_fails, 0);  // the system is not stiff at this step size
+}
+
+}  // namespace
+}  // namespace ab
