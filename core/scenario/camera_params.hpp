@@ -9,8 +9,11 @@ struct CameraParams {
   int width_px = 240;    // the seed world's camera
   int height_px = 135;
   double hfov_rad = 2.0;
-  double rate_hz = 2.0;       // frames per simulated second: at 0.5 ms a frame, 2 Hz keeps an
-                              // episode near 1000x real time and still sees each block many times
+  // Frames per simulated second (the stack reads none while the arm works). A frame costs
+  // ~0.35 ms (render ~0.3 ms, most of it llvmpipe's rasteriser, + detection), so at 2 Hz the
+  // camera is about a third of an autonomous episode's CPU; 1 Hz measured 9.6 blocks against
+  // 9.82 over 50 seeds, with one episode collecting 4.
+  double rate_hz = 2.0;
   double head_pan_rad = 0.0;  // head_1_joint
   // head_2_joint (negative looks down). -0.35 rad: the camera (1.42 m up at full lift) then looks
   // 20 degrees down, so its ±41 degree vertical view holds both shelf boards (blocks at 0.575 and
