@@ -1,9 +1,15 @@
 // Throughput of whole episodes: simulated seconds per wall-clock second of the built-in store's
 // waypoint episode (lidar on at 10 Hz), on one thread and on several at once, and of the
-// autonomous pick mission (scenarios/autonomous.yaml: camera, map, planner, arm) on one thread.
+// autonomous pick mission (scenarios/autonomous.yaml: camera, map, planner, arm) on one thread
+// and on two (the batch runner's throughput on a 2-core machine). BM_AutonomousFidelity prices
+// the sensor and step rates the speed target could trade (issue 5): each variant is the
+// autonomous scenario with --set overrides, and reports its blocks beside its speed.
 #include <benchmark/benchmark.h>
 
+#include <ompl/util/Console.h>
+
 #include <string>
+#include <vector>
 
 #include "core/batch/episode.hpp"
 #include "core/batch/worker_resources.hpp"
@@ -27,6 +33,29 @@ const ab::Scenario& autonomousScenario() {
   return set.configs.front();
 }
 
+// The autonomous scenario with these --set overrides (cached: one load per variant per process).
+const ab::Scenario& autonomousVariant(int variant) {
+  static const std::vector<std::vector<ab::Override>> kVariants = {
+      {},
+      {{"robot.sensors.camera.rate_hz", "1"}},
+      {{"robot.sensors.lidar.rate_hz", "5"}},
+      {{"sim.physics_step_s", "0.032"}},
+      {{"robot.sensors.camera.rate_hz", "1"},
+       {"robot.sensors.lidar.rate_hz", "5"},
+       {"sim.physics_step_s", "0.032"}}};
+  static const std::vector<ab::ScenarioSet> sets = [] {
+    std::vector<ab::ScenarioSet> v;
+    for (const std::vector<ab::Override>& o : kVariants) {
+      ab::LoadOptions options;
+      options.overrides = o;
+      v.push_back(
+          ab::loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/autonomous.yaml", options));
+    }
+    return v;
+  }();
+  return sets.at(static_cast<std::size_t>(variant)).configs.front();
+}
+
 void runEpisodes(benchmark::State& state, const ab::Scenario& scenario) {
   const int sim_time = ab::metricIndex("sim_time_s");
   const int blocks = ab::metricIndex("blocks_collected");
@@ -43,23 +72,45 @@ void runEpisodes(benchmark::State& state, const ab::Scenario& scenario) {
   }
   // kIsRate divides by wall time; summed over threads it is the whole machine's throughput.
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
-  state.counters["sim_s_per_episode"] = sim_s / episodes;
-  state.counters["blocks_per_episode"] = collected / episodes;
+  // Per-episode figures are each thread's mean, averaged over the threads.
+  state.counters["sim_s_per_episode"] =
+      benchmark::Counter(sim_s / episodes, benchmark::Counter::kAvgThreads);
+  state.counters["blocks_per_episode"] =
+      benchmark::Counter(collected / episodes, benchmark::Counter::kAvgThreads);
 }
 
 void BM_WaypointEpisode(benchmark::State& state) { runEpisodes(state, groceryScenario()); }
 BENCHMARK(BM_WaypointEpisode)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
 
 void BM_AutonomousEpisode(benchmark::State& state) { runEpisodes(state, autonomousScenario()); }
-BENCHMARK(BM_AutonomousEpisode)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_AutonomousEpisode)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Threads(1)
+    ->Threads(2);
+
+// Argument: 0 as shipped; 1 camera at 1 Hz (shipped 2); 2 lidar at 5 Hz (shipped 10); 3 physics
+// step 32 ms, the seed's Webots basicTimeStep (shipped 16 ms); 4 all three. Four episodes price
+// the speed; what a variant costs in blocks and collisions takes the 50-episode batch
+// (`aislebench run scenarios/autonomous.yaml --set ...`).
+void BM_AutonomousFidelity(benchmark::State& state) {
+  runEpisodes(state, autonomousVariant(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_AutonomousFidelity)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(4)
+    ->DenseRange(0, 4);
 
 }  // namespace
 
-// As the CLI's main: the camera's rasteriser pinned before any GL context exists, and OpenCV
-// kept in the episode's thread.
+// As the CLI's main: the camera's rasteriser pinned before any GL context exists, OpenCV kept
+// in the episode's thread, OMPL's Info line per plan silenced.
 int main(int argc, char** argv) {
   ab::applyLlvmpipeSettings();
   ab::runOpenCvSerially();
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

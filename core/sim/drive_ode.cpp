@@ -28,8 +28,10 @@ namespace ab {
 // Tolerances (DriveOdeSettings defaults): relative 1e-5; 1e-5 rad/s on the wheel speeds, 1e-6 rad
 // on the angles, 1e-6 m on the sway. Measured against a 1e-11 reference on a hard input sequence
 // (commands changing every control step, forcing every 0.1 s): errors stay below 6e-4 rad/s,
-// 2e-4 rad of wheel angle (20 um of travel) and 0.2 mm of sway, at ~4 internal steps per
-// physics step; 1e-6 costs ~1.7x as much for accuracy nothing downstream can see (the body
+// 2e-4 rad of wheel angle (20 um of travel) and 0.2 mm of sway over its 10 s, at ~4 internal
+// steps per physics step. The angle error accumulates: over the recorded inputs of a whole
+// autonomous episode (1233 s) it reaches 1.4e-3 rad, still under one encoder tick (2 pi / 4096
+// = 1.5e-3 rad). 1e-6 costs ~1.7x as much for accuracy nothing downstream can see (the body
 // moves by the integrated wheel angles themselves, so encoders and motion stay consistent).
 // Restarting at jumps matters: stepping the Adams history across a kink instead is both
 // slower (error-test failures) and 10-100x less accurate in the wheel angles.
