@@ -27,13 +27,8 @@ const ab::Scenario& groceryScenario() {
   return set.configs.front();
 }
 
-const ab::Scenario& autonomousScenario() {
-  static const ab::ScenarioSet set =
-      ab::loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/autonomous.yaml");
-  return set.configs.front();
-}
-
-// The autonomous scenario with these --set overrides (cached: one load per variant per process).
+// scenarios/autonomous.yaml with these --set overrides; 0 is the file as shipped. Loaded once per
+// process, read-only afterwards and shared by the benchmark threads.
 const ab::Scenario& autonomousVariant(int variant) {
   static const std::vector<std::vector<ab::Override>> kVariants = {
       {},
@@ -82,7 +77,7 @@ void runEpisodes(benchmark::State& state, const ab::Scenario& scenario) {
 void BM_WaypointEpisode(benchmark::State& state) { runEpisodes(state, groceryScenario()); }
 BENCHMARK(BM_WaypointEpisode)->Unit(benchmark::kMillisecond)->UseRealTime()->Threads(1)->Threads(2);
 
-void BM_AutonomousEpisode(benchmark::State& state) { runEpisodes(state, autonomousScenario()); }
+void BM_AutonomousEpisode(benchmark::State& state) { runEpisodes(state, autonomousVariant(0)); }
 BENCHMARK(BM_AutonomousEpisode)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

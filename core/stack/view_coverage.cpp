@@ -60,12 +60,10 @@ void ViewCoverage::observe(const Pose2& base, double pan_rad) {
     const double d = v.norm();
     const bool in_view = !(d > range_m_ || d < 1e-9 || v.dot(cells_[i].normal) >= 0.0) &&
                          !(v.dot(axis) < cos_half * d);
-    if (in_view) {
+    if (in_view)
       seen_[i] = 1;
-      ++seen_count_;
-    } else {
+    else
       unseen_[kept++] = i;
-    }
   }
   unseen_.resize(kept);
 }
@@ -79,7 +77,8 @@ CellMap ViewCoverage::explorationMap(const CellMap& lidar) const {
 
 double ViewCoverage::coverage() const {
   return cells_.empty() ? 1.0
-                        : static_cast<double>(seen_count_) / static_cast<double>(cells_.size());
+                        : static_cast<double>(cells_.size() - unseen_.size()) /
+                              static_cast<double>(cells_.size());
 }
 
 }  // namespace ab

@@ -41,7 +41,6 @@ class ViewCoverage {
   std::vector<StripCell> cells_;
   std::vector<std::uint8_t> seen_;
   std::vector<std::size_t> unseen_;  // indices into cells_ of the cells not seen yet, in order
-  std::size_t seen_count_ = 0;
   double half_fov_rad_;
   double range_m_;
 };
