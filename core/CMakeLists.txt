@@ -7,9 +7,11 @@ function(ab_module name)
   target_link_libraries(ab_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-# In dependency order. The robot's software modules (arm, perception, mapping, planning) see
-# only core/io readings and scenario parameters; camera renders for the simulator.
-set(ab_modules geom rng io scenario score sim camera arm perception mapping planning stack
+# In dependency order. The robot's software modules (arm, perception, mapping, planning, stack)
+# see only core/io readings and core/robot's RobotKnowledge; scenario, sim and camera are the
+# simulator's truth. cmake/robot_wall.cmake fails the configure if a robot-side module links
+# the simulator's side, and the robot_wall test fails if one of its sources includes it.
+set(ab_modules geom rng io robot score arm perception mapping planning stack scenario sim camera
     batch compare)
 set(ab_present)
 foreach(module ${ab_modules})
@@ -22,3 +24,7 @@ endforeach()
 add_library(aislebench_core INTERFACE)
 list(REVERSE ab_present)
 target_link_libraries(aislebench_core INTERFACE ${ab_present})
+
+include(${PROJECT_SOURCE_DIR}/cmake/robot_wall.cmake)
+ab_check_robot_wall(ROBOT ab_arm ab_perception ab_mapping ab_planning ab_stack
+                    FORBIDDEN ab_scenario ab_sim ab_camera ab_batch ab_compare)

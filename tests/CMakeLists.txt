@@ -6,7 +6,10 @@ foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX MATCH "^[a-z]+" module ${name})
   add_executable(${name} ${src})
-  if(TARGET ab_${module})
+  if(TARGET ab_${module} AND module MATCHES "^(arm|perception|mapping|planning|stack)$")
+    # A test of the robot's software builds its inputs from scenarios (core/batch's knowledge).
+    target_link_libraries(${name} PRIVATE ab_${module} ab_batch GTest::gtest_main)
+  elseif(TARGET ab_${module})
     target_link_libraries(${name} PRIVATE ab_${module} GTest::gtest_main)
   else()
     target_link_libraries(${name} PRIVATE aislebench_core GTest::gtest_main)
@@ -20,3 +23,8 @@ endforeach()
 foreach(name e2e_determinism_test e2e_resume_test e2e_autonomous_test compare_e2e_test)
   add_dependencies(${name} aislebench)
 endforeach()
+
+# The robot wall: no source of the robot's software includes a header of the simulator's side.
+add_test(NAME robot_wall
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_robot_includes.cmake)

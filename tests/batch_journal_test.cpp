@@ -13,7 +13,7 @@
 
 #include "core/batch/result_csv.hpp"
 #include "core/batch/row_journal.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/score/metrics.hpp"
 #include "tests/batch_test_support.hpp"
 

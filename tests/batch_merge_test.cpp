@@ -10,7 +10,7 @@
 #include "core/batch/manifest.hpp"
 #include "core/batch/merge.hpp"
 #include "core/batch/result_csv.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

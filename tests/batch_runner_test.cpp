@@ -8,7 +8,7 @@
 
 #include "batch_test_support.hpp"
 #include "core/batch/result_csv.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "core/compare/check.hpp"
 #include "core/compare/junit.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

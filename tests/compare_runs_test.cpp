@@ -9,7 +9,7 @@
 #include "core/compare/compare_report.hpp"
 #include "core/compare/run_compare.hpp"
 #include "core/rng/rng.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

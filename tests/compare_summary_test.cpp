@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/compare/run_summary.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

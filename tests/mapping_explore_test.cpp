@@ -18,7 +18,7 @@ struct Outcome {
 };
 
 Outcome explore(ExplorationKind kind) {
-  const World world = test::roomWorld();
+  const StorePlan world = test::roomWorld();
   const GridGeometry g = floorGeometry(world, 0.05);
   const BinaryGrid truth = rasterizeWorld(world, g);
   const auto region = reachableFree(truth, 1.5, 3.5);

@@ -119,7 +119,7 @@ TEST(MappingGrid, MountOffsetAndYawPlaceTheBeam) {
 }
 
 TEST(MappingTruth, FloorGeometryOfTheStore) {
-  World w;  // 30 x 16.1 at the origin
+  StorePlan w;  // 30 x 16.1 at the origin
   const GridGeometry g = floorGeometry(w, 0.05);
   EXPECT_EQ(g.width, 600);
   EXPECT_EQ(g.height, 322);
@@ -128,7 +128,7 @@ TEST(MappingTruth, FloorGeometryOfTheStore) {
 }
 
 TEST(MappingTruth, AxisAlignedBoxCoversExactlyItsCellsNotTheTouchingOnes) {
-  World w;
+  StorePlan w;
   w.floor_size_m = {10.0, 10.0};
   w.floor_center_m = {5.0, 5.0};
   w.walls = {test::box(3.0, 3.0, 2.0, 2.0)};  // [2, 4] x [2, 4]
@@ -143,7 +143,7 @@ TEST(MappingTruth, AxisAlignedBoxCoversExactlyItsCellsNotTheTouchingOnes) {
 TEST(MappingTruth, RotatedBoxCoversCellsThatOverlapItsDiamond) {
   // A 2 x 2 box turned 45 degrees about (5, 5) is the diamond |x-5| + |y-5| < sqrt(2). A unit
   // cell overlaps it iff the cell's point nearest (5, 5) in L1 is closer than sqrt(2).
-  World w;
+  StorePlan w;
   w.floor_size_m = {10.0, 10.0};
   w.floor_center_m = {5.0, 5.0};
   w.tables = {test::box(5.0, 5.0, 2.0, 2.0, M_PI / 4)};
@@ -162,7 +162,7 @@ TEST(MappingTruth, RotatedBoxCoversCellsThatOverlapItsDiamond) {
 }
 
 TEST(MappingTruth, ReachableFreeExcludesFloorOutsideTheWalls) {
-  World w;
+  StorePlan w;
   w.floor_size_m = {10.0, 10.0};
   w.floor_center_m = {5.0, 5.0};
   // A closed 6 x 6 ring of 1 m walls around [2, 8]^2: inside free area 4 x 4.

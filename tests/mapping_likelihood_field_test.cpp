@@ -11,8 +11,8 @@ namespace ab {
 namespace {
 
 // A 6 x 6 m floor with origin (0, 0) and one box.
-World oneBox(double cx, double cy, double sx, double sy) {
-  World w;
+StorePlan oneBox(double cx, double cy, double sx, double sy) {
+  StorePlan w;
   w.floor_size_m = {6.0, 6.0};
   w.floor_center_m = {3.0, 3.0};
   w.walls = {test::box(cx, cy, sx, sy)};
@@ -21,7 +21,7 @@ World oneBox(double cx, double cy, double sx, double sy) {
 
 TEST(MappingLikelihoodField, SolidRasterMeasuresToTheCellEdges) {
   // Block [2, 3]^2 on a 0.1 m grid: its faces lie on cell edges.
-  const World w = oneBox(2.5, 2.5, 1.0, 1.0);
+  const StorePlan w = oneBox(2.5, 2.5, 1.0, 1.0);
   const LikelihoodField f(rasterizeWorld(w, floorGeometry(w, 0.1)), 2.0,
                           ObstacleSurface::CellEdges);
   EXPECT_NEAR(f.distance_m(2.0, 2.55), 0.0, 1e-6);    // on the west face
@@ -34,7 +34,7 @@ TEST(MappingLikelihoodField, SolidRasterMeasuresToTheCellEdges) {
 
 TEST(MappingLikelihoodField, HitCellsMeasureToTheirCentres) {
   // A built map's wall: one row of hit cells at y in [2.0, 2.1) on a 0.1 m grid, centre 2.05.
-  World w;
+  StorePlan w;
   w.floor_size_m = {6.0, 6.0};
   w.floor_center_m = {3.0, 3.0};
   BinaryGrid map{floorGeometry(w, 0.1), {}};
@@ -49,7 +49,7 @@ TEST(MappingLikelihoodField, HitCellsMeasureToTheirCentres) {
 
 TEST(MappingLikelihoodField, SolidBlockInteriorIsFarFromItsSurfaceCells) {
   // Read with CellCentres, a solid raster's inside measures to its surface cells, not 0.
-  const World w = oneBox(2.5, 2.5, 1.0, 1.0);
+  const StorePlan w = oneBox(2.5, 2.5, 1.0, 1.0);
   const LikelihoodField f(rasterizeWorld(w, floorGeometry(w, 0.1)), 2.0);
   EXPECT_NEAR(f.distance_m(2.55, 2.55), 0.4, 1e-6);  // 4 cells from the nearest surface cell
   EXPECT_NEAR(f.distance_m(2.05, 2.55), 0.0, 1e-6);
@@ -58,7 +58,7 @@ TEST(MappingLikelihoodField, SolidBlockInteriorIsFarFromItsSurfaceCells) {
 TEST(MappingLikelihoodField, PlanFacesInsideACellAreExact) {
   // West face at x = 2.02 and south face at y = 1.97, both inside 0.05 m cells: a raster puts
   // them on the next cell edges out, 2 and 1.95, 2 cm off.
-  const World w = oneBox(2.52, 2.47, 1.0, 1.0);
+  const StorePlan w = oneBox(2.52, 2.47, 1.0, 1.0);
   const GridGeometry g = floorGeometry(w, 0.05);
   const LikelihoodField exact(w, g, 2.0);
   for (double x : {1.6, 1.83, 1.99, 2.01}) EXPECT_NEAR(exact.distance_m(x, 2.5), 2.02 - x, 2e-3);
@@ -71,7 +71,7 @@ TEST(MappingLikelihoodField, PlanFacesInsideACellAreExact) {
 
 TEST(MappingLikelihoodField, TouchingBoxesHaveNoFaceBetweenThem) {
   // Two 1 x 0.5 m units back to back along y = 2.5 (as the store's island pairs stand).
-  World w = oneBox(2.5, 2.25, 1.0, 0.5);
+  StorePlan w = oneBox(2.5, 2.25, 1.0, 0.5);
   w.walls.push_back(test::box(2.5, 2.75, 1.0, 0.5));
   const LikelihoodField f(w, floorGeometry(w, 0.05), 2.0);
   // 2 cm from the shared face, 48 cm from the real ones (y = 2 and 3), 48 cm from x = 2 and 3.
@@ -80,7 +80,7 @@ TEST(MappingLikelihoodField, TouchingBoxesHaveNoFaceBetweenThem) {
 }
 
 TEST(MappingLikelihoodField, BuiltMapKnowsOnlyWhatItHasSeen) {
-  World w;
+  StorePlan w;
   w.floor_size_m = {4.0, 4.0};
   w.floor_center_m = {2.0, 2.0};
   CellMap m;

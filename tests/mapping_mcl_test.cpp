@@ -24,7 +24,7 @@ struct RunErrors {
 
 // Two laps of a rectangle in the room, turning on the spot at the corners.
 RunErrors simulate(std::uint64_t seed) {
-  const World world = test::roomWorld();
+  const StorePlan world = test::roomWorld();
   const BinaryGrid truth = rasterizeWorld(world, floorGeometry(world, 0.05));
   LocalizationParams params;
   params.particles = 300;
@@ -93,7 +93,7 @@ TEST(MappingMcl, SameSeedSameBelief) {
 TEST(MappingMcl, LikelihoodFieldMeasuresToObstacleSurfaces) {
   // A solid 1 m block [2, 3]^2 on a 0.1 m grid: its centre cell is 0.4 m (4 cells) from the
   // nearest surface cell, a free cell 0.3 m left of the block 0.3 m from it.
-  World w;
+  StorePlan w;
   w.floor_size_m = {6.0, 6.0};
   w.floor_center_m = {3.0, 3.0};
   w.walls = {test::box(2.5, 2.5, 1.0, 1.0)};

@@ -19,7 +19,7 @@ namespace {
 
 // Range from `o` along direction `a` to the nearest box of the world (slab test in each box's
 // frame), +inf beyond range_max.
-double castExact(const World& w, double ox, double oy, double a, double range_max) {
+double castExact(const StorePlan& w, double ox, double oy, double a, double range_max) {
   double best = std::numeric_limits<double>::infinity();
   auto hit = [&](const Vec2& c, const Vec2& size, double yaw) {
     const double cy = std::cos(yaw), sy = std::sin(yaw);
@@ -47,7 +47,7 @@ double castExact(const World& w, double ox, double oy, double a, double range_ma
 }
 
 // 241 beams over 240 degrees from a mount 0.2 m ahead of the base, ranges 0.02 .. range_max_m.
-LidarScan exactScan(const World& w, const Pose2& base, double range_max_m = 5.6) {
+LidarScan exactScan(const StorePlan& w, const Pose2& base, double range_max_m = 5.6) {
   const int rays = 241;
   const double fov = 4.0 * std::numbers::pi / 3.0;
   LidarScan s{0.0, -0.5 * fov, fov / (rays - 1), 0.02, range_max_m, 0.2, 0.0, {}};
@@ -62,8 +62,8 @@ LidarScan exactScan(const World& w, const Pose2& base, double range_max_m = 5.6)
 // A 12 x 6 m hall whose west wall's face is at x = 0.21 (inside a 5 cm cell: the raster moves it
 // to 0.25) and whose other faces lie on cell edges; the east end is beyond the lidar's range
 // from the west half, so only the west wall fixes x there.
-World hall() {
-  World w;
+StorePlan hall() {
+  StorePlan w;
   w.floor_size_m = {12.0, 6.0};
   w.floor_center_m = {6.0, 3.0};
   w.walls = {test::box(0.105, 3.0, 0.21, 6.0), test::box(11.9, 3.0, 0.2, 6.0),
@@ -74,7 +74,7 @@ World hall() {
 
 // The robot stands at `truth` (and is told so) and rocks on the spot +-0.15 rad, perfect odometry
 // and exact sweeps: the belief's position error after `steps` sweeps.
-double standingError(MonteCarloLocalizer& mcl, const World& w, const Pose2& truth, int steps) {
+double standingError(MonteCarloLocalizer& mcl, const StorePlan& w, const Pose2& truth, int steps) {
   for (int k = 0; k <= steps; ++k) {
     const double dyaw = (k % 4 == 1 || k % 4 == 2) ? 0.15 : 0.0;
     const Pose2 pose{truth.x_m, truth.y_m, truth.yaw_rad + dyaw};
@@ -86,7 +86,7 @@ double standingError(MonteCarloLocalizer& mcl, const World& w, const Pose2& trut
 }
 
 TEST(MappingParticleFilter, PlanMapHasNoRasterBias) {
-  const World w = hall();
+  const StorePlan w = hall();
   const GridGeometry g = floorGeometry(w, 0.05);
   const Pose2 truth{1.6, 2.9, std::numbers::pi};  // facing the west wall, 1.39 m from it
   LocalizationParams p;
@@ -102,7 +102,7 @@ TEST(MappingParticleFilter, PlanMapHasNoRasterBias) {
 // round: the odometry turns, the base does not), far beyond the motion noise. The robot rocks on
 // the spot; returns the belief's heading error after `steps` sweeps (the slip comes at sweep 4).
 double headingErrorAfterSlip(const LocalizationParams& p, int steps) {
-  const World w = hall();
+  const StorePlan w = hall();
   const Pose2 truth{2.5, 3.0, 0.3};
   MonteCarloLocalizer mcl(p, truth, 11);
   mcl.setMap(w, floorGeometry(w, 0.05));
@@ -128,7 +128,7 @@ TEST(MappingParticleFilter, RecoversFromATurnTheOdometryMissed) {
 }
 
 TEST(MappingParticleFilter, UnseenCellsOfABuiltMapAreNotScored) {
-  const World w = hall();
+  const StorePlan w = hall();
   const GridGeometry g = floorGeometry(w, 0.05);
   const BinaryGrid truth = rasterizeWorld(w, g);
   // The built map has seen x < 4 only.
@@ -192,7 +192,7 @@ std::vector<std::array<double, 2>> ovalSteps() {
 // The oval from (1.8, 3.5) facing +x, with odometry whose heading drifts (3 % turn scale error
 // and 0.025 rad per m, like a 1 % wheel diameter error), exact sweeps every fifth step.
 LapErrors lapRoom(std::uint64_t seed) {
-  const World w = test::roomWorld();
+  const StorePlan w = test::roomWorld();
   LocalizationParams p;
   p.particles = 300;
   const Pose2 start{1.8, 3.5, 0.0};
@@ -248,7 +248,7 @@ TEST(MappingParticleFilter, BuiltMapStartsAtTheBelievedStart) {
 }
 
 TEST(MappingParticleFilter, RunsOnlyWithMapSweepAndEnoughMotion) {
-  const World w = hall();
+  const StorePlan w = hall();
   LocalizationParams p;
   const Pose2 start{2.0, 3.0, 0.0};
   MonteCarloLocalizer mcl(p, start, 1);

@@ -21,8 +21,8 @@ inline BoxObstacle box(double cx, double cy, double sx, double sy, double yaw = 
 }
 
 // A 10 x 8 m room (walls 0.2 m thick inside the floor) with three crates and a partition.
-inline World roomWorld() {
-  World w;
+inline StorePlan roomWorld() {
+  StorePlan w;
   w.floor_size_m = {10.0, 8.0};
   w.floor_center_m = {5.0, 4.0};
   w.walls = {box(0.1, 4.0, 0.2, 8.0), box(9.9, 4.0, 0.2, 8.0), box(5.0, 0.1, 10.0, 0.2),

@@ -8,8 +8,8 @@ namespace ab {
 namespace {
 
 // One shelf unit along x at y = 3.7 (spans 3.45 .. 3.95), boards at 0.54 and 1.04 m.
-World plan() {
-  World w;
+StorePlan plan() {
+  StorePlan w;
   ShelfUnit u;
   u.center_m = {4.0, 3.7};
   u.size_m = {15.0, 0.5};

@@ -11,7 +11,7 @@
 #include "core/planning/planner_registry.hpp"
 #include "core/planning/seeded_ompl.hpp"
 #include "core/planning/smoothing.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/score/path_quality.hpp"
 #include "planning_test_maps.hpp"
 

@@ -42,8 +42,8 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   EXPECT_DOUBLE_EQ(s.robot.wheels.tau_left_s / s.robot.wheels.tau_right_s, 6.0);
   // The grasp rule is the default one: the blocks are not made easier to take.
   const ArmPhysicsParams nominal;
-  EXPECT_EQ(s.arm.physics.grasp_tolerance_m, nominal.grasp_tolerance_m);
-  EXPECT_EQ(s.arm.physics.min_finger_contact_m, nominal.min_finger_contact_m);
+  EXPECT_EQ(s.arm_physics.grasp_tolerance_m, nominal.grasp_tolerance_m);
+  EXPECT_EQ(s.arm_physics.min_finger_contact_m, nominal.min_finger_contact_m);
 }
 
 // Each grab waypoint, taken from the seed's odometry frame to the world (start pose, distances

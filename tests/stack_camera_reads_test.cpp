@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/batch/robot_knowledge_builder.hpp"
 #include "core/arm/arm_model.hpp"
 #include "core/scenario/load.hpp"
 #include "core/stack/robot_stack.hpp"
@@ -44,7 +45,8 @@ TEST(StackCameraReads, NoFrameIsReadWhileTheArmWorks) {
   const Scenario scenario =
       loadScenarioText(std::string(builtinGroceryYaml()), "grocery.yaml", options).configs[0];
   const ArmModel arm = tiagoSteelArm();
-  RobotStack stack(scenario, arm, 7);
+  const RobotKnowledge knowledge = robotKnowledge(scenario);
+  RobotStack stack(knowledge, arm, 7);
   ScriptedPort port;
   // A grasp of the high block right where the base stands.
   stack.startRoute(port, {RoutePoint{{0.0, 0.0}, true, 1}});

@@ -71,7 +71,7 @@ TEST(Pregrasp, ShiftsAlongTheFrontWhenBlockedAndGivesUp) {
 }
 
 TEST(Pregrasp, ShelfUnitAt) {
-  World w;
+  StorePlan w;
   w.shelves = {unit(0.0, 0.70, 0.0, -kPi / 2), unit(0.0, -0.70, 0.0, kPi / 2)};
   EXPECT_EQ(shelfUnitAt(w, 0.5, 0.575), &w.shelves[0]);
   EXPECT_EQ(shelfUnitAt(w, 1.9, -0.9), &w.shelves[1]);

@@ -16,7 +16,7 @@ constexpr double kPi = std::numbers::pi;
 // A 10 m x 4 m floor at 0.05 m with one 4 m x 0.5 m unit centred at (5, 3), facing -y (front
 // face at y = 2.75); its strip is the 0.25 m behind the face: 80 x 5 cells.
 struct Scene {
-  World plan;
+  StorePlan plan;
   GridGeometry g{0.0, 0.0, 0.05, 200, 80};
   CameraParams camera;
   Scene() {

@@ -11,8 +11,8 @@
 
 #include "bench/cli/commands.hpp"
 #include "core/arm/arm_ik.hpp"
-#include "core/scenario/arm_params.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/arm_params.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab::cli {
 namespace {

@@ -12,7 +12,7 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
 #include "core/planning/planner_registry.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 #include "core/score/metrics.hpp"
 

@@ -11,7 +11,7 @@
 #include "bench/cli/commands.hpp"
 #include "core/camera/llvmpipe_settings.hpp"
 #include "core/perception/opencv_threads.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace ab::cli;

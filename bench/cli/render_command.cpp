@@ -19,7 +19,7 @@
 #include "core/camera/llvmpipe_settings.hpp"
 #include "core/perception/blob_detector.hpp"
 #include "core/perception/block_map.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
 namespace ab::cli {

@@ -24,7 +24,7 @@
 #include "core/batch/row_journal.hpp"
 #include "core/batch/stop_signals.hpp"
 #include "core/batch/trace_writer.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
 namespace ab::cli {

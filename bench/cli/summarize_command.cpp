@@ -5,7 +5,7 @@
 
 #include "bench/cli/commands.hpp"
 #include "core/compare/run_summary.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab::cli {
 

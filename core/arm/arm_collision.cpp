@@ -93,7 +93,7 @@ std::vector<SolidBox> shelfSolids(const ShelfUnit& u, double t) {
   return out;
 }
 
-std::vector<SolidBox> worldSolids(const World& world, double board_thickness_m) {
+std::vector<SolidBox> worldSolids(const StorePlan& world, double board_thickness_m) {
   std::vector<SolidBox> out;
   for (const ShelfUnit& u : world.shelves) {
     const std::vector<SolidBox> parts = shelfSolids(u, board_thickness_m);

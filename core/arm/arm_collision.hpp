@@ -8,7 +8,7 @@
 
 #include "core/arm/arm_kinematics.hpp"
 #include "core/geom/pose2.hpp"
-#include "core/scenario/world.hpp"
+#include "core/robot/store_plan.hpp"
 
 namespace ab {
 
@@ -42,7 +42,7 @@ bool overlaps(const Capsule& c, const SolidBox& box);
 // front_yaw_rad) and the two end panels; the front and the space between boards are open.
 std::vector<SolidBox> shelfSolids(const ShelfUnit& unit, double thickness_m);
 // Every solid the arm can hit: all shelf units' parts, tables and walls (from the floor up).
-std::vector<SolidBox> worldSolids(const World& world, double board_thickness_m);
+std::vector<SolidBox> worldSolids(const StorePlan& world, double board_thickness_m);
 
 // base_link in the world: the planar pose lifted to the wheel-axle height.
 Eigen::Isometry3d baseInWorld(const ArmModel& model, const Pose2& base);

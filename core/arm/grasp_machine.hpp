@@ -12,7 +12,7 @@
 #include "core/arm/arm_ik.hpp"
 #include "core/io/arm_io.hpp"
 #include "core/io/readings.hpp"
-#include "core/scenario/arm_params.hpp"
+#include "core/robot/arm_params.hpp"
 
 namespace ab {
 

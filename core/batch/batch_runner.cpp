@@ -19,7 +19,7 @@
 #include <string>
 
 #include "core/rng/rng.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/score/metrics.hpp"
 
 #if defined(__SANITIZE_THREAD__)

@@ -2,7 +2,7 @@
 #include "core/batch/csv_reader.hpp"
 
 #include "core/batch/file_io.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

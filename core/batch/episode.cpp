@@ -12,6 +12,7 @@
 #include "core/batch/episode_scoring.hpp"
 #include "core/batch/episode_world.hpp"
 #include "core/batch/mission_scoring.hpp"
+#include "core/batch/robot_knowledge_builder.hpp"
 #include "core/score/metrics.hpp"
 #include "core/stack/plan_queries.hpp"
 #include "core/stack/robot_stack.hpp"
@@ -27,7 +28,8 @@ class EpisodeLoop {
         arm_(tiagoSteelArm()),
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm, scenario.mission.strategy),
                cameraRenderer(setup.robot.camera, resources)),
-        stack_(scenario, arm_, setup.seed, keep_trace),
+        knowledge_(robotKnowledge(scenario)),
+        stack_(knowledge_, arm_, setup.seed, keep_trace),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));
@@ -157,6 +159,7 @@ class EpisodeLoop {
   const Scenario& scenario_;
   ArmModel arm_;
   EpisodeWorld world_;
+  RobotKnowledge knowledge_;  // what the robot is told; the stack keeps a reference
   RobotStack stack_;
   bool keep_trace_;
   int substeps_ = 2;
@@ -196,7 +199,7 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     if (scenario.mission.strategy == MissionKind::PlanQueries) {
       const Pose2& start = setup.robot.start;
       PlanQueriesResult q =
-          runPlanQueries(scenario, {start.x_m, start.y_m}, stackSeed(setup.seed, 2),
+          runPlanQueries(robotKnowledge(scenario), {start.x_m, start.y_m}, stackSeed(setup.seed, 2),
                          stackSeed(setup.seed, 4), keep_trace);
       fill(row, planScores(q.quality));
       if (keep_trace) out.trace.plans = std::move(q.plans);

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/geom/pose2.hpp"
-#include "core/scenario/stack_params.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace ab {
 

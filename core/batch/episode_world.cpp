@@ -16,7 +16,7 @@ EpisodeWorld::EpisodeWorld(const Scenario& scenario, const EpisodeSetup& setup, 
                            const ArmCommand& arm_start, CameraRenderer* renderer)
     : store_(episodeStore(scenario.world, setup)),
       base_(scenario, setup),
-      arm_(arm, scenario.arm.physics, store_, toJointVector(arm_start.joints), arm_start.finger_m),
+      arm_(arm, scenario.arm_physics, store_, toJointVector(arm_start.joints), arm_start.finger_m),
       renderer_(renderer),
       head_(headJoints(setup.robot.camera)),
       frame_interval_s_(1.0 / setup.robot.camera.rate_hz),

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/arm/arm_model.hpp"
-#include "core/arm/arm_sim.hpp"
+#include "core/sim/arm_sim.hpp"
 #include "core/camera/head_camera.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/sensor_port.hpp"

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/arm/arm_sim.hpp"
+#include "core/sim/arm_sim.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/perception/block_map.hpp"

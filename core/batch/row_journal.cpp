@@ -16,7 +16,7 @@
 #include "core/batch/file_io.hpp"
 #include "core/scenario/digest.hpp"
 #include "core/scenario/fields.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/walk.hpp"
 #include "core/score/metrics.hpp"
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <charconv>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "core/scenario/camera_params.hpp"
+#include "core/robot/camera_params.hpp"
 
 namespace ab {
 

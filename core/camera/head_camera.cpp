@@ -10,7 +10,7 @@
 
 namespace ab {
 
-HeadCamera::HeadCamera(CameraRenderer& renderer, const CameraParams& params, bool noise_enabled)
+HeadCamera::HeadCamera(CameraRenderer& renderer, const CameraSim& params, bool noise_enabled)
     : renderer_(renderer), k_(PinholeIntrinsics::fromParams(params)) {
   if (renderer.width_px() != params.width_px || renderer.height_px() != params.height_px)
     throw std::invalid_argument("HeadCamera: renderer size differs from the camera's");

@@ -10,6 +10,7 @@
 #include "core/geom/pose2.hpp"
 #include "core/io/camera_image.hpp"
 #include "core/rng/rng.hpp"
+#include "core/scenario/robot_params.hpp"
 #include "core/score/detection_score.hpp"
 
 namespace ab {
@@ -18,7 +19,7 @@ class HeadCamera {
  public:
   // `renderer` (with the episode's scene loaded) must outlive the camera; its size must match
   // `params`. `noise_enabled` is the robot's master noise switch.
-  HeadCamera(CameraRenderer& renderer, const CameraParams& params, bool noise_enabled);
+  HeadCamera(CameraRenderer& renderer, const CameraSim& params, bool noise_enabled);
 
   // The frame at `t_s`. Noise draws come from `rng` (the episode's Stream::Camera generator),
   // one normal per channel per pixel, only when pixel noise is on. `truth` (optional) receives

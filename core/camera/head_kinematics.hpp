@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geom/pose2.hpp"
-#include "core/scenario/camera_params.hpp"
+#include "core/robot/camera_params.hpp"
 
 namespace ab {
 

@@ -7,7 +7,7 @@
 
 #include "core/compare/run_compare.hpp"
 #include "core/compare/text_table.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "core/compare/rank_tests.hpp"
 #include "core/compare/run_table.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

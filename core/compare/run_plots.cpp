@@ -9,7 +9,7 @@
 
 #include "core/compare/metric_compare.hpp"
 #include "core/compare/run_compare.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -9,7 +9,7 @@
 #include "core/batch/result_csv.hpp"
 #include "core/compare/check.hpp"
 #include "core/compare/text_table.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "core/batch/file_io.hpp"
 #include "core/compare/run_table.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/score/metrics.hpp"
 
 namespace ab {

@@ -58,7 +58,7 @@ struct Box {
   }
 };
 
-std::vector<Box> planBoxes(const World& plan) {
+std::vector<Box> planBoxes(const StorePlan& plan) {
   std::vector<Box> boxes;
   for (const BoxObstacle& b : plan.walls) boxes.emplace_back(b.center_m, b.size_m, b.yaw_rad);
   for (const BoxObstacle& b : plan.tables) boxes.emplace_back(b.center_m, b.size_m, b.yaw_rad);
@@ -132,7 +132,7 @@ LikelihoodField::LikelihoodField(const BinaryGrid& map, double max_dist_m, Obsta
   }
 }
 
-LikelihoodField::LikelihoodField(const World& plan, const GridGeometry& geometry, double max_dist_m)
+LikelihoodField::LikelihoodField(const StorePlan& plan, const GridGeometry& geometry, double max_dist_m)
     : LikelihoodField(geometry, max_dist_m, true) {
   const GridGeometry& g = geometry_;
   const std::vector<Box> boxes = planBoxes(plan);

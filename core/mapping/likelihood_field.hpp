@@ -8,7 +8,7 @@
 
 #include "core/geom/grid_map.hpp"
 #include "core/mapping/cell_map.hpp"
-#include "core/scenario/world.hpp"
+#include "core/robot/store_plan.hpp"
 
 namespace ab {
 
@@ -36,7 +36,7 @@ class LikelihoodField {
   // the north wall's face at y = 7.32 would read 2 cm off and pull the belief by as much).
   // Inside, the depth is measured on the raster of cells whose centre is inside a box (half a
   // cell at worst), so boxes that touch (the back-to-back shelf units) have no face between them.
-  LikelihoodField(const World& plan, const GridGeometry& geometry, double max_dist_m);
+  LikelihoodField(const StorePlan& plan, const GridGeometry& geometry, double max_dist_m);
   // A built map with its unknown cells: surfaces at the Occupied cells' centres (CellCentres),
   // and known() says which points the map has seen.
   LikelihoodField(const CellMap& map, double max_dist_m);

@@ -45,7 +45,7 @@ void MonteCarloLocalizer::setMap(const BinaryGrid& map) {
   field_ = std::make_unique<LikelihoodField>(map, params_.max_dist_m, surface);
 }
 
-void MonteCarloLocalizer::setMap(const World& plan, const GridGeometry& geometry) {
+void MonteCarloLocalizer::setMap(const StorePlan& plan, const GridGeometry& geometry) {
   field_ = std::make_unique<LikelihoodField>(plan, geometry, params_.max_dist_m);
 }
 

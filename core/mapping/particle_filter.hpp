@@ -14,7 +14,7 @@
 #include "core/io/readings.hpp"
 #include "core/mapping/likelihood_field.hpp"
 #include "core/rng/rng.hpp"
-#include "core/scenario/mapping_params.hpp"
+#include "core/robot/mapping_params.hpp"
 
 namespace ab {
 
@@ -35,7 +35,7 @@ class MonteCarloLocalizer {
   void setMap(const BinaryGrid& map);
   // The known map as the store plan's boxes themselves (exact surfaces, see LikelihoodField):
   // better than its raster, whose faces are up to a cell off.
-  void setMap(const World& plan, const GridGeometry& geometry);
+  void setMap(const StorePlan& plan, const GridGeometry& geometry);
   // A built map with its unknown cells: beams that end (at the predicted pose) in a cell the
   // map has not seen are not scored. Otherwise a beam on a shelf face just beyond the mapped
   // part scores best on particles that lag behind, whose end points fall back onto the mapped

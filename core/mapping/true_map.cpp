@@ -57,7 +57,7 @@ void paint(const Rect& r, BinaryGrid& grid) {
 
 }  // namespace
 
-GridGeometry floorGeometry(const World& world, double resolution_m) {
+GridGeometry floorGeometry(const StorePlan& world, double resolution_m) {
   GridGeometry g;
   g.resolution_m = resolution_m;
   g.origin_x_m = world.floor_center_m[0] - 0.5 * world.floor_size_m[0];
@@ -68,7 +68,7 @@ GridGeometry floorGeometry(const World& world, double resolution_m) {
   return g;
 }
 
-BinaryGrid rasterizeWorld(const World& world, const GridGeometry& geometry) {
+BinaryGrid rasterizeWorld(const StorePlan& world, const GridGeometry& geometry) {
   BinaryGrid grid;
   grid.geometry = geometry;
   grid.occupied.assign(geometry.cells(), 0);

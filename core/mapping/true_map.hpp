@@ -6,20 +6,20 @@
 #include <vector>
 
 #include "core/geom/grid_map.hpp"
-#include "core/scenario/world.hpp"
+#include "core/robot/store_plan.hpp"
 
 namespace ab {
 
 // The grid over the world's floor: origin at the floor's lower-left corner, ceil(size / res)
 // cells per axis.
-GridGeometry floorGeometry(const World& world, double resolution_m);
+GridGeometry floorGeometry(const StorePlan& world, double resolution_m);
 
 // Cell rule: a cell is an obstacle when its square overlaps the interior of any box (walls,
 // shelf units, tables) by a positive area; touching along an edge does not count. With this
 // rule the free cells lie wholly in true free space, so a path that is collision-free on the
 // grid inflated by the footprint radius is collision-free in the exact configuration space, and
 // the visibility-graph optimum on the true boxes is a lower bound for it (path_ratio >= 1).
-BinaryGrid rasterizeWorld(const World& world, const GridGeometry& geometry);
+BinaryGrid rasterizeWorld(const StorePlan& world, const GridGeometry& geometry);
 
 // The free cells 4-connected to the cell at (x_m, y_m) in `truth`: the store's interior, the
 // true free space that exploration can reach (strips of floor outside the walls excluded).

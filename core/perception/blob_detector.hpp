@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/io/camera_image.hpp"
-#include "core/scenario/perception_params.hpp"
+#include "core/robot/perception_params.hpp"
 
 namespace ab {
 

@@ -6,7 +6,7 @@
 
 namespace ab {
 
-BlockLocalizer::BlockLocalizer(const World& plan, const CameraParams& camera,
+BlockLocalizer::BlockLocalizer(const StorePlan& plan, const CameraParams& camera,
                                const PerceptionParams& params)
     : k_(PinholeIntrinsics::fromParams(camera)), max_range_m_(params.max_range_m) {
   for (const ShelfUnit& u : plan.shelves) {

@@ -11,8 +11,8 @@
 #include "core/camera/camera_model.hpp"
 #include "core/camera/head_kinematics.hpp"
 #include "core/geom/pose2.hpp"
-#include "core/scenario/perception_params.hpp"
-#include "core/scenario/world.hpp"
+#include "core/robot/perception_params.hpp"
+#include "core/robot/store_plan.hpp"
 
 namespace ab {
 
@@ -25,7 +25,7 @@ class BlockLocalizer {
  public:
   // `plan`: the store's shelves, which the robot is given as its prior map (shelf footprints and
   // board heights; never the blocks).
-  BlockLocalizer(const World& plan, const CameraParams& camera, const PerceptionParams& params);
+  BlockLocalizer(const StorePlan& plan, const CameraParams& camera, const PerceptionParams& params);
 
   // The nearest point along the pixel's ray at a block-centre height (board top + size / 2)
   // that lies inside that shelf unit's footprint; nullopt if the ray meets none within

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/planning/visibility_graph.hpp"
-#include "core/scenario/planner_params.hpp"
+#include "core/robot/planner_params.hpp"
 
 namespace ab {
 

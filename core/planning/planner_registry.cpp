@@ -5,7 +5,7 @@
 #include <array>
 #include <string>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -14,7 +14,7 @@
 
 #include <string>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace og = ompl::geometric;

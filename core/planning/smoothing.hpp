@@ -9,7 +9,7 @@
 
 #include "core/geom/grid_map.hpp"
 #include "core/planning/grid_validity.hpp"
-#include "core/scenario/planner_params.hpp"
+#include "core/robot/planner_params.hpp"
 
 namespace ab {
 

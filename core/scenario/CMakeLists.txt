@@ -18,4 +18,4 @@ ab_module(scenario
           walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
           webots_parser.cpp webots_import.cpp webots_yaml.cpp
           ${grocery_cpp}
-  DEPS ab_rng ab_geom yaml-cpp)
+  DEPS ab_robot ab_rng ab_geom yaml-cpp)

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "core/scenario/fields.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/shelf_slots.hpp"
 #include "core/scenario/validate.hpp"
 

@@ -42,11 +42,11 @@ Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> 
 Table robotFields(RobotParams& robot);  // keys "robot.*"
 Table worldFields(World& world);        // keys "world.*"
 Table scenarioFields(Scenario& s);      // every key of a scenario file, robot and world included
-Table cameraFields(CameraParams& c);    // keys "robot.sensors.camera.*" (part of robotFields)
+Table cameraFields(CameraSim& c);       // keys "robot.sensors.camera.*" (part of robotFields)
 Table perceptionFields(PerceptionParams& p);  // "perception.*"
 Table mappingFields(MappingParams& m, LocalizationParams& l, ExplorationParams& e);
-Table plannerFields(PlannerParams& p);  // "planner.*"
-Table armFields(ArmParams& a);          // "arm.*"
+Table plannerFields(PlannerParams& p);                     // "planner.*"
+Table armFields(ArmParams& a, ArmPhysicsParams& physics);  // "arm.*"
 
 // Entries of one list in world: (bound to one element, keys prefixed by e.g. "world.walls[0]").
 Table boxFields(BoxObstacle& b, const std::string& prefix);

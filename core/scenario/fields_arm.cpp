@@ -4,9 +4,9 @@
 
 namespace ab {
 
-Table armFields(ArmParams& a) {
+Table armFields(ArmParams& a, ArmPhysicsParams& physics) {
   const Check joint = closed(-3.5, 3.5);  // wider than every URDF limit; the arm clamps
-  ArmPhysicsParams& p = a.physics;
+  ArmPhysicsParams& p = physics;
   return {
       enumField("arm.strategy", a.strategy,
                 {{"preset", ArmStrategy::Preset}, {"ik", ArmStrategy::Ik}}),

@@ -3,7 +3,7 @@
 
 namespace ab {
 
-Table cameraFields(CameraParams& c) {
+Table cameraFields(CameraSim& c) {
   constexpr bool D = true;  // drawable
   const Check pos = positive(), nonneg = nonNegative(), any = anyValue();
   return {

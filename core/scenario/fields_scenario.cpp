@@ -141,7 +141,7 @@ Table scenarioFields(Scenario& s) {
       realField("randomize.start_yaw_rad", rz.start_yaw_rad, closed(0.0, 3.141592653589793)),
   };
   for (Table part : {mappingFields(s.mapping, s.localization, s.exploration),
-                     plannerFields(s.planner), perceptionFields(s.perception), armFields(s.arm),
+                     plannerFields(s.planner), perceptionFields(s.perception), armFields(s.arm, s.arm_physics),
                      robotFields(s.robot), worldFields(s.world)}) {
     for (Field& f : part) t.push_back(std::move(f));
   }

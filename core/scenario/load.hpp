@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ab {

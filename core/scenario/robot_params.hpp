@@ -3,23 +3,23 @@
 #pragma once
 
 #include "core/geom/pose2.hpp"
-#include "core/scenario/camera_params.hpp"
+#include "core/robot/camera_params.hpp"
 
 namespace ab {
 
 struct BaseParams {
-  double wheel_radius_m = 0.0985;         // nominal (mean) wheel radius
-  double track_m = 0.4044;                // nominal wheel separation
-  double wheel_diameter_ratio = 1.0;      // true D_R / D_L; mean diameter kept (UMBmark E_d)
-  double track_scale = 1.0;               // true track / nominal track (UMBmark E_b)
-  double footprint_radius_m = 0.272;      // bumper radius
-  double mass_kg = 60.0;                  // base + everything that does not sway
-  double yaw_inertia_kg_m2 = 2.2;         // about the wheel-axle centre
+  double wheel_radius_m = 0.0985;     // nominal (mean) wheel radius
+  double track_m = 0.4044;            // nominal wheel separation
+  double wheel_diameter_ratio = 1.0;  // true D_R / D_L; mean diameter kept (UMBmark E_d)
+  double track_scale = 1.0;           // true track / nominal track (UMBmark E_b)
+  double footprint_radius_m = 0.272;  // bumper radius
+  double mass_kg = 60.0;              // base + everything that does not sway
+  double yaw_inertia_kg_m2 = 2.2;     // about the wheel-axle centre
   double max_wheel_speed_rad_s = 10.1523;
   double max_wheel_accel_rad_s2 = 5.0762;
-  double friction_mu = 0.8;               // wheel/floor Coulomb coefficient
+  double friction_mu = 0.8;                 // wheel/floor Coulomb coefficient
   double slip_stiffness_n_per_m_s = 2.0e4;  // linear creep force per m/s of slip, per wheel
-  double normal_force_share = 0.5;        // share of the weight on the two drive wheels
+  double normal_force_share = 0.5;          // share of the weight on the two drive wheels
 };
 
 struct WheelLagParams {
@@ -30,11 +30,11 @@ struct WheelLagParams {
 // The lifted torso as a planar damped oscillator about the base (fore-aft and lateral).
 struct SwayParams {
   bool enabled = true;
-  double mass_kg = 15.0;        // swaying mass
-  double offset_x_m = -0.054;   // torso attachment in the base frame
-  double frequency_hz = 1.5;    // undamped natural frequency
+  double mass_kg = 15.0;       // swaying mass
+  double offset_x_m = -0.054;  // torso attachment in the base frame
+  double frequency_hz = 1.5;   // undamped natural frequency
   double damping_ratio = 0.08;
-  double forcing_std_n = 2.0;   // random forcing, piecewise constant per forcing interval
+  double forcing_std_n = 2.0;  // random forcing, piecewise constant per forcing interval
   double forcing_interval_s = 0.1;
 };
 
@@ -63,16 +63,22 @@ struct LidarParams {
   int mask_last = 583;
 };
 
+// The simulated head camera: what the robot knows of it plus the image noise it injects.
+struct CameraSim : CameraParams {
+  double pixel_noise_std = 0.0;  // Gaussian noise per channel, in 0..255 units (seeded)
+  double exposure_gain = 1.0;    // multiplies every channel before clamping
+};
+
 struct RobotParams {
-  Pose2 start;                 // true start pose in the world
-  bool noise_enabled = true;   // master switch: false turns off every injected noise source
+  Pose2 start;                // true start pose in the world
+  bool noise_enabled = true;  // master switch: false turns off every injected noise source
   BaseParams base;
   WheelLagParams wheels;
   SwayParams sway;
   EncoderParams encoders;
   CompassParams compass;
   LidarParams lidar;
-  CameraParams camera;
+  CameraSim camera;
 
   // Sway is one of the injected error sources (a force the encoders cannot see), so the master
   // noise switch turns it off along with sensor noise and quantisation.

@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "core/rng/rng.hpp"
-#include "core/scenario/arm_params.hpp"
-#include "core/scenario/mapping_params.hpp"
-#include "core/scenario/perception_params.hpp"
-#include "core/scenario/planner_params.hpp"
+#include "core/robot/arm_params.hpp"
+#include "core/robot/mapping_params.hpp"
+#include "core/robot/perception_params.hpp"
+#include "core/robot/planner_params.hpp"
+#include "core/robot/stack_params.hpp"
+#include "core/scenario/arm_physics_params.hpp"
 #include "core/scenario/robot_params.hpp"
-#include "core/scenario/stack_params.hpp"
 #include "core/scenario/world.hpp"
 
 namespace ab {
@@ -28,11 +29,24 @@ struct ParamDraw {
 
 // Seeded randomisation of the world, off by default.
 struct Randomization {
-  bool blocks = false;       // place the blocks on random shelf slots (both board levels)
+  bool blocks = false;  // place the blocks on random shelf slots (both board levels)
   int block_count = 12;
-  double start_xy_m = 0.0;   // start position jitter: uniform in ±start_xy_m per axis
+  double start_xy_m = 0.0;  // start position jitter: uniform in ±start_xy_m per axis
   double start_yaw_rad = 0.0;
   std::vector<ParamDraw> params;
+};
+
+struct SimParams {
+  double physics_step_s = 0.016;
+  double control_step_s = 0.032;  // must be a whole multiple of physics_step_s
+  double max_time_s = 900.0;      // the watchdog: an episode ends here whatever it is doing
+};
+
+struct ScoreParams {
+  // RPE segment lengths along the true path. KITTI uses 100..800 m; a store episode drives tens
+  // of metres, so the default is the same eight lengths at 1/100 scale.
+  std::vector<double> rpe_segment_lengths_m{1, 2, 3, 4, 5, 6, 7, 8};
+  int rpe_start_stride = 10;  // KITTI starts a segment at every 10th pose
 };
 
 struct Scenario {
@@ -52,6 +66,7 @@ struct Scenario {
   PlannerParams planner;
   PerceptionParams perception;
   ArmParams arm;
+  ArmPhysicsParams arm_physics;  // arm.physics.*: the simulated world's arm rules
   ScoreParams score;
   Randomization randomize;
 
@@ -72,8 +87,8 @@ EpisodeSetup drawEpisodeSetup(const Scenario& scenario, std::uint64_t episode_se
 
 // A scenario file with its matrix expanded: one Scenario per configuration.
 struct ScenarioSet {
-  std::string source;   // file path, or "<built-in grocery>"
-  std::string digest;   // hex digest of the resolved configurations (manifest, compare, check)
+  std::string source;  // file path, or "<built-in grocery>"
+  std::string digest;  // hex digest of the resolved configurations (manifest, compare, check)
   std::vector<std::string> swept_keys;
   std::vector<Scenario> configs;
 };

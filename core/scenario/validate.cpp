@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/shelf_slots.hpp"
 
 namespace ab {

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <optional>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/webots_parser.hpp"
 
 namespace ab {

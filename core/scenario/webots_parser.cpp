@@ -6,7 +6,7 @@
 #include <charconv>
 #include <unordered_map>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -1,36 +1,13 @@
-// The static store as data: floor, walls, shelf units, tables, target blocks, distractor items.
-// World frame: x along the aisles, y across, z up; metres (facts.md, "The seed's store").
+// The true store as the simulator has it: the store plan plus target blocks and distractor items.
+// World frame: x along the aisles, y across, z up; metres.
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
+#include "core/robot/store_plan.hpp"
+
 namespace ab {
-
-using Vec2 = std::array<double, 2>;
-using Vec3 = std::array<double, 3>;
-
-// A solid box standing on the floor, rotated by yaw_rad about z (walls, tables, crates).
-struct BoxObstacle {
-  std::string name;
-  Vec2 center_m{};
-  Vec2 size_m{};  // along the box's own x and y axes
-  double yaw_rad = 0.0;
-  double height_m = 1.0;
-};
-
-// A shelving unit: a box on the floor whose open front faces `front_yaw_rad` (world frame);
-// items stand on boards whose top surfaces are at `board_heights_m`.
-struct ShelfUnit {
-  std::string name;
-  Vec2 center_m{};
-  Vec2 size_m{};  // along the unit's own x and y axes
-  double yaw_rad = 0.0;
-  double front_yaw_rad = 0.0;
-  double height_m = 1.5;
-  std::vector<double> board_heights_m;
-};
 
 // A yellow target block: a cube, centre position.
 struct Block {
@@ -46,12 +23,8 @@ struct Item {
   Vec3 color_rgb{};  // 0..1
 };
 
-struct World {
-  Vec2 floor_size_m{30.0, 16.1};
-  Vec2 floor_center_m{0.0, 0.0};
-  std::vector<BoxObstacle> walls;
-  std::vector<ShelfUnit> shelves;
-  std::vector<BoxObstacle> tables;
+// The true store: its plan (what the robot is told) plus the blocks and items on the shelves.
+struct World : StorePlan {
   std::vector<Block> blocks;
   std::vector<Item> items;
 };

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 

@@ -35,26 +35,26 @@ double pathLength(const std::vector<Eigen::Vector2d>& p) {
 
 }  // namespace
 
-AutonomousMission::AutonomousMission(const Scenario& scenario, double base_height_m,
+AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double base_height_m,
                                      std::uint64_t plan_seed, std::uint64_t explore_seed,
                                      bool keep_plans)
-    : scenario_(scenario),
-      params_(scenario.mission.autonomous),
-      plan_(storePlan(scenario.world)),
+    : knowledge_(knowledge),
+      params_(knowledge.mission.autonomous),
+      plan_(knowledge.store),
       base_height_m_(base_height_m),
-      rest_head_{scenario.robot.camera.head_pan_rad, scenario.robot.camera.head_tilt_rad},
-      planner_(scenario, plan_seed, keep_plans),
-      explorer_(scenario.exploration, explore_seed),
-      follower_(scenario.control, scenario.odometry),
+      rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
+      planner_(knowledge, plan_seed, keep_plans),
+      explorer_(knowledge.exploration, explore_seed),
+      follower_(knowledge.control, knowledge.robot.odometry),
       targets_(params_),
-      view_(plan_, floorGeometry(plan_, scenario.mapping.resolution_m), scenario.robot.camera,
+      view_(plan_, floorGeometry(plan_, knowledge.mapping.resolution_m), knowledge.robot.camera,
             params_.view_range_m) {
-  tuck_.joints[0] = scenario.arm.torso_m;
-  for (int i = 0; i < 7; ++i) tuck_.joints[i + 1] = scenario.arm.tuck[i];
-  tuck_.finger_m = scenario.arm.finger_open_m;
+  tuck_.joints[0] = knowledge.arm.torso_m;
+  for (int i = 0; i < 7; ++i) tuck_.joints[i + 1] = knowledge.arm.tuck[i];
+  tuck_.finger_m = knowledge.arm.finger_open_m;
   // The robot's own coverage estimate: observed cells of the plan's free space that is
   // reachable from its given start (it knows the plan, not the true map).
-  const Pose2& s = scenario.robot.start;
+  const Pose2& s = knowledge.start;
   reachable_ = reachableFree(planner_.obstacles(), s.x_m, s.y_m);
   for (std::uint8_t r : reachable_) reachable_cells_ += r;
 }
@@ -144,7 +144,7 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
   if (!exploring_) return false;
   // Covered when both the lidar map and the camera's view of the shelf fronts reach the goal.
   const double cov = coverage(*view.map), seen = view_.coverage();
-  const ExplorationParams& ep = scenario_.exploration;
+  const ExplorationParams& ep = knowledge_.exploration;
   const bool covered = cov >= ep.coverage_goal && seen >= ep.coverage_goal;
   ExplorationGoal g;
   if (!covered && view.t_s - start_s_ < ep.budget_s)
@@ -284,7 +284,7 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
         break;
       }
       std::string event;
-      out.wheels = follower_.step(view.pose, view.measured, scenario_.sim.control_step_s, &event);
+      out.wheels = follower_.step(view.pose, view.measured, knowledge_.control_step_s, &event);
       if (!event.empty()) events.push_back(std::move(event));
       if (follower_.done()) {
         if (target_ < 0) {
@@ -332,8 +332,8 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       for (std::size_t i = 0; i < tuck_.joints.size(); ++i)
         off = std::max(off, std::abs(view.arm.joints[i] - tuck_.joints[i]));
       // The grasp machine's own move timeout bounds the wait.
-      if ((off < scenario_.arm.joint_tolerance_rad && !view.arm.moving) ||
-          view.t_s - stow_start_s_ > scenario_.arm.move_timeout_s) {
+      if ((off < knowledge_.arm.joint_tolerance_rad && !view.arm.moving) ||
+          view.t_s - stow_start_s_ > knowledge_.arm.move_timeout_s) {
         phase_ = Phase::Decide;
         if (repose_ && !driveToRepose(view, events)) {
           targets_.giveUp(target_, view.perception->map());

@@ -17,7 +17,7 @@
 #include "core/io/readings.hpp"
 #include "core/mapping/explorer.hpp"
 #include "core/mapping/occupancy_grid.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/robot/robot_knowledge.hpp"
 #include "core/stack/base_planner.hpp"
 #include "core/stack/block_perception.hpp"
 #include "core/stack/block_targets.hpp"
@@ -49,7 +49,7 @@ class AutonomousMission {
  public:
   // `base_height_m`: base_link above the floor (block heights are world z). The seeds drive the
   // planner's and the explorer's draws. `keep_plans`: keep every plan for pictures.
-  AutonomousMission(const Scenario& scenario, double base_height_m, std::uint64_t plan_seed,
+  AutonomousMission(const RobotKnowledge& knowledge, double base_height_m, std::uint64_t plan_seed,
                     std::uint64_t explore_seed, bool keep_plans);
 
   // One control step while no grasp runs; mission events are appended to `events`.
@@ -82,9 +82,9 @@ class AutonomousMission {
   bool driveToRepose(const MissionView& view, std::vector<std::string>& events);
   void stow(const MissionView& view);
 
-  const Scenario& scenario_;
+  const RobotKnowledge& knowledge_;
   AutonomyParams params_;
-  World plan_;
+  StorePlan plan_;
   double base_height_m_;
   HeadCommand rest_head_;
   ArmCommand tuck_;

@@ -10,21 +10,21 @@
 namespace ab {
 namespace {
 
-BinaryGrid planGrid(const Scenario& s) {
-  const World plan = storePlan(s.world);
-  return rasterizeWorld(plan, floorGeometry(plan, s.mapping.resolution_m));
+BinaryGrid planGrid(const RobotKnowledge& k) {
+  const StorePlan& plan = k.store;
+  return rasterizeWorld(plan, floorGeometry(plan, k.mapping.resolution_m));
 }
 
 }  // namespace
 
-BasePlanner::BasePlanner(const Scenario& scenario, std::uint64_t seed, bool keep_plans)
-    : params_(scenario.planner),
-      raw_(planGrid(scenario)),
-      graph_(inflateGrid(raw_, scenario.robot.base.footprint_radius_m + scenario.planner.margin_m)),
+BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans)
+    : params_(knowledge.planner),
+      raw_(planGrid(knowledge)),
+      graph_(inflateGrid(raw_, knowledge.robot.footprint_radius_m + knowledge.planner.margin_m)),
       rng_(seed, Stream::Stack),
       keep_plans_(keep_plans),
-      collect_graph_(keep_plans && scenario.planner.name != "bitstar" &&
-                     scenario.planner.name != "abitstar") {}
+      collect_graph_(keep_plans && knowledge.planner.name != "bitstar" &&
+                     knowledge.planner.name != "abitstar") {}
 
 bool BasePlanner::valid(const Eigen::Vector2d& p_m) const {
   return pointFreeWorld(graph_.cspace(), p_m);

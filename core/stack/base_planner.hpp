@@ -15,7 +15,7 @@
 #include "core/planning/plan.hpp"
 #include "core/planning/visibility_graph.hpp"
 #include "core/rng/rng.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/robot/robot_knowledge.hpp"
 #include "core/score/path_quality.hpp"
 
 namespace ab {
@@ -34,7 +34,7 @@ class BasePlanner {
   // `seed` drives every plan (plan k gets the k-th draw of its stream); `keep_plans` keeps each
   // PlanResult for plans(), with the planner's tree except for bitstar/abitstar (OMPL 1.5.2's
   // BITstar::getPlannerData fills a function-local static set: not safe beside other workers).
-  BasePlanner(const Scenario& scenario, std::uint64_t seed, bool keep_plans);
+  BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans);
 
   // The path to follow (smoothed, world frame, from the start point to the goal), or nullopt
   // when the planner found no exact solution within its budget. A start a little inside the

@@ -3,18 +3,11 @@
 
 namespace ab {
 
-World storePlan(const World& world) {
-  World plan = world;
-  plan.blocks.clear();
-  plan.items.clear();
-  return plan;
-}
-
-BlockPerception::BlockPerception(const World& world, const CameraParams& camera,
+BlockPerception::BlockPerception(const StorePlan& plan, const CameraParams& camera,
                                  const PerceptionParams& params)
     : params_(params),
       head_(headJoints(camera)),
-      localizer_(storePlan(world), camera, params),
+      localizer_(plan, camera, params),
       map_(params.fuse_radius_m) {}
 
 void BlockPerception::observe(const CameraImage& frame, const Pose2& believed_base) {

@@ -9,16 +9,15 @@
 #include "core/perception/blob_detector.hpp"
 #include "core/perception/block_localizer.hpp"
 #include "core/perception/block_map.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/robot/robot_knowledge.hpp"
 
 namespace ab {
 
-// The store plan the robot is given: walls, shelves and tables, never the blocks or items.
-World storePlan(const World& world);
-
 class BlockPerception {
  public:
-  BlockPerception(const World& world, const CameraParams& camera, const PerceptionParams& params);
+  // `plan`: the store plan the robot is given, whose shelf boards blobs are projected onto.
+  BlockPerception(const StorePlan& plan, const CameraParams& camera,
+                  const PerceptionParams& params);
 
   // Detects blobs in `frame` and maps each from `believed_base` (world frame) and the head
   // joints the frame was taken with.

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/perception/block_map.hpp"
-#include "core/scenario/stack_params.hpp"
+#include "core/robot/stack_params.hpp"
 
 namespace ab {
 

@@ -6,7 +6,7 @@
 
 #include "core/geom/pose2.hpp"
 #include "core/io/commands.hpp"
-#include "core/scenario/stack_params.hpp"
+#include "core/robot/stack_params.hpp"
 #include "core/stack/odometry.hpp"
 
 namespace ab {

@@ -5,7 +5,7 @@
 #include "core/geom/pose2.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/readings.hpp"
-#include "core/scenario/stack_params.hpp"
+#include "core/robot/stack_params.hpp"
 
 namespace ab {
 

@@ -7,14 +7,14 @@
 
 namespace ab {
 
-PlanQueriesResult runPlanQueries(const Scenario& scenario, const Eigen::Vector2d& start_m,
+PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::Vector2d& start_m,
                                  std::uint64_t planner_seed, std::uint64_t goal_seed,
                                  bool keep_plans) {
-  BasePlanner planner(scenario, planner_seed, keep_plans);
+  BasePlanner planner(knowledge, planner_seed, keep_plans);
   const std::optional<Eigen::Vector2d> start =
       planner.nearestValid(start_m, BasePlanner::max_start_shift_m);
   if (!start) throw std::runtime_error("plan queries: the start pose is not in the free space");
-  const QueryParams& q = scenario.mission.queries;
+  const QueryParams& q = knowledge.mission.queries;
   PlanQueriesResult out;
   out.goals_m = sampleGoalChain(planner.cspace(), *start, q.count, q.min_distance_m, goal_seed);
   Eigen::Vector2d from = *start;

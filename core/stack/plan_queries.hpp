@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/scenario/scenario.hpp"
+#include "core/robot/robot_knowledge.hpp"
 #include "core/score/path_quality.hpp"
 #include "core/stack/base_planner.hpp"
 
@@ -23,7 +23,7 @@ struct PlanQueriesResult {
 // BasePlanner moves a start): goals from `goal_seed` (sampleGoalChain), plans from
 // `planner_seed` (BasePlanner). A failed query does not change the next one's start: the chain
 // of goals is the same whatever the planner finds.
-PlanQueriesResult runPlanQueries(const Scenario& scenario, const Eigen::Vector2d& start_m,
+PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::Vector2d& start_m,
                                  std::uint64_t planner_seed, std::uint64_t goal_seed,
                                  bool keep_plans);
 

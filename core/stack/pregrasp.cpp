@@ -12,7 +12,7 @@ Eigen::Vector2d axisY(const ShelfUnit& u) { return {-std::sin(u.yaw_rad), std::c
 
 }  // namespace
 
-const ShelfUnit* shelfUnitAt(const World& plan, double x_m, double y_m) {
+const ShelfUnit* shelfUnitAt(const StorePlan& plan, double x_m, double y_m) {
   for (const ShelfUnit& u : plan.shelves) {
     const Eigen::Vector2d d(x_m - u.center_m[0], y_m - u.center_m[1]);
     if (std::abs(d.dot(axisX(u))) <= 0.5 * u.size_m[0] &&

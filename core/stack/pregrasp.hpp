@@ -8,13 +8,13 @@
 #include <optional>
 
 #include "core/geom/pose2.hpp"
-#include "core/scenario/stack_params.hpp"
-#include "core/scenario/world.hpp"
+#include "core/robot/stack_params.hpp"
+#include "core/robot/store_plan.hpp"
 
 namespace ab {
 
 // The shelf unit of the store plan whose footprint holds (x, y), or nullptr.
-const ShelfUnit* shelfUnitAt(const World& plan, double x_m, double y_m);
+const ShelfUnit* shelfUnitAt(const StorePlan& plan, double x_m, double y_m);
 
 // The unit's front: the outward normal (front_yaw_rad) and the signed distance of the block
 // behind the front face along it (positive inside the unit).

@@ -23,26 +23,26 @@ ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
   return c;
 }
 
-RobotStack::RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed,
-                       bool keep_plans)
-    : scenario_(scenario),
-      odometry_(scenario.odometry),
-      follower_(scenario.control, scenario.odometry),
-      grasp_(arm, scenario.arm, armHoldCommand(scenario.arm, scenario.mission.strategy),
+RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
+                       std::uint64_t episode_seed, bool keep_plans)
+    : knowledge_(knowledge),
+      odometry_(knowledge.robot.odometry),
+      follower_(knowledge.control, knowledge.robot.odometry),
+      grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, knowledge.mission.strategy),
              stackSeed(episode_seed, 0)),
-      model_(scenario, scenario.robot.start, stackSeed(episode_seed, 1)) {
-  if (scenario.robot.camera.enabled)
-    perception_.emplace(scenario.world, scenario.robot.camera, scenario.perception);
-  if (scenario.mission.strategy == MissionKind::Autonomous)
-    mission_.emplace(scenario, arm.base_height_m, stackSeed(episode_seed, 2),
+      model_(knowledge, knowledge.start, stackSeed(episode_seed, 1)) {
+  if (knowledge.robot.camera.enabled)
+    perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception);
+  if (knowledge.mission.strategy == MissionKind::Autonomous)
+    mission_.emplace(knowledge, arm.base_height_m, stackSeed(episode_seed, 2),
                      stackSeed(episode_seed, 3), keep_plans);
 }
 
 // The compass is read only when odometry takes its heading from it: an unused sensor costs
 // nothing and draws nothing from its noise stream.
 CompassReading RobotStack::readCompass(SensorPort& sensors) const {
-  return scenario_.odometry.heading == HeadingSource::Compass ? sensors.compass()
-                                                              : CompassReading{};
+  return knowledge_.robot.odometry.heading == HeadingSource::Compass ? sensors.compass()
+                                                                     : CompassReading{};
 }
 
 void RobotStack::resetOdometry(SensorPort& sensors) {
@@ -72,7 +72,7 @@ void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& ev
 RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& events) {
   encoders_ = sensors.encoders();
   odometry_.update(encoders_, readCompass(sensors), applied_);
-  const LidarScan* scan = scenario_.robot.lidar.enabled ? sensors.lidar() : nullptr;
+  const LidarScan* scan = knowledge_.robot.lidar.present ? sensors.lidar() : nullptr;
   if (scan)
     for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
   model_.update(odometry_.pose(), scan);
@@ -102,8 +102,7 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     std::string event;
     // With a localiser the route (odometry frame) is followed by its belief, not raw odometry.
     const Pose2 pose = model_.localizing() ? model_.poseInOdometryFrame() : odometry_.pose();
-    applied_ =
-        follower_.step(pose, odometry_.measuredSpeeds(), scenario_.sim.control_step_s, &event);
+    applied_ = follower_.step(pose, odometry_.measuredSpeeds(), knowledge_.control_step_s, &event);
     if (!event.empty()) events.push_back(std::move(event));
     if (const std::optional<int> action = follower_.takeStop(); action && *action >= 0)
       beginGrasp(*action, encoders_.t_s, events);

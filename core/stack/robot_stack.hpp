@@ -12,7 +12,7 @@
 #include "core/arm/grasp_machine.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/sensor_port.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/robot/robot_knowledge.hpp"
 #include "core/stack/autonomous_mission.hpp"
 #include "core/stack/block_perception.hpp"
 #include "core/stack/odometry.hpp"
@@ -25,7 +25,7 @@ class RobotStack {
  public:
   // `arm` must outlive the stack; `episode_seed` seeds the stack's own random numbers (IK,
   // particle filter, planner, explorer). `keep_plans`: the autonomous mission keeps its plans.
-  RobotStack(const Scenario& scenario, const ArmModel& arm, std::uint64_t episode_seed,
+  RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm, std::uint64_t episode_seed,
              bool keep_plans = false);
 
   // Resets odometry at the robot's current place and starts following `route` from there.
@@ -58,7 +58,7 @@ class RobotStack {
   // The seed's grasp at a waypoint with action 1 (high block) or 0 (low block).
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
-  const Scenario& scenario_;
+  const RobotKnowledge& knowledge_;
   Odometry odometry_;
   RouteFollower follower_;
   GraspMachine grasp_;

@@ -16,7 +16,7 @@ constexpr double kPanAxisAhead_m = 0.128;
 constexpr double kCameraAheadOfPan_m = 0.107;
 }  // namespace
 
-ViewCoverage::ViewCoverage(const World& plan, const GridGeometry& geometry,
+ViewCoverage::ViewCoverage(const StorePlan& plan, const GridGeometry& geometry,
                            const CameraParams& camera, double range_m, double strip_depth_m)
     : half_fov_rad_(0.45 * camera.hfov_rad), range_m_(range_m) {
   // Only cells near a shelf unit can be on one: mark each unit's bounding square (its half

@@ -11,15 +11,15 @@
 #include "core/geom/grid_map.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/mapping/cell_map.hpp"
-#include "core/scenario/camera_params.hpp"
-#include "core/scenario/world.hpp"
+#include "core/robot/camera_params.hpp"
+#include "core/robot/store_plan.hpp"
 
 namespace ab {
 
 class ViewCoverage {
  public:
   // Strip cells: centres inside a unit's footprint within strip_depth_m of its front face.
-  ViewCoverage(const World& plan, const GridGeometry& geometry, const CameraParams& camera,
+  ViewCoverage(const StorePlan& plan, const GridGeometry& geometry, const CameraParams& camera,
                double range_m, double strip_depth_m = 0.25);
 
   // One frame from `base` (world frame) with the head panned by `pan_rad`: marks the strip

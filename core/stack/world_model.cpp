@@ -8,21 +8,22 @@
 
 namespace ab {
 
-WorldModel::WorldModel(const Scenario& scenario, const Pose2& given_start, std::uint64_t seed)
+WorldModel::WorldModel(const RobotKnowledge& knowledge, const Pose2& given_start,
+                       std::uint64_t seed)
     : given_start_(given_start),
-      refresh_every_(scenario.localization.map_refresh_updates),
-      update_min_d_m_(scenario.mapping.update_min_d_m),
-      update_min_a_rad_(scenario.mapping.update_min_a_rad) {
-  const bool lidar = scenario.robot.lidar.enabled;
-  const GridGeometry geometry = floorGeometry(scenario.world, scenario.mapping.resolution_m);
-  if (lidar && scenario.mapping.enabled) map_.emplace(geometry, scenario.mapping);
-  if (lidar && scenario.localization.method == LocalizationMethod::Mcl) {
-    mcl_.emplace(scenario.localization, given_start, seed);
-    if (scenario.localization.map == LocalizationMap::Known) {
+      refresh_every_(knowledge.localization.map_refresh_updates),
+      update_min_d_m_(knowledge.mapping.update_min_d_m),
+      update_min_a_rad_(knowledge.mapping.update_min_a_rad) {
+  const bool lidar = knowledge.robot.lidar.present;
+  const GridGeometry geometry = floorGeometry(knowledge.store, knowledge.mapping.resolution_m);
+  if (lidar && knowledge.mapping.enabled) map_.emplace(geometry, knowledge.mapping);
+  if (lidar && knowledge.localization.method == LocalizationMethod::Mcl) {
+    mcl_.emplace(knowledge.localization, given_start, seed);
+    if (knowledge.localization.map == LocalizationMap::Known) {
       // The store plan the robot is given (walls, shelves, tables), its boxes' exact faces.
-      mcl_->setMap(storePlan(scenario.world), geometry);
+      mcl_->setMap(knowledge.store, geometry);
     } else {
-      if (!map_) map_.emplace(geometry, scenario.mapping);
+      if (!map_) map_.emplace(geometry, knowledge.mapping);
       mcl_on_built_map_ = true;
     }
   }

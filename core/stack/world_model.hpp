@@ -9,14 +9,14 @@
 #include "core/io/readings.hpp"
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/mapping/particle_filter.hpp"
-#include "core/scenario/scenario.hpp"
+#include "core/robot/robot_knowledge.hpp"
 
 namespace ab {
 
 class WorldModel {
  public:
   // `given_start`: the start pose the robot is told (world frame); its odometry frame's origin.
-  WorldModel(const Scenario& scenario, const Pose2& given_start, std::uint64_t seed);
+  WorldModel(const RobotKnowledge& knowledge, const Pose2& given_start, std::uint64_t seed);
 
   // One control step: the odometry pose (odometry frame) and the newest sweep, if any.
   void update(const Pose2& odometry_pose, const LidarScan* scan);

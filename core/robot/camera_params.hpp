@@ -1,5 +1,5 @@
-// The head camera as the simulated robot has it (robot.sensors.camera.*): intrinsics, rate, pose of
-// the head and the injected image noise. The renderer (core/camera) draws what it would see.
+// The head camera as the robot knows it (robot.sensors.camera.*): intrinsics, rate, pose of the
+// head. Part of RobotKnowledge; the simulator's image noise is CameraSim (robot_params.hpp).
 #pragma once
 
 namespace ab {
@@ -19,9 +19,7 @@ struct CameraParams {
   // 20 degrees down, so its ±41 degree vertical view holds both shelf boards (blocks at 0.575 and
   // 1.075 m) from about 1 m to the far end of an aisle.
   double head_tilt_rad = -0.35;
-  double torso_lift_m = 0.35;    // the seed lifted the torso fully
-  double pixel_noise_std = 0.0;  // Gaussian noise per channel, in 0..255 units (seeded)
-  double exposure_gain = 1.0;    // multiplies every channel before clamping
+  double torso_lift_m = 0.35;  // the seed lifted the torso fully
 };
 
 }  // namespace ab

@@ -1,6 +1,6 @@
-// The robot's arm software (arm.*): how it finds grasp configurations (the seed's joint presets
-// or inverse kinematics), its tolerances and timeouts; and arm.physics.*: what the simulated
-// world does with the arm (grasp tolerances, shelf board geometry, joint accelerations, basket).
+// The robot's arm software (arm.*): how it finds grasp configurations (the reference project's
+// joint presets or inverse kinematics), its tolerances and timeouts. What the simulated world
+// does with the arm (arm.physics.*) is the simulator's: core/scenario/arm_physics_params.hpp.
 #pragma once
 
 #include <array>
@@ -11,23 +11,6 @@ enum class ArmStrategy { Preset, Ik };
 
 // Joint angles for arm_1..arm_7 (rad).
 using ArmPreset = std::array<double, 7>;
-
-// Simulator side: the rules the true world applies to a grasp (core/arm/arm_sim.hpp).
-struct ArmPhysicsParams {
-  // The grasp rule (core/arm/arm_sim.hpp): the block centre may be this far from the grasp
-  // point along the finger plates' width, and the block must overlap the finger plates' length
-  // by at least min_finger_contact_m (a fingertip pinch counts, as in the seed's grasps).
-  double grasp_tolerance_m = 0.02;
-  double min_finger_contact_m = 0.01;
-  double board_thickness_m = 0.02;   // shelf boards, top, back and side panels (slabs)
-  double accel_time_s = 0.5;         // each joint reaches its URDF velocity limit in this time
-  double collision_step_rad = 0.01;  // max joint change between two collision checks
-  // The basket on the robot, in base_link: under the seed's basket preset's grasp point.
-  std::array<double, 2> basket_center_m{0.32, -0.08};
-  double basket_half_size_m = 0.12;  // square footprint
-  double basket_bottom_z_m = 0.30;
-  double basket_rim_z_m = 0.60;
-};
 
 struct ArmParams {
   ArmStrategy strategy = ArmStrategy::Preset;
@@ -50,7 +33,6 @@ struct ArmParams {
   double move_timeout_s = 20.0;        // any arm move
   double stop_timeout_s = 10.0;        // waiting for the wheels to stop
   double gripper_timeout_s = 3.0;      // closing or opening the fingers
-  ArmPhysicsParams physics;
 };
 
 }  // namespace ab

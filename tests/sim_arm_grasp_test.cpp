@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/arm/arm_sim.hpp"
+#include "core/sim/arm_sim.hpp"
 #include "core/arm/grasp_machine.hpp"
 
 namespace ab {
@@ -57,13 +57,14 @@ void expectMoveTime(double t0, double t1, double duration_s) {
 TEST(ArmGrasp, PresetSequenceAndTiming) {
   const ArmModel model = tiagoSteelArm();
   ArmParams params;
+  ArmPhysicsParams physics;
   World world;
   const Pose2 base{0.0, 0.0, 0.0};
   const Eigen::Vector3d c = baseInWorld(model, base) *
                             forwardKinematics(model, preset(params.grab_high)).grasp.translation();
   world.blocks.push_back({{c.x(), c.y(), c.z()}, 0.07});
   const ArmCommand hold{toJointArray(preset(params.basket)), params.finger_open_m};
-  ArmSim sim(model, params.physics, world, preset(params.basket), params.finger_open_m);
+  ArmSim sim(model, physics, world, preset(params.basket), params.finger_open_m);
   GraspMachine m(model, params, hold, 1);
   GraspRequest req;
   req.level = ShelfLevel::High;
@@ -74,7 +75,7 @@ TEST(ArmGrasp, PresetSequenceAndTiming) {
   // Stop needs two encoder readings to see zero speed: arm_out follows one step later.
   EXPECT_DOUBLE_EQ(eventTime(m, "arm_out"), kDt);
   const JointVector v = model.velocity(),
-                    a = accelerationLimits(model, params.physics.accel_time_s);
+                    a = accelerationLimits(model, physics.accel_time_s);
   const double t_out =
       ArmTrajectory(preset(params.basket), preset(params.arm_out), v, a).duration_s();
   const double t_up =
@@ -97,6 +98,7 @@ TEST(ArmGrasp, PresetSequenceAndTiming) {
 TEST(ArmGrasp, StopWaitsForTheWheels) {
   const ArmModel model = tiagoSteelArm();
   ArmParams params;
+  ArmPhysicsParams physics;
   const ArmCommand hold{toJointArray(preset(params.basket)), params.finger_open_m};
   GraspMachine m(model, params, hold, 1);
   m.begin({}, 0.0);
@@ -114,6 +116,7 @@ TEST(ArmGrasp, StopWaitsForTheWheels) {
 struct ShelfScene {
   ArmModel model = tiagoSteelArm();
   ArmParams params;
+  ArmPhysicsParams physics;
   World world;
   Pose2 base{0.0, 0.0, 0.0};
   explicit ShelfScene(double block_z_m) {
@@ -140,7 +143,7 @@ TEST(ArmGrasp, IkGraspsFromBothBoards) {
   for (double z : {1.075, 0.575}) {
     ShelfScene s(z);
     const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
-    ArmSim sim(s.model, s.params.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
+    ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
     GraspMachine m(s.model, s.params, hold, 99);
     const double end = runGrasp(m, sim, s.request(), s.base);
     EXPECT_EQ(names(m),
@@ -161,7 +164,7 @@ TEST(ArmGrasp, IkWithDriftedBaseMisses) {
   ShelfScene s(1.075);
   const Pose2 drifted{0.03, 0.0, 0.0};  // the base is 3 cm further along the aisle than believed
   const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
-  ArmSim sim(s.model, s.params.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
+  ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
   GraspMachine m(s.model, s.params, hold, 99);
   runGrasp(m, sim, s.request(), drifted);
   ASSERT_EQ(sim.graspOutcomes().size(), 1u);
@@ -175,7 +178,7 @@ TEST(ArmGrasp, UnreachableBlockIsReportedAndTheArmStowed) {
   GraspRequest far = s.request();
   far.block_base_m.y() = 2.0;
   const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
-  ArmSim sim(s.model, s.params.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
+  ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
   s.params.ik_restarts = 3;
   GraspMachine m(s.model, s.params, hold, 5);
   runGrasp(m, sim, far, s.base);

@@ -1,5 +1,5 @@
 // The simulated arm, gripper and grasp outcome; see arm_sim.hpp.
-#include "core/arm/arm_sim.hpp"
+#include "core/sim/arm_sim.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,9 @@ class InputError : public std::runtime_error {
   // line is 1-based; 0 when the input has no lines (a command-line flag).
   InputError(std::string file, int line, std::string key, const std::string& message)
       : std::runtime_error(format(file, line, key, message)),
-        file_(std::move(file)), line_(line), key_(std::move(key)) {}
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }

@@ -24,17 +24,17 @@ enum class ControllerKind { Bearing, PurePursuit };
 
 struct ControlParams {
   ControllerKind controller = ControllerKind::Bearing;
-  bool velocity_matching = false;          // the seed's wheel-speed matching fix
-  double matching_tolerance_rad_s = 0.5;   // the seed's TOLERANCE
-  double matching_offset_rad_s = 0.1;      // the seed's "+ 0.1"
-  double drive_speed_rad_s = 5.0;          // wheel speed when driving straight
-  double turn_speed_rad_s = 2.0;           // wheel speed magnitude when turning on the spot
-  double bearing_tolerance_rad = 0.05;     // the seed's turn-then-drive threshold
-  double bearing_retry_rad = 0.3;          // while driving, turn on the spot again above this
-  double goal_tolerance_m = 0.05;          // a waypoint counts as reached within this
-  double lookahead_m = 0.4;                // pure pursuit
-  double heading_kp = 3.0;                 // pure pursuit: turn rate per rad of heading error on the spot
-  double max_accel_m_s2 = 0.4;             // the better controller's speed ramp
+  bool velocity_matching = false;         // the seed's wheel-speed matching fix
+  double matching_tolerance_rad_s = 0.5;  // the seed's TOLERANCE
+  double matching_offset_rad_s = 0.1;     // the seed's "+ 0.1"
+  double drive_speed_rad_s = 5.0;         // wheel speed when driving straight
+  double turn_speed_rad_s = 2.0;          // wheel speed magnitude when turning on the spot
+  double bearing_tolerance_rad = 0.05;    // the seed's turn-then-drive threshold
+  double bearing_retry_rad = 0.3;         // while driving, turn on the spot again above this
+  double goal_tolerance_m = 0.05;         // a waypoint counts as reached within this
+  double lookahead_m = 0.4;               // pure pursuit
+  double heading_kp = 3.0;      // pure pursuit: turn rate per rad of heading error on the spot
+  double max_accel_m_s2 = 0.4;  // the better controller's speed ramp
   // Pure pursuit near shelves: from rest it turns on the spot first while the look-ahead point
   // is more than align_first_rad off the heading (else only above 0.8 rad), and it ramps its
   // speed down to pass-through points where the route turns by more than corner_slow_rad, as
@@ -85,13 +85,13 @@ struct AutonomyParams {
   // front onto the pose in the pose's heading instead of pointing into the shelf (0 = plan
   // straight to the pose).
   double approach_m = 0.6;
-  int attempts_per_block = 3;     // grasp attempts before a block is given up
-  int min_sightings = 2;          // a mapped block is a target after this many sightings
-  double view_range_m = 2.5;      // a shelf front counts as seen by the camera within this
-  double leg_speed_m_s = 0.2;     // a drive leg is abandoned after path length / this + 30 s
-  double look_settle_s = 0.6;     // at the pre-grasp pose: wait this long before the close look
-  double look_timeout_s = 4.0;    // no sighting of the block by then: the attempt fails
-  double explore_first_s = 0.0;   // explore at least this long before collecting blocks
+  int attempts_per_block = 3;    // grasp attempts before a block is given up
+  int min_sightings = 2;         // a mapped block is a target after this many sightings
+  double view_range_m = 2.5;     // a shelf front counts as seen by the camera within this
+  double leg_speed_m_s = 0.2;    // a drive leg is abandoned after path length / this + 30 s
+  double look_settle_s = 0.6;    // at the pre-grasp pose: wait this long before the close look
+  double look_timeout_s = 4.0;   // no sighting of the block by then: the attempt fails
+  double explore_first_s = 0.0;  // explore at least this long before collecting blocks
 };
 
 // Planner-only studies (mission.strategy: plan_queries, core/stack/plan_queries.hpp): seeded
@@ -107,19 +107,6 @@ struct MissionParams {
   SquareParams square;
   AutonomyParams autonomous;
   QueryParams queries;
-};
-
-struct SimParams {
-  double physics_step_s = 0.016;
-  double control_step_s = 0.032;  // must be a whole multiple of physics_step_s
-  double max_time_s = 900.0;      // the watchdog: an episode ends here whatever it is doing
-};
-
-struct ScoreParams {
-  // RPE segment lengths along the true path. KITTI uses 100..800 m; a store episode drives tens
-  // of metres, so the default is the same eight lengths at 1/100 scale.
-  std::vector<double> rpe_segment_lengths_m{1, 2, 3, 4, 5, 6, 7, 8};
-  int rpe_start_stride = 10;  // KITTI starts a segment at every 10th pose
 };
 
 }  // namespace ab

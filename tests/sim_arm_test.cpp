@@ -1,7 +1,7 @@
 // The simulated arm against the true world: a grasp succeeds with the block between the open
 // fingers, misses when the base stands 3 cm off, fails when a link went through a board, and a
 // held block dropped over the basket is collected.
-#include "core/arm/arm_sim.hpp"
+#include "core/sim/arm_sim.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,6 +35,7 @@ double settle(ArmSim& sim, double t, const Pose2& base) {
 struct Fixture {
   ArmModel model = tiagoSteelArm();
   ArmParams params;
+  ArmPhysicsParams physics;
   World world;
   Pose2 base{1.0, 2.0, 0.3};
   // One block exactly where grab_high puts the grasp point, as seen from `base`.
@@ -48,7 +49,7 @@ struct Fixture {
 
 TEST(ArmSim, GraspBetweenOpenFingersHoldsAndBasketCollects) {
   Fixture f;
-  ArmSim sim(f.model, f.params.physics, f.world, preset(f.params.arm_out), 0.045);
+  ArmSim sim(f.model, f.physics, f.world, preset(f.params.arm_out), 0.045);
   sim.command(commandOf(f.params.grab_high, 0.045), 0.0);
   double t = settle(sim, 0.0, f.base);
   sim.command(commandOf(f.params.grab_high, 0.0), t);
@@ -72,7 +73,7 @@ TEST(ArmSim, BaseOffByThreeCentimetresMisses) {
   Fixture f;
   // The fingers close along front x, which grab_high points mostly along base −x.
   const Pose2 off = f.base.compose({0.03, 0.0, 0.0});
-  ArmSim sim(f.model, f.params.physics, f.world, preset(f.params.arm_out), 0.045);
+  ArmSim sim(f.model, f.physics, f.world, preset(f.params.arm_out), 0.045);
   sim.command(commandOf(f.params.grab_high, 0.045), 0.0);
   double t = settle(sim, 0.0, off);
   sim.command(commandOf(f.params.grab_high, 0.0), t);
@@ -96,7 +97,7 @@ TEST(ArmSim, LinkThroughABoardFailsTheGrasp) {
   u.height_m = 3.0;
   u.board_heights_m = {c[2]};
   f.world.shelves.push_back(u);
-  ArmSim sim(f.model, f.params.physics, f.world, preset(f.params.arm_out), 0.045);
+  ArmSim sim(f.model, f.physics, f.world, preset(f.params.arm_out), 0.045);
   sim.command(commandOf(f.params.grab_high, 0.045), 0.0);
   double t = settle(sim, 0.0, f.base);
   EXPECT_GE(sim.collisions(), 1);
@@ -109,7 +110,7 @@ TEST(ArmSim, LinkThroughABoardFailsTheGrasp) {
 
 TEST(ArmSim, ClosedGripperDoesNotGrasp) {
   Fixture f;
-  ArmSim sim(f.model, f.params.physics, f.world, preset(f.params.arm_out), 0.0);
+  ArmSim sim(f.model, f.physics, f.world, preset(f.params.arm_out), 0.0);
   sim.command(commandOf(f.params.grab_high, 0.02), 0.0);  // half open: 0.04 m < the block
   double t = settle(sim, 0.0, f.base);
   sim.command(commandOf(f.params.grab_high, 0.0), t);

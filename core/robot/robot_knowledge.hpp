@@ -1,0 +1,57 @@
+// RobotKnowledge: everything the robot's software may know before it starts, and nothing else.
+// A real robot is given the store's floor plan, its own datasheet (as it believes it to be), the
+// pose it is put down at and the mission it is to do; it is never told where the blocks are or
+// how its wheels truly behave. Only the batch layer builds this from a scenario
+// (core/batch/robot_knowledge_builder.hpp); the robot's side cannot include the scenario.
+#pragma once
+
+#include "core/geom/pose2.hpp"
+#include "core/robot/arm_params.hpp"
+#include "core/robot/camera_params.hpp"
+#include "core/robot/mapping_params.hpp"
+#include "core/robot/perception_params.hpp"
+#include "core/robot/planner_params.hpp"
+#include "core/robot/stack_params.hpp"
+#include "core/robot/store_plan.hpp"
+
+namespace ab {
+
+// The lidar as its datasheet describes it. A sweep carries the same geometry (LidarScan).
+struct LidarGeometry {
+  bool present = true;  // false: the robot has no lidar, lidar() never returns a sweep
+  int rays = 667;
+  double fov_rad = 4.18879020478639;
+  double range_min_m = 0.02;
+  double range_max_m = 5.6;
+  double rate_hz = 10.0;     // sweeps per simulated second
+  double mount_x_m = 0.202;  // sensor origin in the base frame
+  double mount_y_m = 0.0;
+};
+
+// The robot's own model as it believes it to be (the simulated robot may differ: wheel
+// diameters, track, lags). The arm's kinematics are the TIAGo Steel model (core/arm/arm_model.hpp).
+struct BelievedRobot {
+  double footprint_radius_m = 0.272;  // the base's bumper radius
+  OdometryParams odometry;            // believed wheel radius and track, odometry settings
+  LidarGeometry lidar;
+  CameraParams camera;  // head camera intrinsics, frame rate, head and torso pose
+};
+
+struct RobotKnowledge {
+  StorePlan store;  // walls, shelves with their board heights, tables; no blocks or items
+  Pose2 start;      // where the robot is told it starts (world frame)
+  BelievedRobot robot;
+  double control_step_s = 0.032;  // the robot's software is stepped at this period
+  MissionParams mission;
+  // The built-in components' settings (scenario sections control, mapping, localization,
+  // exploration, planner, perception, arm).
+  ControlParams control;
+  MappingParams mapping;
+  LocalizationParams localization;
+  ExplorationParams exploration;
+  PlannerParams planner;
+  PerceptionParams perception;
+  ArmParams arm;
+};
+
+}  // namespace ab
