@@ -169,7 +169,7 @@ TEST(ScenarioLoad, KeysFillTheirFields) {
   EXPECT_FALSE(s.robot.sway.enabled);
   EXPECT_FALSE(s.robot.noise_enabled);
   EXPECT_EQ(s.robot.lidar.rays, 100);
-  EXPECT_EQ(s.control.controller, ControllerKind::PurePursuit);
+  EXPECT_EQ(s.control.controller, std::string("pure_pursuit"));
   EXPECT_TRUE(s.control.velocity_matching);
   EXPECT_EQ(s.odometry.source, OdometrySource::Commands);
   EXPECT_EQ(s.odometry.heading, HeadingSource::Compass);

@@ -35,7 +35,7 @@ TEST(ScenarioOverride, SetsNestedAndListValues) {
   EXPECT_EQ(s.score.rpe_segment_lengths_m, (std::vector<double>{0.5, 1.5}));
   ASSERT_EQ(s.mission.waypoints.size(), 2u);
   EXPECT_EQ(s.mission.waypoints[1].action, 1);
-  EXPECT_EQ(s.control.controller, ControllerKind::PurePursuit);
+  EXPECT_EQ(s.control.controller, std::string("pure_pursuit"));
   EXPECT_EQ(s.seed, 9u);
 }
 
@@ -102,7 +102,7 @@ TEST(ScenarioMatrix, MatrixFromSetAndNoMatrix) {
   const ScenarioSet set = loadScenarioText(
       "", "t.yaml", sets({"matrix={control.controller: [bearing, pure_pursuit]}"}));
   ASSERT_EQ(set.configs.size(), 2u);
-  EXPECT_EQ(set.configs[1].control.controller, ControllerKind::PurePursuit);
+  EXPECT_EQ(set.configs[1].control.controller, std::string("pure_pursuit"));
   const ScenarioSet plain = loadScenarioText("seed: 3\n", "t.yaml");
   ASSERT_EQ(plain.configs.size(), 1u);
   EXPECT_TRUE(plain.configs[0].swept.empty());

@@ -33,7 +33,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   EXPECT_EQ(s.mission.waypoints[0].y_m, 2.4);
   EXPECT_EQ(s.mission.waypoints[4].x_m, 7.34);
   EXPECT_EQ(s.mission.waypoints[8].y_m, 1.10);
-  EXPECT_EQ(s.control.controller, ControllerKind::Bearing);
+  EXPECT_EQ(s.control.controller, std::string("bearing"));
   EXPECT_TRUE(s.control.velocity_matching);
   EXPECT_EQ(s.arm.strategy, ArmStrategy::Preset);
   // Seed-like noise: sixfold wheel lag, sway on.

@@ -74,7 +74,7 @@ struct IdealRobot {
   }
 };
 
-void driveRoute(ControllerKind kind) {
+void driveRoute(const std::string& kind) {
   ControlParams c;
   c.controller = kind;
   OdometryParams o;
@@ -96,9 +96,9 @@ void driveRoute(ControllerKind kind) {
   EXPECT_LT(std::hypot(robot.pose.x_m, robot.pose.y_m), c.goal_tolerance_m);
 }
 
-TEST(RouteFollower, BearingControllerDrivesTheSquareRoute) { driveRoute(ControllerKind::Bearing); }
+TEST(RouteFollower, BearingControllerDrivesTheSquareRoute) { driveRoute(std::string("bearing")); }
 TEST(RouteFollower, PursuitControllerDrivesTheSquareRoute) {
-  driveRoute(ControllerKind::PurePursuit);
+  driveRoute(std::string("pure_pursuit"));
 }
 
 // From rest, a look-ahead point 45° off the heading (under the 0.8 rad turn-on-the-spot
@@ -157,7 +157,7 @@ CornerPass passCorner(const ControlParams& c) {
 // then needs v² / 2a = 0.3 m to stop, which carries it that far past the corner.
 TEST(RouteFollower, SlowsDownForASharpTurn) {
   ControlParams c;
-  c.controller = ControllerKind::PurePursuit;
+  c.controller = std::string("pure_pursuit");
   const CornerPass slow = passCorner(c);
   EXPECT_LT(slow.speed_m_s, 0.12);
   EXPECT_LT(slow.max_x_m, 2.05);

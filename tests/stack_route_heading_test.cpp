@@ -73,13 +73,13 @@ StopResult runToStop(const ControlParams& c, const std::vector<RoutePoint>& rout
   return out;
 }
 
-ControlParams controlFor(ControllerKind kind) {
+ControlParams controlFor(const std::string& kind) {
   ControlParams c;
   c.controller = kind;
   return c;
 }
 
-class RouteHeading : public testing::TestWithParam<ControllerKind> {};
+class RouteHeading : public testing::TestWithParam<std::string> {};
 
 // 1.5 m ahead, then square to the left: the end pose's yaw is π/2 within the tolerance, both
 // when the stop is reported and after the lagging wheel has coasted out.
@@ -117,15 +117,15 @@ TEST_P(RouteHeading, CreepsOntoThePointWithAPositionTolerance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothControllers, RouteHeading,
-                         testing::Values(ControllerKind::Bearing, ControllerKind::PurePursuit),
+                         testing::Values(std::string("bearing"), std::string("pure_pursuit")),
                          [](const auto& info) {
-                           return info.param == ControllerKind::Bearing ? "Bearing" : "PurePursuit";
+                           return info.param == std::string("bearing") ? "Bearing" : "PurePursuit";
                          });
 
 // A stop without a heading ends as soon as the wheels are at rest, facing wherever the
 // arrival left the robot: the same stop time and pose as with a heading that is already met.
 TEST(RouteHeading, WithoutAHeadingTheStopEndsAtRest) {
-  const ControlParams c = controlFor(ControllerKind::Bearing);
+  const ControlParams c = controlFor(std::string("bearing"));
   const StopResult plain = runToStop(c, {{{1.5, 0.0}, true, 0, std::nullopt}});
   ASSERT_TRUE(plain.stopped);
   const StopResult met = runToStop(c, {{{1.5, 0.0}, true, 0, plain.at_stop.yaw_rad}});
@@ -140,7 +140,7 @@ TEST(RouteHeading, WithoutAHeadingTheStopEndsAtRest) {
 // A point behind the robot after an overshoot is reached by backing up, not by turning round.
 // Both wheels lag 0.6 s: the seed's controller coasts well past the point, straight on.
 TEST(RouteHeading, BacksOntoAPointItOvershot) {
-  ControlParams c = controlFor(ControllerKind::Bearing);
+  ControlParams c = controlFor(std::string("bearing"));
   c.stop_position_tolerance_m = 0.005;
   OdometryParams o;
   RouteFollower follower(c, o);

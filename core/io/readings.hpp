@@ -13,6 +13,12 @@ struct EncoderReading {
   double right_rad = 0.0;
 };
 
+// Wheel speeds as measured from two successive encoder readings (angle change / time).
+struct WheelSpeeds {
+  double left_rad_s = 0.0;
+  double right_rad_s = 0.0;
+};
+
 // Heading from the compass, in the world frame (yaw 0 = +x), maybe noisy.
 struct CompassReading {
   double t_s = 0.0;

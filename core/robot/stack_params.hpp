@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/robot/component_params.hpp"
+
 namespace ab {
 
 enum class OdometrySource { Encoders, Commands };  // commands = the seed's first, drifting version
@@ -20,10 +22,11 @@ struct OdometryParams {
   double right_gain = 1.0;
 };
 
-enum class ControllerKind { Bearing, PurePursuit };
-
 struct ControlParams {
-  ControllerKind controller = ControllerKind::Bearing;
+  // The registered controller (core/robot/components.hpp) and its own parameters
+  // (control.params), resolved against its schema when the scenario is loaded.
+  std::string controller = "bearing";
+  ComponentParams params;
   bool velocity_matching = false;         // the seed's wheel-speed matching fix
   double matching_tolerance_rad_s = 0.5;  // the seed's TOLERANCE
   double matching_offset_rad_s = 0.1;     // the seed's "+ 0.1"

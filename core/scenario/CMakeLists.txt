@@ -1,4 +1,5 @@
-# core/scenario: YAML schema, defaults, validation, matrix, seeded randomisation.
+# core/scenario: YAML schema, defaults, validation, matrix, seeded randomisation. It links the
+# built-in stack for the registry of built-in components that names are checked against.
 # scenarios/grocery.yaml is compiled in (builtinGroceryYaml): the build turns it into a C++ array
 # and regenerates that source whenever the YAML file changes.
 set(grocery_yaml ${PROJECT_SOURCE_DIR}/scenarios/grocery.yaml)
@@ -18,4 +19,4 @@ ab_module(scenario
           walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
           webots_parser.cpp webots_import.cpp webots_yaml.cpp
           ${grocery_cpp}
-  DEPS ab_robot ab_rng ab_geom yaml-cpp)
+  DEPS ab_robot ab_stack ab_rng ab_geom yaml-cpp)

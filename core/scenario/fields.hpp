@@ -31,6 +31,9 @@ Field boolField(std::string key, bool& ref);
 Field seedField(std::string key, std::uint64_t& ref);
 Field textField(std::string key, std::string& ref);
 Field realsField(std::string key, std::vector<double>& ref, Check check);  // non-empty list
+// A component's parameters, {name: number, ...}: stored as written (each name's line recorded
+// under key.name) and checked against the component's schema after parsing.
+Field componentParamsField(std::string key, ComponentParams& ref);
 template <std::size_t N>
 Field arrayField(std::string key, std::array<double, N>& ref, Check check);
 // An enum spelled as text. `reserved`: names the design knows but this build does not implement.

@@ -106,6 +106,36 @@ Field realsField(std::string key, std::vector<double>& ref, Check check) {
   return f;
 }
 
+Field componentParamsField(std::string key, ComponentParams& ref) {
+  Field f;
+  f.key = key;
+  f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
+    std::vector<std::pair<std::string, double>> given;
+    if (!n.IsNull()) {
+      if (!n.IsMap()) r.fail(n, key, "expected a map of parameter names to numbers");
+      for (const auto& kv : n) {
+        const std::string name = kv.first.Scalar();
+        const std::string k = key + "." + name;
+        const Reader vr = r.child(kv.second);
+        vr.record(k, kv.first);
+        const double v =
+            kv.second.IsScalar() && (kv.second.Scalar() == "true" || kv.second.Scalar() == "false")
+                ? (vr.boolean(kv.second, k) ? 1.0 : 0.0)
+                : vr.real(kv.second, k, anyValue());
+        given.emplace_back(name, v);
+      }
+    }
+    ref = ComponentParams(std::move(given));
+  };
+  f.text = [&ref] {
+    std::string s = "{";
+    for (const auto& [name, v] : ref.values())
+      s += (s.size() > 1 ? "," : "") + name + ":" + numberText(v);
+    return s + "}";
+  };
+  return f;
+}
+
 const Field* findField(const Table& table, const std::string& key) {
   for (const Field& f : table) {
     if (f.key == key) return &f;

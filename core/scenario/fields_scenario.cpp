@@ -87,9 +87,8 @@ Table scenarioFields(Scenario& s) {
       realField("odometry.left_gain", o.left_gain, pos),
       realField("odometry.right_gain", o.right_gain, pos),
 
-      enumField(
-          "control.controller", c.controller,
-          {{"bearing", ControllerKind::Bearing}, {"pure_pursuit", ControllerKind::PurePursuit}}),
+      textField("control.controller", c.controller),  // a registered name, checked after parsing
+      componentParamsField("control.params", c.params),
       boolField("control.velocity_matching", c.velocity_matching),
       realField("control.matching_tolerance_rad_s", c.matching_tolerance_rad_s, pos),
       realField("control.matching_offset_rad_s", c.matching_offset_rad_s, nonneg),

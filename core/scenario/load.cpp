@@ -226,7 +226,9 @@ Scenario loadConfig(const std::string& text, const std::string& source, const Lo
   s.randomize.params = state.draws;
   if (options.seed) s.seed = *options.seed;
   if (options.episodes) s.episodes = *options.episodes;
+  s.components = options.components ? options.components : &builtinComponents();
   validateScenario(s, state);
+  resolveComponents(s, state);
   return s;
 }
 

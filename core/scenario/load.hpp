@@ -25,6 +25,9 @@ struct LoadOptions {
   std::vector<Override> overrides;    // applied in order, after the file, before the matrix
   std::optional<std::uint64_t> seed;  // --seed wins over the file's seed
   std::optional<int> episodes;        // -n wins over the file's episodes
+  // The registry component names and parameters are checked against (nullptr: the built-ins).
+  // It must outlive the loaded scenarios.
+  const Components* components = nullptr;
 };
 
 // path empty = the built-in grocery store (scenarios/grocery.yaml compiled into the tool).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/rng/rng.hpp"
+#include "core/robot/components.hpp"
 #include "core/robot/arm_params.hpp"
 #include "core/robot/mapping_params.hpp"
 #include "core/robot/perception_params.hpp"
@@ -69,6 +70,10 @@ struct Scenario {
   ArmPhysicsParams arm_physics;  // arm.physics.*: the simulated world's arm rules
   ScoreParams score;
   Randomization randomize;
+
+  // The registry the scenario's component names were checked against and its parts are made
+  // from (never null after loading; the built-ins unless plugins were loaded).
+  const Components* components = nullptr;
 
   // The swept keys and this configuration's values, as the matrix gave them (CSV columns).
   std::vector<std::pair<std::string, std::string>> swept;

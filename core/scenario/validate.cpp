@@ -95,4 +95,20 @@ void validateScenario(const Scenario& s, const ParseState& state) {
   }
 }
 
+void resolveComponents(Scenario& s, const ParseState& state) {
+  const auto fail = [&state](const std::string& key, const std::string& message) {
+    const Location at = state.where(key);
+    throw InputError(at.file, at.line, key, message);
+  };
+  const ControllerTable& controllers = s.components->controllers;
+  const ControllerTable::Entry* controller = controllers.find(s.control.controller);
+  if (!controller)
+    fail("control.controller",
+         "unknown controller '" + s.control.controller + "'; registered: " + controllers.names());
+  const auto [name, problem] = checkParams(controller->params, s.control.params.values());
+  if (!problem.empty())
+    fail("control.params." + name, problem + " (controller '" + controller->name + "')");
+  s.control.params = resolveParams(controller->params, s.control.params.values());
+}
+
 }  // namespace ab

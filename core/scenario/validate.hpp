@@ -21,6 +21,11 @@ std::optional<Problem> robotProblem(const RobotParams& robot);
 // Throws InputError at the line where the offending key was written.
 void validateScenario(const Scenario& s, const ParseState& state);
 
+// Checks each component name against s.components (an unknown name lists the registered ones)
+// and its parameters against the component's schema, then fills in the defaults. Throws
+// InputError at the offending key's line.
+void resolveComponents(Scenario& s, const ParseState& state);
+
 // The side of the cubes a randomised layout places: the world's blocks', else the default.
 double layoutBlockSize(const World& world);
 

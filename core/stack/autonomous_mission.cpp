@@ -37,7 +37,7 @@ double pathLength(const std::vector<Eigen::Vector2d>& p) {
 
 AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double base_height_m,
                                      std::uint64_t plan_seed, std::uint64_t explore_seed,
-                                     bool keep_plans)
+                                     bool keep_plans, const Components& components)
     : knowledge_(knowledge),
       params_(knowledge.mission.autonomous),
       plan_(knowledge.store),
@@ -45,7 +45,7 @@ AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double bas
       rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
       planner_(knowledge, plan_seed, keep_plans),
       explorer_(knowledge.exploration, explore_seed),
-      follower_(knowledge.control, knowledge.robot.odometry),
+      follower_(knowledge.control, knowledge.robot.odometry, components),
       targets_(params_),
       view_(plan_, floorGeometry(plan_, knowledge.mapping.resolution_m), knowledge.robot.camera,
             params_.view_range_m) {

@@ -48,9 +48,11 @@ struct MissionOutput {
 class AutonomousMission {
  public:
   // `base_height_m`: base_link above the floor (block heights are world z). The seeds drive the
-  // planner's and the explorer's draws. `keep_plans`: keep every plan for pictures.
+  // planner's and the explorer's draws. `keep_plans`: keep every plan for pictures. The
+  // controller is control.controller from `components`.
   AutonomousMission(const RobotKnowledge& knowledge, double base_height_m, std::uint64_t plan_seed,
-                    std::uint64_t explore_seed, bool keep_plans);
+                    std::uint64_t explore_seed, bool keep_plans,
+                    const Components& components = builtinComponents());
 
   // One control step while no grasp runs; mission events are appended to `events`.
   MissionOutput step(const MissionView& view, std::vector<std::string>& events);

@@ -9,10 +9,6 @@
 
 namespace ab {
 
-struct WheelSpeeds {
-  double left_rad_s = 0.0;
-  double right_rad_s = 0.0;
-};
 
 class Odometry {
  public:

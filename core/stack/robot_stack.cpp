@@ -24,10 +24,10 @@ ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
 }
 
 RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
-                       std::uint64_t episode_seed, bool keep_plans)
+                       std::uint64_t episode_seed, bool keep_plans, const Components& components)
     : knowledge_(knowledge),
       odometry_(knowledge.robot.odometry),
-      follower_(knowledge.control, knowledge.robot.odometry),
+      follower_(knowledge.control, knowledge.robot.odometry, components),
       grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, knowledge.mission.strategy),
              stackSeed(episode_seed, 0)),
       model_(knowledge, knowledge.start, stackSeed(episode_seed, 1)) {
@@ -35,7 +35,7 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception);
   if (knowledge.mission.strategy == MissionKind::Autonomous)
     mission_.emplace(knowledge, arm.base_height_m, stackSeed(episode_seed, 2),
-                     stackSeed(episode_seed, 3), keep_plans);
+                     stackSeed(episode_seed, 3), keep_plans, components);
 }
 
 // The compass is read only when odometry takes its heading from it: an unused sensor costs

@@ -25,8 +25,9 @@ class RobotStack {
  public:
   // `arm` must outlive the stack; `episode_seed` seeds the stack's own random numbers (IK,
   // particle filter, planner, explorer). `keep_plans`: the autonomous mission keeps its plans.
+  // `components`: the registry its parts are made from (control.controller, ...).
   RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm, std::uint64_t episode_seed,
-             bool keep_plans = false);
+             bool keep_plans = false, const Components& components = builtinComponents());
 
   // Resets odometry at the robot's current place and starts following `route` from there.
   void startRoute(SensorPort& sensors, std::vector<RoutePoint> route);

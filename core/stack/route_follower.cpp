@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace ab {
 namespace {
@@ -25,17 +26,51 @@ constexpr double kCreepSteerGain = 2.0;
 constexpr double kRunUpM = 0.1;
 }  // namespace
 
-RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams& odometry)
+static const ControllerTable::Entry& controllerEntry(const Components& components,
+                                                     const std::string& name) {
+  const ControllerTable::Entry* entry = components.controllers.find(name);
+  if (!entry)
+    throw std::invalid_argument("unknown controller '" + name +
+                                "'; registered: " + components.controllers.names());
+  return *entry;
+}
+
+RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams& odometry,
+                             const Components& components)
     : control_(control),
       wheel_radius_m_(odometry.wheel_radius_m),
       track_m_(odometry.track_m),
       odometry_(odometry),
-      controller_(makeController(control, odometry)) {}
+      entry_(&controllerEntry(components, control.controller)) {
+  restartController();
+}
 
 void RouteFollower::restartController() {
   // A fresh controller: the speed set-point and wheel loops of the last move are stale once the
   // base has come to rest (pure pursuit would otherwise resume at its arrival speed).
-  controller_ = makeController(control_, odometry_);
+  try {
+    controller_ = entry_->make({control_, odometry_, control_.params});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("controller '" + entry_->name + "' failed to start: " + e.what());
+  }
+  if (!controller_)
+    throw std::runtime_error("controller '" + entry_->name + "' made no controller");
+}
+
+// A user's controller may throw or return nonsense: either ends the episode with a message
+// naming the component (an error row), never a crash or a NaN driving the simulation.
+WheelCommand RouteFollower::controllerStep(const ControlInput& in) {
+  WheelCommand c;
+  try {
+    c = controller_->step(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("controller '" + entry_->name + "' threw: " + e.what());
+  }
+  if (!std::isfinite(c.left_rad_s) || !std::isfinite(c.right_rad_s))
+    throw std::runtime_error(
+        "controller '" + entry_->name + "' returned a non-finite wheel command (left " +
+        std::to_string(c.left_rad_s) + ", right " + std::to_string(c.right_rad_s) + " rad/s)");
+  return c;
 }
 
 void RouteFollower::start(std::vector<RoutePoint> route, const Point2& from) {
@@ -198,7 +233,7 @@ WheelCommand RouteFollower::step(const Pose2& pose, const WheelSpeeds& measured,
   in.stop_at_target = p.stop || index_ + 1 == route_.size() || sharpTurnAhead();
   in.measured = measured;
   in.dt_s = dt_s;
-  return controller_->step(in);
+  return controllerStep(in);
 }
 
 }  // namespace ab

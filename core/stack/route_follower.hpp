@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/robot/components.hpp"
 #include "core/stack/controller.hpp"
 
 namespace ab {
@@ -25,7 +26,10 @@ struct RoutePoint {
 
 class RouteFollower {
  public:
-  RouteFollower(const ControlParams& control, const OdometryParams& odometry);
+  // The controller is control.controller from `components`; it is made anew at each start.
+  // Throws std::invalid_argument when no such controller is registered.
+  RouteFollower(const ControlParams& control, const OdometryParams& odometry,
+                const Components& components = builtinComponents());
 
   // Starts following `route` from the robot's current belief `from`.
   void start(std::vector<RoutePoint> route, const Point2& from);
@@ -50,6 +54,7 @@ class RouteFollower {
     double lateral_m = 0.0;  // left of the heading's line through the point
   };
 
+  WheelCommand controllerStep(const ControlInput& in);
   void restartController();  // at a route's start and when a stop ends: the base is at rest
   bool reachedCurrent(const Pose2& pose) const;
   // The route turns by more than control.corner_slow_rad at the current (pass-through) point:
@@ -69,6 +74,7 @@ class RouteFollower {
   double wheel_radius_m_;
   double track_m_;
   OdometryParams odometry_;
+  const ControllerTable::Entry* entry_;  // control.controller in the registry
   std::unique_ptr<Controller> controller_;
   std::vector<RoutePoint> route_;
   std::size_t index_ = 0;

@@ -1,0 +1,75 @@
+// The component registries: each kind of replaceable part of the robot's software (today the
+// controller) is a table from a name to a factory and the parameter schema the part declares.
+// The built-in parts are registered the same way a plugin registers its own (no dispatch by
+// enum): a scenario names a part by string (`control.controller: my_pid`) and gives it its
+// parameters (`control.params: {kp: 2.0}`). A Components object is built once, before any
+// scenario is loaded, and then only read (shared by every worker).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/robot/component_params.hpp"
+#include "core/robot/controller.hpp"
+
+namespace ab {
+
+template <class Made, class Context>
+struct ComponentEntry {
+  std::string name;               // the scenario spelling, e.g. "bearing"
+  std::string summary;            // one line for `aislebench list components`
+  std::vector<ParamSpec> params;  // the part's own parameters (<section>.params.*)
+  std::function<std::unique_ptr<Made>(const Context&)> make;
+  std::string origin = "built-in";  // or the path of the plugin that registered it
+};
+
+template <class Made, class Context>
+class ComponentTable {
+ public:
+  using Entry = ComponentEntry<Made, Context>;
+
+  // Throws std::invalid_argument when the name is taken (by a built-in or another plugin).
+  void add(Entry entry) {
+    if (const Entry* old = find(entry.name))
+      throw std::invalid_argument("component name '" + entry.name + "' is already registered by " +
+                                  old->origin);
+    if (entry.name.empty() || !entry.make)
+      throw std::invalid_argument("a component needs a name and a factory");
+    entries_.push_back(std::move(entry));
+  }
+  const Entry* find(std::string_view name) const {
+    for (const Entry& e : entries_)
+      if (e.name == name) return &e;
+    return nullptr;
+  }
+  // "a, b, c": the registered names in registration order, for error messages.
+  std::string names() const {
+    std::string s;
+    for (const Entry& e : entries_) s += (s.empty() ? "" : ", ") + e.name;
+    return s;
+  }
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+using ControllerTable = ComponentTable<Controller, ControllerContext>;
+
+struct Components {
+  ControllerTable controllers;  // control.controller, control.params
+};
+
+// The built-in components only (bearing, pure_pursuit, ...): made once, never changed.
+// Defined by the built-in stack (core/stack/builtin_components.cpp).
+const Components& builtinComponents();
+
+// A fresh registry holding the built-ins, for plugins to add to.
+Components componentsWithBuiltins();
+
+}  // namespace ab

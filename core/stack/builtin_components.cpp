@@ -1,0 +1,32 @@
+// The built-in components, registered through the same tables a plugin uses; see
+// core/robot/components.hpp.
+#include "core/robot/components.hpp"
+#include "core/stack/bearing_controller.hpp"
+#include "core/stack/pursuit_controller.hpp"
+
+namespace ab {
+
+Components componentsWithBuiltins() {
+  Components c;
+  c.controllers.add(
+      {"bearing",
+       "the reference project's turn-then-drive bearing controller "
+       "(control.velocity_matching: its wheel-speed matching fix)",
+       {},
+       [](const ControllerContext& k) { return std::make_unique<BearingController>(k.control); }});
+  c.controllers.add({"pure_pursuit",
+                     "pure pursuit with a speed ramp, slowing to stops and sharp corners",
+                     {},
+                     [](const ControllerContext& k) {
+                       return std::make_unique<PursuitController>(k.control, k.odometry);
+                     }});
+  return c;
+}
+
+// Immutable once made (thread-safe initialisation of a constant table, as metricRegistry()).
+const Components& builtinComponents() {
+  static const Components components = componentsWithBuiltins();
+  return components;
+}
+
+}  // namespace ab
