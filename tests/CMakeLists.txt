@@ -20,3 +20,11 @@ endforeach()
 foreach(name e2e_determinism_test e2e_resume_test e2e_autonomous_test compare_e2e_test)
   add_dependencies(${name} aislebench)
 endforeach()
+
+# A test-only preload for e2e_resume_test: a thread started before main with signals unblocked
+# (what a multi-threaded OpenBLAS does), to show Ctrl-C still reaches the runner.
+add_library(ab_test_foreign_thread SHARED support/foreign_thread_preload.cpp)
+target_link_libraries(ab_test_foreign_thread PRIVATE Threads::Threads)
+add_dependencies(e2e_resume_test ab_test_foreign_thread)
+target_compile_definitions(e2e_resume_test PRIVATE
+  AB_FOREIGN_THREAD_PRELOAD="$<TARGET_FILE:ab_test_foreign_thread>")

@@ -22,6 +22,7 @@
 #include "core/batch/progress.hpp"
 #include "core/batch/result_csv.hpp"
 #include "core/batch/row_journal.hpp"
+#include "core/batch/signal_test_hook.hpp"
 #include "core/batch/stop_signals.hpp"
 #include "core/batch/trace_writer.hpp"
 #include "core/scenario/input_error.hpp"
@@ -160,8 +161,9 @@ int runCommand(const RunArgs& args, const Context& context) {
   BatchResult result;
   int stop_signal = 0;
   {
-    const StopOnSignals stop;
+    const StopOnSignals stop("Resume with: " + resumeCommand(context.command_line) + "\n");
     options.stop = &stop.flag();
+    options.row_sink = withSignalTestHook(std::move(options.row_sink), stop.flag());
     result = runBatch(set, runEpisode, options);
     stop_signal = stop.signal();
   }

@@ -1,19 +1,24 @@
-// Graceful stop on SIGINT / SIGTERM for a running batch: the signals are blocked in every thread
-// and taken by one watcher thread with sigtimedwait, which only raises a flag the runner reads
-// (no handler, no global state). A second signal abandons the rows in flight at once.
+// Graceful stop on SIGINT / SIGTERM for a running batch, whichever thread the kernel hands the
+// signal to. The signals are blocked in the constructing thread (and so in the TBB workers it
+// starts later) and taken by one watcher thread with sigtimedwait, which only raises a flag the
+// runner reads. Threads that libraries started before main (OpenBLAS starts its workers from a
+// shared-library constructor) do not block them; for those a handler forwards the signal to the
+// watcher, so a Ctrl-C behaves the same wherever it lands. A second signal abandons the rows in
+// flight at once and prints `abandon_note` (the command that resumes the run).
 #pragma once
 
 #include <atomic>
 #include <csignal>
+#include <string>
 #include <thread>
 
 namespace ab {
 
 class StopOnSignals {
  public:
-  // Blocks SIGINT and SIGTERM in the calling thread; threads it starts later (the TBB workers)
-  // inherit the mask, so only the watcher ever takes them.
-  StopOnSignals();
+  // Blocks SIGINT and SIGTERM in the calling thread and installs the forwarding handler until
+  // destruction. At most one instance may live at a time (the handler needs to find it).
+  explicit StopOnSignals(std::string abandon_note = {});
   ~StopOnSignals();
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
@@ -25,10 +30,13 @@ class StopOnSignals {
  private:
   void watch();
 
+  std::string abandon_note_;
   std::atomic<bool> stop_{false};
   std::atomic<int> signal_{0};
   std::atomic<bool> finished_{false};
   sigset_t old_mask_{};
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
   std::thread watcher_;
 };
 
