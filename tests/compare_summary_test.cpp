@@ -1,5 +1,6 @@
 // `aislebench summarize`'s table on a hand-written run: groups by the swept columns, status
-// counts, means over the rows that measured a metric, path_ratio's median, bad metric names.
+// counts, means over the rows that measured a metric and how many, path_ratio's median, bad
+// metric names, and the default columns chosen from what the run measured.
 #include <gtest/gtest.h>
 
 #include "core/compare/run_summary.hpp"
@@ -53,20 +54,27 @@ TEST(CompareSummary, MarkdownAndCsvText) {
             "| planner.name | ok | timeout | error | path_ratio mean | path_ratio median | "
             "plan_failures mean |\n"
             "| --- | --- | --- | --- | --- | --- | --- |\n"
-            "| rrt | 3 | 0 | 1 | 1.3 | 1.2 | 1.3333 |\n"
-            "| fmt | 3 | 1 | 0 | 1.1 | 1.1 | 0.66667 |\n");
+            "| rrt | 3 | 0 | 1 | 1.3 (n=3) | 1.2 | 1.3333 (n=3) |\n"
+            "| fmt | 3 | 1 | 0 | 1.1 (n=2) | 1.1 | 0.66667 (n=3) |\n"
+            "\n(n=K): the mean of the K rows that measured the metric; timeout and error rows "
+            "measure nothing (they are counted in their own columns) and some metrics exist only "
+            "in some episodes.\n");
   EXPECT_EQ(summaryCsv(s),
-            "planner.name,ok,timeout,error,path_ratio mean,path_ratio median,plan_failures mean\n"
-            "rrt,3,0,1,1.3,1.2,1.3333\n"
-            "fmt,3,1,0,1.1,1.1,0.66667\n");
+            "planner.name,ok,timeout,error,path_ratio mean,path_ratio median,path_ratio n,"
+            "plan_failures mean,plan_failures n\n"
+            "rrt,3,0,1,1.3,1.2,3,1.3333,3\n"
+            "fmt,3,1,0,1.1,1.1,2,0.66667,3\n");
 }
 
 TEST(CompareSummary, UnmeasuredMetricIsEmptyAndUnknownMetricIsAnInputError) {
   const RunTable run = runFromCsv(
       parseCsv("config,episode,seed,status,path_ratio\n0,0,1,ok,\n", "one.csv"), std::nullopt);
   const RunSummary s = summarizeRun(run, {"path_ratio"});
-  EXPECT_EQ(summaryCsv(s), "ok,timeout,error,path_ratio mean,path_ratio median\n1,0,0,,\n");
-  EXPECT_EQ(summaryMarkdown(s).substr(summaryMarkdown(s).rfind("| 1 ")), "| 1 | 0 | 0 | - | - |\n");
+  EXPECT_EQ(summaryCsv(s),
+            "ok,timeout,error,path_ratio mean,path_ratio median,path_ratio n\n1,0,0,,,0\n");
+  const std::string md = summaryMarkdown(s);
+  EXPECT_EQ(md.substr(md.rfind("| 1 "), md.find('\n', md.rfind("| 1 ")) + 1 - md.rfind("| 1 ")),
+            "| 1 | 0 | 0 | - | - |\n");
   try {
     summarizeRun(handRun(), {"path_ratio", "path_ration"});
     FAIL() << "no error for an unknown metric";
@@ -75,6 +83,30 @@ TEST(CompareSummary, UnmeasuredMetricIsEmptyAndUnknownMetricIsAnInputError) {
     EXPECT_EQ(e.key(), "--metrics");
     EXPECT_NE(std::string(e.what()).find("path_ration"), std::string::npos);
   }
+}
+
+// A mission run: blocks, drift and vision measured, planning and mapping not (empty columns).
+TEST(CompareSummary, DefaultColumnsAreWhatTheRunMeasuredWithBlocksFirst) {
+  const RunTable mission = runFromCsv(
+      parseCsv("config,episode,seed,status,sim_time_s,blocks_collected,blocks_total,drift_final_m,"
+               "map_accuracy,detections_tp,path_ratio,plan_failures,message\n"
+               "0,0,1,ok,100,3,12,0.5,,40,,,\n"
+               "0,1,2,timeout,600,1,12,0.9,,10,,,\n",
+               "mission.csv"),
+      std::nullopt);
+  EXPECT_EQ(defaultSummaryMetrics(mission),
+            (std::vector<std::string>{"blocks_collected", "blocks_total", "sim_time_s",
+                                      "drift_final_m", "detections_tp"}));
+  // A planner sweep measures planning; its blocks columns are empty, so they are left out.
+  EXPECT_EQ(defaultSummaryMetrics(handRun()),
+            (std::vector<std::string>{"path_ratio", "plan_failures"}));
+  // A run where nothing ended ok summarises its status counts only.
+  const RunTable failed = runFromCsv(
+      parseCsv("config,episode,seed,status,blocks_collected,message\n0,0,1,error,,boom\n",
+               "failed.csv"),
+      std::nullopt);
+  EXPECT_TRUE(defaultSummaryMetrics(failed).empty());
+  EXPECT_EQ(summaryCsv(summarizeRun(failed, {})), "ok,timeout,error\n0,0,1\n");
 }
 
 }  // namespace

@@ -17,10 +17,11 @@ Command addCheckCommand(CLI::App& app, const Context&) {
     bool force = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand(
-      "check",
-      "Check a run against a threshold file (absolute bounds, and relative bounds "
-      "against a baseline that fail only when crossed and significant)");
+  CLI::App* sub =
+      app.add_subcommand("check", "Check a run against thresholds (exit 1 on a regression)");
+  sub->footer(
+      "Absolute bounds, and relative bounds against a baseline that fail only when crossed and "
+      "significant.");
   sub->add_option("run", args->run, "Run CSV to check")->required();
   sub->add_option("--thresholds", args->thresholds, "Threshold YAML file")->required();
   sub->add_option("--baseline", args->baseline, "Baseline run CSV for relative bounds");

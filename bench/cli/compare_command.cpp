@@ -16,10 +16,11 @@ Command addCompareCommand(CLI::App& app, const Context&) {
     CompareSettings settings;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand(
-      "compare",
-      "Compare two runs per configuration and metric: paired tests where seeds match, a verdict "
-      "where the change is significant and larger than the practical band");
+  CLI::App* sub = app.add_subcommand("compare", "Compare two runs per configuration and metric");
+  sub->footer(
+      "Paired tests where seeds match; a verdict where the change is significant and larger than "
+      "the practical band. Rows that timed out or failed count only in status_ok; each metric's "
+      "n says how many values it used.");
   sub->add_option("base", args->base, "Base run CSV")->required();
   sub->add_option("candidate", args->candidate, "Candidate run CSV")->required();
   sub->add_option("--format", args->format, "text | md | csv | json")->capture_default_str();

@@ -75,11 +75,25 @@ std::vector<std::string> metricCells(const MetricComparison& m, bool markdown) {
 const std::vector<std::string> kHeader = {"metric",    "unit",          "test",   "n", "base",
                                           "candidate", "diff [95% CI]", "change", "p", "verdict"};
 
+// "2 timeout + 1 error", or "" when every row ended ok.
+std::string excludedRows(std::size_t timeout, std::size_t error) {
+  std::string s;
+  if (timeout > 0) s = std::to_string(timeout) + " timeout";
+  if (error > 0) s += (s.empty() ? "" : " + ") + std::to_string(error) + " error";
+  return s;
+}
+
 std::string groupLine(const GroupComparison& g) {
   std::string s = configLabel(g.config) + ": " + std::to_string(g.base_rows) + " base rows, " +
                   std::to_string(g.candidate_rows) + " candidate rows, " +
                   std::to_string(g.paired_rows) + " paired by seed";
   if (!g.note.empty()) s += " (" + g.note + ")";
+  const std::string base = excludedRows(g.base_timeout, g.base_error);
+  const std::string candidate = excludedRows(g.candidate_timeout, g.candidate_error);
+  if (!base.empty() || !candidate.empty())
+    s += "; left out of the metrics (counted in status_ok): " +
+         (base.empty() ? "" : "base " + base + (candidate.empty() ? "" : ", ")) +
+         (candidate.empty() ? "" : "candidate " + candidate);
   return s;
 }
 
@@ -90,7 +104,8 @@ std::string settingsLine(const RunComparison& c) {
 }
 
 std::string legend() {
-  return "n: pairs (paired tests) or base+candidate values; rates with 95% Wilson intervals; "
+  return "n: pairs (paired tests) or base+candidate values, over the rows that ended ok and "
+         "measured the metric; rates with 95% Wilson intervals; "
          "~ = no significant change\n";
 }
 
@@ -192,12 +207,15 @@ std::string jsonReport(const RunComparison& c) {
                          {"p_value", m.p_value},
                          {"verdict", verdictName(m.verdict)},
                          {"note", m.note}});
-    groups.push_back({{"config", config},
-                      {"base_rows", g.base_rows},
-                      {"candidate_rows", g.candidate_rows},
-                      {"paired_rows", g.paired_rows},
-                      {"note", g.note},
-                      {"metrics", metrics}});
+    groups.push_back(
+        {{"config", config},
+         {"base_rows", g.base_rows},
+         {"candidate_rows", g.candidate_rows},
+         {"paired_rows", g.paired_rows},
+         {"base_excluded", {{"timeout", g.base_timeout}, {"error", g.base_error}}},
+         {"candidate_excluded", {{"timeout", g.candidate_timeout}, {"error", g.candidate_error}}},
+         {"note", g.note},
+         {"metrics", metrics}});
   }
   j["configs"] = groups;
   return j.dump(2) + "\n";

@@ -92,6 +92,14 @@ RunComparison compareRuns(const RunTable& base, const RunTable& candidate,
     group.base_rows = bg.rows.size();
     group.candidate_rows = cg.rows.size();
     group.paired_rows = countPairs(base, bg, candidate, cg);
+    for (std::size_t r : bg.rows) {
+      group.base_timeout += base.rows[r].status == "timeout";
+      group.base_error += base.rows[r].status == "error";
+    }
+    for (std::size_t r : cg.rows) {
+      group.candidate_timeout += candidate.rows[r].status == "timeout";
+      group.candidate_error += candidate.rows[r].status == "error";
+    }
     for (const std::string& name : metrics) {
       const int bm = base.metricColumn(name), cm = candidate.metricColumn(name);
       MetricComparison m = compareMetric(metricTraits(name), seededValues(base, bg.rows, bm),

@@ -14,6 +14,9 @@ namespace ab {
 struct GroupComparison {
   std::vector<std::pair<std::string, std::string>> config;  // (parameter, value)
   std::size_t base_rows = 0, candidate_rows = 0, paired_rows = 0;
+  // Rows that timed out or failed: their metrics are empty, so they are left out of every
+  // metric's n and count only through status_ok.
+  std::size_t base_timeout = 0, base_error = 0, candidate_timeout = 0, candidate_error = 0;
   std::vector<MetricComparison> metrics;
   std::string note;  // e.g. "only in the base run"
 };

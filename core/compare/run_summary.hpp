@@ -10,8 +10,9 @@
 
 namespace ab {
 
-// The metrics summarize prints when not told which.
-std::vector<std::string> defaultSummaryMetrics();
+// The metrics summarize prints when not told which: those the run measured in at least one row,
+// by area (mission with blocks_collected first, drift, tracking, map, vision, planning).
+std::vector<std::string> defaultSummaryMetrics(const RunTable& table);
 
 struct MetricSummary {
   double mean = 0.0;    // over the group's measured (non-NaN) values; NaN when none
@@ -36,7 +37,8 @@ RunSummary summarizeRun(const RunTable& table, const std::vector<std::string>& m
 
 // The table: parameter columns, ok, timeout, error, then "<metric> mean" per metric and
 // "<metric> median" after path_ratio's mean. Empty cells in CSV (NaN, as in result CSVs), "-"
-// in Markdown.
+// in Markdown. How many rows each mean used: "(n=K)" after a Markdown mean over fewer than all
+// the configuration's rows (with a note under the table), a "<metric> n" column in CSV.
 std::string summaryMarkdown(const RunSummary& summary);
 std::string summaryCsv(const RunSummary& summary);
 
