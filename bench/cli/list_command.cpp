@@ -98,6 +98,32 @@ int listScenarios() {
   return kExitOk;
 }
 
+// `list` alone: what can be listed, one line each, from the option's own "a | b | c" text.
+int listListables(const CLI::Option& what) {
+  const std::vector<std::pair<std::string, std::string>> known = {
+      {"metrics", "the result CSV's metric columns: unit, better direction, definition"},
+      {"planners", "the path planners: OMPL name, optimality, determinism"},
+      {"scenarios", "the built-in store and the shipped scenario files, by the names run takes"},
+      {"components", "the registered components and their parameters"}};
+  std::vector<std::vector<std::string>> rows;
+  std::string names = what.get_description();
+  for (std::size_t start = 0; start < names.size();) {
+    std::size_t end = names.find('|', start);
+    if (end == std::string::npos) end = names.size();
+    std::string name = names.substr(start, end - start);
+    name.erase(0, name.find_first_not_of(' '));
+    name.erase(name.find_last_not_of(' ') + 1);
+    std::string text;
+    for (const auto& [k, v] : known)
+      if (k == name) text = v;
+    if (!name.empty()) rows.push_back({"  aislebench list " + name, text});
+    start = end + 1;
+  }
+  std::cout << "What aislebench can list:\n";
+  printTable(rows);
+  return kExitOk;
+}
+
 }  // namespace
 
 Command addListCommand(CLI::App& app, const Context&) {
@@ -105,9 +131,9 @@ Command addListCommand(CLI::App& app, const Context&) {
   CLI::App* sub =
       app.add_subcommand("list", "List the metric columns, the planners or the shipped scenarios");
   sub->add_option("what", *what, "metrics | planners | scenarios")
-      ->required()
       ->check(CLI::IsMember({"metrics", "planners", "scenarios"}));
-  return {sub, [what] {
+  return {sub, [what, sub] {
+            if (what->empty()) return listListables(*sub->get_option("what"));
             if (*what == "metrics") return listMetrics();
             if (*what == "planners") return listPlanners();
             return listScenarios();

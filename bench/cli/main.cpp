@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
     }
     for (const Command& command : commands)
       if (command.app->parsed()) return command.run();
-    std::cerr << "aislebench: a subcommand is required (run, merge or list)\n" << app.help();
+    // Every command, one line each (CLI11's help lists the subcommands with their descriptions).
+    std::cerr << "aislebench: name a command; 'aislebench COMMAND --help' shows its options.\n\n"
+              << app.help();
     return kExitBadInput;
   } catch (const ab::InputError& e) {
     std::cerr << "aislebench: " << e.what() << "\n";

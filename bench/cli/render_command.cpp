@@ -1,6 +1,6 @@
-// `aislebench render [SCENARIO] --episode K -o DIR [--what camera,top,map,plans]`: PNG pictures
-// of one episode. The episode runs as `run` would; its true path is then replayed through the
-// head camera and the robot's perception: camera frames with the detected blobs and their block
+// `aislebench render [SCENARIO] [--config K] --episode K -o DIR [--what camera,top,map,plans]`: PNG
+// pictures of one episode. The episode runs as `run` would; its true path is then replayed through
+// the head camera and the robot's perception: camera frames with the detected blobs and their block
 // ids, and a top view of the store with the true and the believed (mapped, from odometry) block
 // positions. The map and plan pictures (render_map, render_plans) are drawn from the trace.
 #include <cstdio>
@@ -10,10 +10,14 @@
 #include <opencv2/imgproc.hpp>
 #include <system_error>
 
+#include "bench/cli/build_info.hpp"
+#include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/render_canvas.hpp"
 #include "bench/cli/render_map.hpp"
 #include "bench/cli/render_plans.hpp"
+#include "bench/cli/render_top_view.hpp"
+#include "bench/cli/scenario_name.hpp"
 #include "core/batch/episode.hpp"
 #include "core/camera/head_camera.hpp"
 #include "core/camera/llvmpipe_settings.hpp"
@@ -27,6 +31,7 @@ namespace {
 
 struct RenderArgs {
   std::string scenario;
+  int config = 0;
   int episode = 0;
   std::string output;
   std::vector<std::string> sets;
@@ -121,26 +126,30 @@ std::vector<Eigen::Vector2d> positions(const std::vector<StampedPose2>& poses) {
   return p;
 }
 
-// Top view: shelves grey, true blocks green, mapped blocks red crosses, the true path blue and
-// the odometry path orange. 50 px per metre, x right, y up.
-void writeTopView(const EpisodeReplay& r, const BlockMap& map, const std::filesystem::path& file) {
-  TopView view(r.scenario.world, cv::Scalar(235, 235, 235));
-  drawShelves(view, r.scenario.world, cv::Scalar(160, 160, 160));
-  drawPolyline(view, positions(r.trace.truth), cv::Scalar(200, 80, 0), 1);
-  drawPolyline(view, positions(r.trace.odometry), cv::Scalar(0, 140, 255), 1);
-  for (const Block& b : r.blocks)
-    cv::circle(view.image(), view.px(b.center_m[0], b.center_m[1]), 6, cv::Scalar(0, 160, 0), 2);
-  for (const MappedBlock& m : map.blocks())
-    cv::drawMarker(view.image(), view.px(m.position_m.x(), m.position_m.y()), cv::Scalar(0, 0, 220),
-                   cv::MARKER_CROSS, 12, 2);
-  writePng(file, view.image());
+// top_view.png: everything render_top_view draws, titled with the episode and its block count.
+void writeTopView(const EpisodeReplay& r, const BlockMap& map, const std::string& title,
+                  const std::filesystem::path& file) {
+  TopViewContent content;
+  content.truth_m = positions(r.trace.truth);
+  content.odometry_m = positions(r.trace.odometry);
+  for (const Block& b : r.blocks) content.blocks_m.emplace_back(b.center_m[0], b.center_m[1]);
+  content.collected = collectedBlocks(r.trace.events);
+  for (const MappedBlock& m : map.blocks()) content.mapped_m.push_back(m.position_m.head<2>());
+  content.title = title + ": " + std::to_string(content.collected.size()) + " of " +
+                  std::to_string(r.blocks.size()) + " blocks collected";
+  writePng(file, drawTopView(r.scenario.world, content));
 }
 
 int renderCommand(const RenderArgs& args) {
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
-  const ScenarioSet set = loadScenario(args.scenario, load);
-  const Scenario& s = set.configs.at(0);
+  const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
+  if (args.config >= static_cast<int>(set.configs.size()))
+    throw InputError("--config", 0, "",
+                     "config " + std::to_string(args.config) + " is beyond the scenario's " +
+                         std::to_string(set.configs.size()) + " configurations (0.." +
+                         std::to_string(set.configs.size() - 1) + ")");
+  const Scenario& s = set.configs.at(static_cast<std::size_t>(args.config));
   if (args.episode >= s.episodes)
     throw InputError("--episode", 0, "",
                      "episode " + std::to_string(args.episode) + " is beyond the scenario's " +
@@ -151,7 +160,7 @@ int renderCommand(const RenderArgs& args) {
     throw InputError(args.output, 0, "-o", "cannot create the output directory");
   // Single-threaded here, before the first GL context: the renderer's environment.
   applyLlvmpipeSettings();
-  EpisodeOutput ep = runEpisode(s, 0, args.episode, true);
+  EpisodeOutput ep = runEpisode(s, args.config, args.episode, true);
   if (ep.row.status == EpisodeStatus::Error)
     std::cerr << "aislebench: episode ended with an error: " << ep.row.message << "\n";
   const EpisodeReplay replay{s, drawEpisodeSetup(s, ep.row.seed).blocks, std::move(ep.trace)};
@@ -159,7 +168,11 @@ int renderCommand(const RenderArgs& args) {
   const PictureSet what = pictureSet(args.what);
   if (what.camera || what.top) {
     const BlockMap map = replayCamera(replay, args.every, what.camera, dir);
-    if (what.top) writeTopView(replay, map, dir / "top_view.png");
+    if (what.top)
+      writeTopView(replay, map,
+                   s.name + ", config " + std::to_string(args.config) + ", episode " +
+                       std::to_string(args.episode),
+                   dir / "top_view.png");
   }
   if (what.map) writeMapPictures(s, replay.trace, dir, std::cerr);
   if (what.plans) writePlanPictures(s, replay.trace, dir, std::cerr);
@@ -172,17 +185,22 @@ Command addRenderCommand(CLI::App& app, const Context&) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "Write PNG pictures of one episode");
   sub->add_option("scenario", args->scenario,
-                  "Scenario YAML file (default: the built-in grocery store)");
+                  "Scenario YAML file, or a name 'aislebench list scenarios' prints (default: the "
+                  "built-in grocery store)");
   sub->add_option("--episode", args->episode, "Episode K (0-based, as in the CSV)")
       ->required()
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0));
+  sub->add_option("--config", args->config,
+                  "Configuration K of the scenario's matrix (0-based, the CSV's config column)")
+      ->check(atLeast(0))
+      ->capture_default_str();
   sub->add_option("-o,--output", args->output, "Directory for the PNG files")->required();
   sub->add_option("--set", args->sets,
                   "Override a scenario key, e.g. --set perception.detector=hsv")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
   sub->add_option("--every", args->every, "Control steps between camera frames")
-      ->check(CLI::PositiveNumber)
+      ->check(atLeast(1))
       ->capture_default_str();
   sub->add_option("--what", args->what,
                   "Pictures to write, comma-separated: camera (frames), top (top view), map "

@@ -12,8 +12,10 @@
 #include <system_error>
 
 #include "bench/cli/build_info.hpp"
+#include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
+#include "bench/cli/scenario_name.hpp"
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/csv_reader.hpp"
 #include "core/batch/episode.hpp"
@@ -98,11 +100,12 @@ int runCommand(const RunArgs& args, const Context& context) {
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   if (*args.seed_opt) load.seed = parseSeed(args.seed);
   if (*args.episodes_opt) load.episodes = args.episodes;
-  if (!args.scenario.empty()) {
+  const std::string scenario = resolveScenario(args.scenario, scenarioDir());
+  if (!scenario.empty()) {
     // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
-    (void)readTextFile(args.scenario);
+    (void)readTextFile(scenario);
   }
-  const ScenarioSet set = loadScenario(args.scenario, load);
+  const ScenarioSet set = loadScenario(scenario, load);
 
   BatchOptions options;
   options.jobs = *args.jobs_opt ? args.jobs : 0;
@@ -213,10 +216,11 @@ Command addRunCommand(CLI::App& app, const Context& context) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "Run a scenario's seeded episodes and write a CSV");
   sub->add_option("scenario", args->scenario,
-                  "Scenario YAML file (default: the built-in grocery store)");
+                  "Scenario YAML file, or a name 'aislebench list scenarios' prints (default: the "
+                  "built-in grocery store)");
   args->episodes_opt = sub->add_option("-n,--episodes", args->episodes,
                                        "Episodes per configuration (overrides the file)")
-                           ->check(CLI::PositiveNumber);
+                           ->check(atLeast(1));
   args->seed_opt = sub->add_option("--seed", args->seed,
                                    "Scenario seed (overrides the file); episode seeds derive "
                                    "from it")
@@ -224,7 +228,7 @@ Command addRunCommand(CLI::App& app, const Context& context) {
   args->jobs_opt = sub->add_option("-j,--jobs", args->jobs,
                                    "Worker threads (default: the number of cores); results do "
                                    "not depend on it")
-                       ->check(CLI::PositiveNumber);
+                       ->check(atLeast(1));
   args->shard_opt = sub->add_option("--shard", args->shard,
                                     "Run only shard K of N (rows whose index % N == K-1); "
                                     "join shards with 'aislebench merge'")
@@ -247,7 +251,7 @@ Command addRunCommand(CLI::App& app, const Context& context) {
   args->episode_opt = sub->add_option("--episode", args->episode,
                                       "Run only episode K (0-based, as in the CSV) of every "
                                       "config; its rows equal the full batch's")
-                          ->check(CLI::NonNegativeNumber);
+                          ->check(atLeast(0));
   sub->add_flag("--resume", args->resume,
                 "Continue an interrupted run of the same command from OUT.csv.journal: only "
                 "the missing rows run, and the CSV equals an uninterrupted run's");
