@@ -55,11 +55,14 @@ TEST(CliRenderTopView, StoreBlocksScaleAndLegendAtKnownPixels) {
   EXPECT_EQ(at(img, 1.0, 1.0), toVec3b(top_colour::kCollected));
   EXPECT_EQ(at(img, 1.0, 3.0), toVec3b(top_colour::kFloor));
   EXPECT_EQ(at(img, 1.0 + 7.0 / 50.0, 3.0), toVec3b(top_colour::kMissed));
-  // The scale bar: 50 px = 1 m from u = 12, 14 px above the bottom.
-  for (int u : {12, 37, 62}) EXPECT_EQ(img.at<cv::Vec3b>(img.rows - 14, u), toVec3b(colour::kText));
-  int label_px = 0;  // "1 m" right of the bar
-  for (int v = img.rows - 22; v < img.rows - 6; ++v)
-    for (int u = 68; u < 100; ++u) label_px += img.at<cv::Vec3b>(v, u) == toVec3b(colour::kText);
+  // The scale bar in the header: 50 px = 1 m, ending 48 px from the right edge, "1 m" after it.
+  for (int u : {img.cols - 98, img.cols - 73, img.cols - 48})
+    EXPECT_EQ(img.at<cv::Vec3b>(kScaleBarRowPx, u), toVec3b(colour::kText)) << u;
+  EXPECT_EQ(img.at<cv::Vec3b>(kScaleBarRowPx, img.cols - 110), toVec3b(colour::kFree));
+  int label_px = 0;
+  for (int v = kScaleBarRowPx - 10; v < kScaleBarRowPx + 8; ++v)
+    for (int u = img.cols - 42; u < img.cols; ++u)
+      label_px += img.at<cv::Vec3b>(v, u) == toVec3b(colour::kText);
   EXPECT_GT(label_px, 10);
   // Title and legend in the header band.
   EXPECT_TRUE(headerHas(img, colour::kText));

@@ -20,10 +20,12 @@ void fillBox(TopView& view, const BoxObstacle& box, const cv::Scalar& colour) {
   cv::fillConvexPoly(view.image(), poly, colour);
 }
 
-// A 1 m bar with end ticks and its label, in the bottom-left corner of the floor.
+// A 1 m bar with end ticks and its label at the right end of the legend line (in the header,
+// so no wall or shelf hides it; the header has the floor's horizontal scale).
 void drawScaleBar(cv::Mat& image) {
   const int length_px = static_cast<int>(kTopViewPxPerM);
-  const cv::Point a(12, image.rows - 14), b(12 + length_px, image.rows - 14);
+  const cv::Point a(image.cols - 48 - length_px, kScaleBarRowPx),
+      b(image.cols - 48, kScaleBarRowPx);
   cv::line(image, a, b, colour::kText, 2);
   cv::line(image, a + cv::Point(0, -5), a + cv::Point(0, 5), colour::kText, 2);
   cv::line(image, b + cv::Point(0, -5), b + cv::Point(0, 5), colour::kText, 2);
@@ -61,7 +63,6 @@ cv::Mat drawTopView(const World& world, const TopViewContent& c) {
   }
   for (const Eigen::Vector2d& m : c.mapped_m)
     cv::drawMarker(view.image(), view.px(m), top_colour::kMapped, cv::MARKER_CROSS, 12, 2);
-  drawScaleBar(view.image());
   const std::vector<LegendEntry> legend = {{top_colour::kWall, "wall"},
                                            {top_colour::kShelf, "shelf"},
                                            {top_colour::kTable, "table"},
@@ -70,7 +71,9 @@ cv::Mat drawTopView(const World& world, const TopViewContent& c) {
                                            {top_colour::kCollected, "block collected"},
                                            {top_colour::kMissed, "block missed"},
                                            {top_colour::kMapped, "block as mapped"}};
-  return withHeader(view.image(), c.title, legend);
+  cv::Mat picture = withHeader(view.image(), c.title, legend);
+  drawScaleBar(picture);
+  return picture;
 }
 
 }  // namespace ab::cli

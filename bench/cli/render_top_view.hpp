@@ -39,7 +39,10 @@ struct TopViewContent {
   std::vector<Eigen::Vector2d> mapped_m;  // where the robot believes blocks are
 };
 
-// The picture: the floor at kTopViewPxPerM below a kHeaderPx band with title and legend.
+// The row of the header band the 1 m scale bar is drawn on, ending 48 px from the right edge.
+inline constexpr int kScaleBarRowPx = 39;
+
+// The picture: the floor at kTopViewPxPerM below a kHeaderPx band with title, legend and scale.
 cv::Mat drawTopView(const World& world, const TopViewContent& content);
 
 }  // namespace ab::cli
