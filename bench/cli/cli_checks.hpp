@@ -20,7 +20,10 @@ inline CLI::Validator atLeast(long min) {
         if (value < min) return "must be " + limit + ", got " + text;
         return {};
       },
-      "INT " + limit);
+      // The help's type column counts bytes, so it gets ASCII: INT:POSITIVE, INT:NONNEGATIVE.
+      min == 1   ? "POSITIVE"
+      : min == 0 ? "NONNEGATIVE"
+                 : ">=" + std::to_string(min));
 }
 
 }  // namespace ab::cli
