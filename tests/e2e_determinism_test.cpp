@@ -205,7 +205,7 @@ TEST_F(E2e, BadCommandLinesExitTwo) {
   expectBadInput(tool({"merge", (dir_ / "nothing.csv").string(), "-o", out}), "nothing\\.csv");
   expectBadInput(tool({"frobnicate"}), "frobnicate");
   expectBadInput(tool({"merge", out}), "--output");
-  expectBadInput(tool({}), "subcommand");
+  expectBadInput(tool({}), "name a command");
   EXPECT_FALSE(fs::exists(out));
 }
 
