@@ -61,6 +61,7 @@ find_package(TBB REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of plugin libraries (manifest)
 
 add_subdirectory(core)
 add_subdirectory(bench)

@@ -37,3 +37,21 @@ target_link_libraries(ab_test_foreign_thread PRIVATE Threads::Threads)
 add_dependencies(e2e_resume_test ab_test_foreign_thread)
 target_compile_definitions(e2e_resume_test PRIVATE
   AB_FOREIGN_THREAD_PRELOAD="$<TARGET_FILE:ab_test_foreign_thread>")
+
+# Test plugins (shared libraries built from the robot API's headers only, as a user's would be)
+# for tests/plugin_loading_test.cpp.
+add_library(ab_test_plugin_bearing MODULE plugins/bearing_plugin.cpp)
+target_include_directories(ab_test_plugin_bearing PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(ab_test_plugin_bearing PRIVATE Eigen3::Eigen)
+set(ab_test_plugins ab_test_plugin_bearing)
+foreach(kind BAD_ABI DUPLICATE NOT_A_PLUGIN THROWING NAN)
+  string(TOLOWER ${kind} lower)
+  add_library(ab_test_plugin_${lower} MODULE plugins/bad_plugins.cpp)
+  target_include_directories(ab_test_plugin_${lower} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ab_test_plugin_${lower} PRIVATE Eigen3::Eigen)
+  target_compile_definitions(ab_test_plugin_${lower} PRIVATE AB_${kind})
+  list(APPEND ab_test_plugins ab_test_plugin_${lower})
+endforeach()
+add_dependencies(plugin_loading_test aislebench ${ab_test_plugins})
+target_compile_definitions(plugin_loading_test PRIVATE
+  AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")

@@ -1,6 +1,6 @@
-// `aislebench list metrics|planners|scenarios`: the CSV's metric columns with unit, better
-// direction and definition; the planners with optimality and determinism; the built-in scenario
-// and the scenario files shipped in the source tree.
+// `aislebench list metrics|planners|scenarios|components`: the CSV's metric columns with unit,
+// better direction and definition; the planners with optimality and determinism; the built-in
+// scenario and the scenario files shipped in the source tree.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -11,7 +11,9 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "core/batch/plugins.hpp"
 #include "core/planning/planner_registry.hpp"
+#include "core/robot/components.hpp"
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 #include "core/score/metrics.hpp"
@@ -98,6 +100,36 @@ int listScenarios() {
   return kExitOk;
 }
 
+// Every registered component: kind, name, where it comes from, its one-line summary and its
+// own parameters (<section>.params.NAME) with unit, default and range.
+int listComponents(const std::vector<std::string>& plugin_paths) {
+  Components components = componentsWithBuiltins();
+  for (const std::string& path : plugin_paths) loadPlugin(path, components);
+  std::vector<std::vector<std::string>> rows = {{"KIND", "NAME", "FROM", "WHAT"}};
+  std::vector<std::vector<std::string>> params = {
+      {"COMPONENT", "PARAMETER", "UNIT", "DEFAULT", "RANGE", "MEANING"}};
+  const auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  for (const auto& e : components.controllers.entries()) {
+    rows.push_back({"controller (control.controller)", e.name, e.origin, e.summary});
+    for (const ParamSpec& p : e.params)
+      params.push_back({e.name, "control.params." + p.name, p.unit.empty() ? "-" : p.unit,
+                        number(p.default_value), "[" + number(p.min) + ", " + number(p.max) + "]",
+                        p.meaning});
+  }
+  printTable(rows);
+  std::cout << "\nThe built-in components take their settings from their section's keys "
+               "(control.*; `aislebench run --help`, scenarios/grocery.yaml).\n";
+  if (params.size() > 1) {
+    std::cout << "\nComponent parameters:\n";
+    printTable(params);
+  }
+  return kExitOk;
+}
+
 // `list` alone: what can be listed, one line each, from the option's own "a | b | c" text.
 int listListables(const CLI::Option& what) {
   const std::vector<std::pair<std::string, std::string>> known = {
@@ -128,14 +160,18 @@ int listListables(const CLI::Option& what) {
 
 Command addListCommand(CLI::App& app, const Context&) {
   auto what = std::make_shared<std::string>();
-  CLI::App* sub =
-      app.add_subcommand("list", "List the metric columns, the planners or the shipped scenarios");
-  sub->add_option("what", *what, "metrics | planners | scenarios")
-      ->check(CLI::IsMember({"metrics", "planners", "scenarios"}));
-  return {sub, [what, sub] {
+  CLI::App* sub = app.add_subcommand(
+      "list", "List the metric columns, planners, shipped scenarios or registered components");
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  sub->add_option("what", *what, "metrics | planners | scenarios | components")
+      ->check(CLI::IsMember({"metrics", "planners", "scenarios", "components"}));
+  sub->add_option("--plugin", *plugins, "With components: also list what this plugin adds")
+      ->type_name("LIB.so");
+  return {sub, [what, sub, plugins] {
             if (what->empty()) return listListables(*sub->get_option("what"));
             if (*what == "metrics") return listMetrics();
             if (*what == "planners") return listPlanners();
+            if (*what == "components") return listComponents(*plugins);
             return listScenarios();
           }};
 }

@@ -21,6 +21,7 @@
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
+#include "core/batch/plugins.hpp"
 #include "core/batch/progress.hpp"
 #include "core/batch/result_csv.hpp"
 #include "core/batch/row_journal.hpp"
@@ -41,6 +42,7 @@ struct RunArgs {
   std::string shard;
   std::string output = "results.csv";
   std::vector<std::string> sets;
+  std::vector<std::string> plugins;
   std::string trace_dir;
   std::string ompl_log;
   int episode = 0;
@@ -100,6 +102,11 @@ int runCommand(const RunArgs& args, const Context& context) {
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   if (*args.seed_opt) load.seed = parseSeed(args.seed);
   if (*args.episodes_opt) load.episodes = args.episodes;
+  // The registry: the built-ins and what each plugin adds (it outlives the scenarios and batch).
+  Components components = componentsWithBuiltins();
+  std::vector<LoadedPlugin> plugins;
+  for (const std::string& path : args.plugins) plugins.push_back(loadPlugin(path, components));
+  load.components = &components;
   const std::string scenario = resolveScenario(args.scenario, scenarioDir());
   if (!scenario.empty()) {
     // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
@@ -190,6 +197,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   manifest.selection = options.selection;
   manifest.rows = result.rows.size();
   manifest.batch_key = key;
+  manifest.plugins = plugins;
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
   writeFileAtomically(timingPath(args.output),
                       timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));
@@ -241,6 +249,10 @@ Command addRunCommand(CLI::App& app, const Context& context) {
                   "Override a scenario key, e.g. --set robot.sway.enabled=false")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
+  sub->add_option("--plugin", args->plugins,
+                  "Load a component plugin (a shared library built against aislebench::robot); "
+                  "repeatable. Its components are then named in the scenario like built-ins")
+      ->type_name("LIB.so");
   sub->add_option("--trace", args->trace_dir,
                   "Write TUM trajectories (truth, odometry) and events per episode to DIR")
       ->type_name("DIR");

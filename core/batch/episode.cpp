@@ -29,7 +29,7 @@ class EpisodeLoop {
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm, scenario.mission.strategy),
                cameraRenderer(setup.robot.camera, resources)),
         knowledge_(robotKnowledge(scenario)),
-        stack_(knowledge_, arm_, setup.seed, keep_trace),
+        stack_(knowledge_, arm_, setup.seed, keep_trace, *scenario.components),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));

@@ -55,6 +55,16 @@ std::string manifestText(const RunManifest& run, const ScenarioSet& set) {
   else
     j["episode"] = nullptr;
   j["rows"] = run.rows;
+  // Only runs that loaded plugins carry the key, so built-in runs' manifests stay as they were.
+  if (!run.plugins.empty()) {
+    nlohmann::json plugins = nlohmann::json::array();
+    for (const LoadedPlugin& p : run.plugins)
+      plugins.push_back({{"path", p.path},
+                         {"sha256", p.sha256},
+                         {"version", p.version},
+                         {"components", p.components}});
+    j["plugins"] = plugins;
+  }
   if (!run.batch_key.empty()) j["batch_key"] = run.batch_key;
   return j.dump(2) + "\n";
 }

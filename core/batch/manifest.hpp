@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/batch/episode_row.hpp"
+#include "core/batch/plugins.hpp"
 #include "core/batch/row_plan.hpp"
 #include "core/scenario/scenario.hpp"
 
@@ -28,6 +29,7 @@ struct RunManifest {
   RowSelection selection;                 // shard and --episode
   std::size_t rows = 0;                   // rows written
   std::string batch_key;                  // row_journal.hpp's batchKey; empty = not recorded
+  std::vector<LoadedPlugin> plugins;      // --plugin libraries, in load order
 };
 
 // The manifest file name for a result CSV: OUT.csv -> OUT.csv.json.

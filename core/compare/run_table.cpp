@@ -78,6 +78,7 @@ RunTable runFromCsv(const CsvTable& csv, std::optional<std::string> digest) {
 RunTable loadRun(const std::string& path) {
   const CsvTable csv = readCsvFile(path);
   std::optional<std::string> digest;
+  std::vector<std::pair<std::string, std::string>> plugins;
   const std::string manifest = manifestPath(path);
   if (std::filesystem::exists(manifest)) {
     const nlohmann::json j = nlohmann::json::parse(readTextFile(manifest), nullptr, false);
@@ -86,8 +87,16 @@ RunTable loadRun(const std::string& path) {
         !j["scenario"].contains("digest") || !j["scenario"]["digest"].is_string())
       throw InputError(manifest, 0, "scenario.digest", "missing from the manifest");
     digest = j["scenario"]["digest"].get<std::string>();
+    if (j.contains("plugins") && j["plugins"].is_array())
+      for (const nlohmann::json& p : j["plugins"])
+        if (p.is_object() && p.contains("path") && p.contains("sha256"))
+          plugins.emplace_back(
+              std::filesystem::path(p["path"].get<std::string>()).filename().string(),
+              p["sha256"].get<std::string>());
   }
-  return runFromCsv(csv, digest);
+  RunTable table = runFromCsv(csv, digest);
+  table.plugins = std::move(plugins);
+  return table;
 }
 
 std::vector<RowGroup> groupRows(const RunTable& table, const std::vector<std::string>& columns) {
@@ -114,6 +123,14 @@ std::vector<std::string> incompatibilities(const RunTable& base, const RunTable&
     problems.push_back("scenario digests differ (" + *base.digest + " in " + base.path + ", " +
                        *candidate.digest + " in " + candidate.path +
                        "): the runs measured different tasks");
+  // The same plugin library (by file name) in both runs, built differently: its components may
+  // not be the ones that were measured before.
+  for (const auto& [name, sha] : base.plugins)
+    for (const auto& [other, other_sha] : candidate.plugins)
+      if (name == other && sha != other_sha)
+        problems.push_back("plugin " + name + " differs between the runs (sha256 " +
+                           sha.substr(0, 12) + "... in " + base.path + ", " +
+                           other_sha.substr(0, 12) + "... in " + candidate.path + ")");
   auto list = [](const std::vector<std::string>& names) {
     std::string s;
     for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;

@@ -27,6 +27,8 @@ struct RunRow {
 struct RunTable {
   std::string path;
   std::optional<std::string> digest;    // scenario digest from PATH.json, when present
+  // The plugins the run loaded (PATH.json's "plugins"): file name and sha256 of each.
+  std::vector<std::pair<std::string, std::string>> plugins;
   std::vector<std::string> parameters;  // columns between config and episode
   std::vector<std::string> metrics;     // status_ok, then the columns between status and message
   std::vector<RunRow> rows;

@@ -16,12 +16,6 @@ std::string number(double v) {
 
 }  // namespace
 
-double ComponentParams::get(std::string_view name) const {
-  for (const auto& [n, v] : values_)
-    if (n == name) return v;
-  throw std::out_of_range("no component parameter '" + std::string(name) + "'");
-}
-
 ComponentParams resolveParams(const std::vector<ParamSpec>& schema,
                               const std::vector<std::pair<std::string, double>>& given) {
   std::vector<std::pair<std::string, double>> values;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -30,7 +31,12 @@ class ComponentParams {
       : values_(std::move(values)) {}
 
   // The value of `name`; throws std::out_of_range when the schema has no such parameter.
-  double get(std::string_view name) const;
+  // Inline, as everything a plugin calls: a plugin needs the headers only.
+  double get(std::string_view name) const {
+    for (const auto& [n, v] : values_)
+      if (n == name) return v;
+    throw std::out_of_range("no component parameter '" + std::string(name) + "'");
+  }
   const std::vector<std::pair<std::string, double>>& values() const { return values_; }
 
  private:

@@ -31,7 +31,11 @@ std::vector<std::string> splitKey(const std::string& key) {
 bool knownKey(const std::string& key) {
   Scenario probe;
   const Table table = scenarioFields(probe);
-  return findField(table, key) || isGroup(table, key);
+  if (findField(table, key) || isGroup(table, key)) return true;
+  // One parameter of a component (control.params.kp): its schema checks the name after parsing.
+  const std::size_t dot = key.rfind('.');
+  return dot != std::string::npos && dot >= 7 && key.compare(dot - 7, 7, ".params") == 0 &&
+         findField(table, key.substr(0, dot)) != nullptr;
 }
 
 std::string unknownKeyMessage(const std::string& key) {

@@ -1,0 +1,151 @@
+// Loading user components from plugins, through the built tool (AB_TOOL): a plugin controller
+// that rebuilds the built-in bearing controller gives the built-in's bytes and is recorded in
+// the manifest; bad plugins and bad component names or parameters are exit 2 with a message
+// naming the cause; a plugin controller that throws or returns NaN gives error rows (exit 3).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result tool(const std::string& args) {
+  const std::string command = std::string(AB_TOOL) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  Result r;
+  std::array<char, 4096> buffer{};
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string plugin(const std::string& name) {
+  return std::string(AB_PLUGIN_DIR) + "/libab_test_plugin_" + name + ".so";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class PluginLoading : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("ab_plugins_" + std::to_string(::getpid()) + "_" +
+            testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  // Two episodes of the waypoint route with the wheel-speed matching fix on.
+  const std::string route_ = std::string(AB_SOURCE_DIR) +
+                             "/scenarios/seed-waypoints.yaml -n 2 -j 2 "
+                             "--set control.velocity_matching=true";
+  std::filesystem::path dir_;
+};
+
+TEST_F(PluginLoading, APluginBearingControllerGivesTheBuiltInBytes) {
+  const Result builtin = tool("run " + route_ + " -o " + out("builtin.csv"));
+  ASSERT_EQ(builtin.code, 0) << builtin.out;
+  const Result mine = tool("run " + route_ + " --plugin " + plugin("bearing") +
+                           " --set control.controller=plugin_bearing -o " + out("plugin.csv"));
+  ASSERT_EQ(mine.code, 0) << mine.out;
+  EXPECT_EQ(slurp(out("builtin.csv")), slurp(out("plugin.csv")));
+  const std::string manifest = slurp(out("plugin.csv.json"));
+  EXPECT_NE(manifest.find("\"plugins\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"sha256\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("plugin-bearing 1.0"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("controller plugin_bearing"), std::string::npos) << manifest;
+  EXPECT_EQ(slurp(out("builtin.csv.json")).find("\"plugins\""), std::string::npos);
+}
+
+TEST_F(PluginLoading, ItsOwnParameterChangesTheRun) {
+  const Result slow = tool("run " + route_ + " --plugin " + plugin("bearing") +
+                           " --set control.controller=plugin_bearing"
+                           " --set control.params.drive_gain=0.5 -o " +
+                           out("slow.csv"));
+  ASSERT_EQ(slow.code, 0) << slow.out;
+  const Result builtin = tool("run " + route_ + " -o " + out("builtin.csv"));
+  ASSERT_EQ(builtin.code, 0) << builtin.out;
+  EXPECT_NE(slurp(out("slow.csv")), slurp(out("builtin.csv")));
+}
+
+TEST_F(PluginLoading, BadPluginsAreBadInput) {
+  struct Case {
+    std::string path, says;
+  };
+  for (const Case& c :
+       {Case{out("missing.so"), "no such file"},
+        Case{std::string(AB_SOURCE_DIR) + "/README.md", "not a loadable shared library"},
+        Case{plugin("not_a_plugin"), "not an aislebench plugin"},
+        Case{plugin("bad_abi"), "plugin ABI 100, this aislebench speaks ABI 1"},
+        Case{plugin("duplicate"), "'bearing' is already registered by built-in"}}) {
+    const Result r = tool("run " + route_ + " --plugin " + c.path + " -o " + out("x.csv"));
+    EXPECT_EQ(r.code, 2) << c.path << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(c.path), std::string::npos) << r.out;  // the message names the file
+  }
+}
+
+TEST_F(PluginLoading, UnknownComponentsAndParametersAreBadInputAtLoad) {
+  const Result name = tool("run " + route_ + " --set control.controller=my_pid -o " + out("x.csv"));
+  EXPECT_EQ(name.code, 2) << name.out;
+  EXPECT_NE(name.out.find("control.controller"), std::string::npos) << name.out;
+  EXPECT_NE(name.out.find("unknown controller 'my_pid'; registered: bearing, pure_pursuit"),
+            std::string::npos)
+      << name.out;
+  const Result param = tool("run " + route_ + " --plugin " + plugin("bearing") +
+                            " --set control.controller=plugin_bearing"
+                            " --set control.params.drive_gian=1 -o " +
+                            out("x.csv"));
+  EXPECT_EQ(param.code, 2) << param.out;
+  EXPECT_NE(param.out.find("control.params.drive_gian"), std::string::npos) << param.out;
+  EXPECT_NE(param.out.find("this component has drive_gain"), std::string::npos) << param.out;
+  const Result range = tool("run " + route_ + " --plugin " + plugin("bearing") +
+                            " --set control.controller=plugin_bearing"
+                            " --set control.params.drive_gain=7 -o " +
+                            out("x.csv"));
+  EXPECT_EQ(range.code, 2) << range.out;
+  EXPECT_NE(range.out.find("must be in [0, 2]"), std::string::npos) << range.out;
+  EXPECT_FALSE(std::filesystem::exists(out("x.csv")));
+}
+
+TEST_F(PluginLoading, AFailingControllerGivesErrorRowsNamingIt) {
+  for (const std::string& kind : {std::string("throwing"), std::string("nan")}) {
+    const std::string name = kind == "nan" ? "nan_controller" : kind;
+    const Result r = tool("run " + route_ + " --plugin " + plugin(kind) +
+                          " --set control.controller=" + name + " -o " + out(kind + ".csv"));
+    EXPECT_EQ(r.code, 3) << r.out;
+    const std::string csv = slurp(out(kind + ".csv"));
+    EXPECT_NE(csv.find(",error,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("controller '" + name + "'"), std::string::npos) << csv;
+    EXPECT_NE(csv.find(kind == "nan" ? "non-finite wheel command" : "the test controller gave up"),
+              std::string::npos)
+        << csv;
+  }
+}
+
+TEST_F(PluginLoading, ListComponentsShowsThePluginsParameters) {
+  const Result r = tool("list components --plugin " + plugin("bearing"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("pure_pursuit"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plugin_bearing"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("control.params.drive_gain"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -1,0 +1,55 @@
+// A test plugin: the built-in bearing controller written again from its description, outside
+// the tool, registered as "plugin_bearing" with one parameter of its own (a gain on the drive
+// speed, 1 = the built-in's). Its runs must give the built-in's bytes.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/robot/plugin_api.hpp"
+
+namespace {
+
+class PluginBearing final : public ab::Controller {
+ public:
+  explicit PluginBearing(const ab::ControllerContext& k)
+      : c_(k.control), drive_gain_(k.params.get("drive_gain")) {}
+
+  ab::WheelCommand step(const ab::ControlInput& in) override {
+    const double bearing = std::atan2(in.target.y_m - in.pose.y_m, in.target.x_m - in.pose.x_m);
+    const double error = ab::wrapAngle(bearing - in.pose.yaw_rad);
+    if (std::abs(error) < c_.bearing_tolerance_rad) driving_ = true;
+    if (std::abs(error) > c_.bearing_retry_rad) driving_ = false;
+    if (!driving_) {
+      const double s = error > 0.0 ? c_.turn_speed_rad_s : -c_.turn_speed_rad_s;
+      return {-s, s};
+    }
+    const double v = drive_gain_ * c_.drive_speed_rad_s;
+    ab::WheelCommand out{v, v};
+    if (!c_.velocity_matching) return out;
+    // The wheel-speed matching fix: the faster wheel waits for the slower one.
+    const double sign = v > 0.0 ? 1.0 : -1.0;
+    const double left = std::max(0.0, sign * in.measured.left_rad_s);
+    const double right = std::max(0.0, sign * in.measured.right_rad_s);
+    if (std::abs(left - right) <= c_.matching_tolerance_rad_s) return out;
+    const double matched =
+        sign * std::min(std::abs(v), std::min(left, right) + c_.matching_offset_rad_s);
+    (left > right ? out.left_rad_s : out.right_rad_s) = matched;
+    return out;
+  }
+  void beginSegment() override { driving_ = false; }
+
+ private:
+  ab::ControlParams c_;
+  double drive_gain_;
+  bool driving_ = false;
+};
+
+}  // namespace
+
+AISLEBENCH_PLUGIN("plugin-bearing 1.0", [](ab::PluginRegistrar& r) {
+  r.addController(
+      {"plugin_bearing",
+       "the bearing controller, rebuilt as a plugin (test)",
+       {{"drive_gain", "", 1.0, 0.0, 2.0, "drive speed / control.drive_speed_rad_s"}},
+       [](const ab::ControllerContext& k) { return std::make_unique<PluginBearing>(k); }});
+})
