@@ -130,5 +130,35 @@ TEST(PlanningPlanners, SameSeedSamePathSeriallyAndInParallel) {
   EXPECT_NE(run("rrtconnect", 43).raw_path_m, serial[1].raw_path_m);
 }
 
+// The graph comes out of the planners' nearest-neighbour structures in their list() order, which
+// follows the GNAT tree's shape: with OMPL's clock-seeded pivots it differs from plan to plan
+// even in one process. BIT* prunes in that order, which once moved its collision checks.
+TEST(PlanningPlanners, SameSeedSameGraphInTheSameOrder) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const BinaryGrid cspace = inflateGrid(test::twoShelves(), kRadius);
+  const VisibilityGraph graph(cspace);
+  for (const PlannerInfo& info : plannerRegistry()) {
+    if (!info.deterministic) continue;
+    SCOPED_TRACE(info.name);
+    const PlannerParams p = params(info.name, SmootherKind::None);
+    const PlanRequest request{{1.0, 3.0}, {5.0, 5.3}, 42, true};
+    const PlanResult a = planPath(graph, p, request);
+    const PlanResult b = planPath(graph, p, request);
+    // The optimising planners use the whole budget: well past one GNAT leaf (50 states), so
+    // their trees have split. RRT and RRTConnect stop at their first solution.
+    if (info.asymptotically_optimal) {
+      EXPECT_GT(a.graph_edges_m.size(), 100u);
+    }
+    EXPECT_EQ(a.collision_checks, b.collision_checks);
+    ASSERT_EQ(a.graph_edges_m.size(), b.graph_edges_m.size());
+    std::size_t first_difference = a.graph_edges_m.size();
+    for (std::size_t i = 0;
+         i < a.graph_edges_m.size() && first_difference == a.graph_edges_m.size(); ++i)
+      if (a.graph_edges_m[i] != b.graph_edges_m[i]) first_difference = i;
+    EXPECT_EQ(first_difference, a.graph_edges_m.size())
+        << "edges differ from index " << first_difference;
+  }
+}
+
 }  // namespace
 }  // namespace ab

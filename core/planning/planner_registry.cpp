@@ -1,5 +1,6 @@
 // The planner table (see planner_registry.hpp). Deterministic means: planner, samplers
-// (informed included) and simplifier are seeded per plan and the planner starts no threads.
+// (informed included), nearest-neighbour structures (seeded_nearest.hpp) and simplifier are
+// seeded per plan, and the planner starts no threads.
 #include "core/planning/planner_registry.hpp"
 
 #include <array>

@@ -14,6 +14,7 @@
 
 #include <string>
 
+#include "core/planning/seeded_nearest.hpp"
 #include "core/robot/input_error.hpp"
 
 namespace ab {
@@ -29,12 +30,46 @@ class SeededSampler : public ob::RealVectorStateSampler {
   }
 };
 
-// A planner whose protected rng_ is reseeded right after construction.
+// A tree planner whose protected rng_ is reseeded and whose nearest-neighbour structure is the
+// seeded GNAT (seeded_nearest.hpp), both right after construction. setup() keeps a structure
+// already in nn_; the planners' setNearestNeighbors<NN>() would call setup() before the problem
+// is set, which RRT# does not survive.
 template <class P>
 class WithSeed : public P {
  public:
   WithSeed(const ob::SpaceInformationPtr& si, std::uint32_t seed) : P(si) {
     this->rng_.setLocalSeed(seed);
+    this->nn_ = std::make_shared<SeededGnat<typename P::Motion*>>();
+  }
+};
+
+class SeededRrtConnect : public og::RRTConnect {
+ public:
+  SeededRrtConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+    tStart_ = std::make_shared<SeededGnat<Motion*>>();
+    tGoal_ = std::make_shared<SeededGnat<Motion*>>();
+  }
+};
+
+// LazyPRM* samples from the seeded space and has no RNG of its own. Its constructor binds the
+// connection strategy to its nearest-neighbour structure; setNearestNeighbors<NN>() rebinds it
+// (calling setup() only on a planner already set up) but, unlike the constructor, leaves the new
+// structure without a distance function.
+class SeededLazyPrmStar : public og::LazyPRMstar {
+ public:
+  explicit SeededLazyPrmStar(const ob::SpaceInformationPtr& si) : LazyPRMstar(si) {
+    setNearestNeighbors<SeededGnat>();
+    nn_->setDistanceFunction(
+        [this](const Vertex a, const Vertex b) { return distanceFunction(a, b); });
+  }
+};
+
+// FMT* draws its samples from the seeded space and has no RNG of its own.
+class SeededFmt : public og::FMT {
+ public:
+  explicit SeededFmt(const ob::SpaceInformationPtr& si) : FMT(si) {
+    nn_ = std::make_shared<SeededGnat<Motion*>>();
   }
 };
 
@@ -52,6 +87,8 @@ ob::PlannerPtr rrtStarLike(const ob::SpaceInformationPtr& si, const PlannerParam
 template <class P>
 ob::PlannerPtr bitStarLike(const ob::SpaceInformationPtr& si, const PlannerParams& p) {
   auto planner = std::make_shared<P>(si);
+  // BIT*'s vertices live in its ImplicitGraph (seeded_nearest.hpp for this specialization).
+  planner->template setNearestNeighbors<SeededGnat>();
   planner->setRewireFactor(p.rewire_factor);
   planner->setSamplesPerBatch(static_cast<unsigned int>(p.batch_samples));
   return planner;
@@ -106,7 +143,7 @@ ob::PlannerPtr makeSeededPlanner(const PlannerInfo& info, const ob::SpaceInforma
     return planner;
   }
   if (n == "rrtconnect") {
-    auto planner = std::make_shared<WithSeed<og::RRTConnect>>(si, seed);
+    auto planner = std::make_shared<SeededRrtConnect>(si, seed);
     if (p.range_m > 0.0) planner->setRange(p.range_m);
     return planner;
   }
@@ -115,9 +152,9 @@ ob::PlannerPtr makeSeededPlanner(const PlannerInfo& info, const ob::SpaceInforma
   if (n == "rrtsharp") return rrtStarLike<og::RRTsharp>(si, p, seed);
   if (n == "bitstar") return bitStarLike<og::BITstar>(si, p);
   if (n == "abitstar") return bitStarLike<og::ABITstar>(si, p);
-  if (n == "lazyprmstar") return std::make_shared<og::LazyPRMstar>(si);
+  if (n == "lazyprmstar") return std::make_shared<SeededLazyPrmStar>(si);
   if (n == "fmt") {
-    auto planner = std::make_shared<og::FMT>(si);
+    auto planner = std::make_shared<SeededFmt>(si);
     planner->setNumSamples(static_cast<unsigned int>(p.fmt_samples));
     return planner;
   }
