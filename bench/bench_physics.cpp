@@ -68,10 +68,16 @@ BENCHMARK(BM_PhysicsStepConstantCommand);
 
 // DriveOde alone on episode-like inputs: the wavy command (a restart every control step), the
 // torso forcing redrawn every 0.1 s (another restart), a base acceleration that moves every
-// step. The counters are CVODE's work per physics step (DriveOdeStats).
+// step. The counters are the integrator's work per physics step (DriveOdeStats). Argument 0:
+// CVODE Adams (the simulator's), 1: ARKODE ERKStep, third order.
 void BM_DriveOdeStep(benchmark::State& state) {
   const RobotParams robot = benchScenario().robot;
-  DriveOde ode(robot);
+  DriveOdeSettings settings;
+  if (state.range(0) == 1) {
+    settings.integrator = DriveIntegrator::ArkodeErk3;
+    settings.rel_tol = 1e-6;  // what it needs for the documented error bounds
+  }
+  DriveOde ode(robot, settings);
   Rng rng(7);
   DriveInputs in;
   long i = 0, next_forcing = 0;
@@ -106,7 +112,7 @@ void BM_DriveOdeStep(benchmark::State& state) {
   state.counters["nl_iters"] = per_step(st.nonlin_iters);
   state.counters["reinits"] = per_step(st.reinits);
 }
-BENCHMARK(BM_DriveOdeStep);
+BENCHMARK(BM_DriveOdeStep)->Arg(0)->Arg(1);
 
 // One full sweep as the SimWorld takes it: fan set-up, ray casting, limits, and range noise
 // when the argument is 1.

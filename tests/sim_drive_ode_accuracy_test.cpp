@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/rng/rng.hpp"
@@ -135,6 +136,34 @@ TEST(SimDriveOdeAccuracy, CostMatchesTheRestartSchedule) {
   EXPECT_GE(st.nonlin_iters, st.steps);  // every accepted step needs at least one iteration
   EXPECT_GT(st.rhs_evals, st.nonlin_iters);
   EXPECT_EQ(st.nonlin_conv_fails, 0);  // the system is not stiff at this step size
+}
+
+// ARKODE's explicit third-order pair with a relative tolerance of 1e-6 stays within the same
+// documented bounds (measured: 2.2e-5 rad/s, 1.0e-4 rad, 0.03 mm), restarting (ERKStepReset)
+// exactly where CVODE does, at ~2.3 internal steps per physics step on these inputs (1.0 on the
+// benchmark's): a one-step method has no order to ramp up after a restart.
+TEST(SimDriveOdeAccuracy, ArkodeErk3StaysWithinTheDocumentedErrors) {
+  const std::vector<StepInputs> seq = hardInputs();
+  const Trajectory ref = integrate(seq, referenceSettings());
+  DriveOdeSettings erk;
+  erk.integrator = DriveIntegrator::ArkodeErk3;
+  erk.rel_tol = 1e-6;  // at CVODE's 1e-5 the wheel angles miss their bound (3.0e-4 rad)
+  const Trajectory tr = integrate(seq, erk);
+  const double speed = maxError(tr.speed_rad_s, ref.speed_rad_s);
+  const double angle = maxError(tr.angle_rad, ref.angle_rad);
+  const double sway = maxError(tr.sway_m, ref.sway_m);
+  EXPECT_LT(speed, 6e-4);
+  EXPECT_LT(angle, 2e-4);
+  EXPECT_LT(sway, 2e-4);
+  const long jumps =
+      std::count_if(seq.begin(), seq.end(), [](const StepInputs& s) { return s.jump; });
+  EXPECT_EQ(tr.stats.reinits, jumps);
+  EXPECT_EQ(tr.stats.nonlin_iters, 0);
+  const double n = static_cast<double>(seq.size());
+  EXPECT_GE(static_cast<double>(tr.stats.steps) / n, 1.0);  // never more than one stop time
+  EXPECT_LT(static_cast<double>(tr.stats.steps) / n, 3.0);
+  std::printf("erk3: %.2e rad/s, %.2e rad, %.2e m; %.2f steps per physics step\n", speed, angle,
+              sway, static_cast<double>(tr.stats.steps) / n);
 }
 
 }  // namespace

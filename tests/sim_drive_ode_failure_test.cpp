@@ -1,5 +1,6 @@
-// CVODE failures in the drive dynamics: each one throws a std::runtime_error that names the
-// CVODE function and its flag (the episode turns it into a status=error row), never NaNs.
+// CVODE (and ARKODE) failures in the drive dynamics: each one throws a std::runtime_error that
+// names the solver function and its flag (the episode turns it into a status=error row), never
+// NaNs.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -40,6 +41,18 @@ TEST(SimDriveOdeFailure, TooManyStepsNamesCVodeAndItsFlag) {
   const std::string text = errorText([&] { ode.advance(1.0); });
   EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_TOO_MUCH_WORK (-1): ", 0), 0u) << text;
   EXPECT_NE(text.find("mxstep"), std::string::npos) << text;
+}
+
+// ARKODE's ERKStep reports the same way, under its own names.
+TEST(SimDriveOdeFailure, ArkodeTooManyStepsNamesErkStepAndItsFlag) {
+  DriveOdeSettings settings;
+  settings.integrator = DriveIntegrator::ArkodeErk3;
+  settings.max_steps = 1;
+  DriveOde ode(quietRobot(), settings);
+  ode.setInputs({.cmd_left_rad_s = 5.0, .cmd_right_rad_s = 5.0}, true);
+  const std::string text = errorText([&] { ode.advance(1.0); });
+  EXPECT_EQ(text.rfind("ARKODE: ERKStepEvolve failed with ARK_TOO_MUCH_WORK (-1): ", 0), 0u)
+      << text;
 }
 
 // The same settings with enough steps succeed: the failure above is the step limit alone.

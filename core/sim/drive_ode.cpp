@@ -1,6 +1,7 @@
 // CVODE integration of the wheel motors and torso sway; see drive_ode.hpp.
 #include "core/sim/drive_ode.hpp"
 
+#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -48,6 +49,15 @@ namespace ab {
 // looser nonlinear convergence coefficient, other step-growth limits, fused vector kernels, and
 // no stop time (3% cheaper, 3x the sway error). The cost per internal step is CVODE's own
 // vector operations on 8 values; the RHS is ~3% of it.
+// ARKODE's ERKStep (DriveIntegrator::ArkodeErk3, Bogacki-Shampine 3(2)) avoids the order ramp:
+// a reset keeps nothing but the state and the next step is as long as the error allows. With
+// rel_tol 1e-6 (at 1e-5 the wheel angles miss their bound on the hard sequence: 3.0e-4 rad) it
+// stays within the bounds above (2.2e-5 rad/s, 1.0e-4 rad, 0.03 mm) and costs 1.0 us per
+// physics step against CVODE's 4.0 us on BM_DriveOdeStep's episode-like inputs (one core):
+// 1.0 internal step and 3.6 RHS calls per physics step. Orders 2, 4 and 5 measured slower.
+// It is not the simulator's default: on scenarios/autonomous.yaml's 50 seeds it kept the means
+// of blocks and map accuracy, but two episodes collided (10 and 37 contacts, one timed out,
+// drift 3.3 m and 16.8 m) where CVODE's had none, a cause not yet found.
 namespace {
 // The integrated wheel angles are folded into an offset at each restart and whenever they
 // exceed this, so the relative tolerance never loosens with the distance driven.
@@ -76,10 +86,16 @@ struct DriveOde::Cvode {
   N_Vector y = nullptr;
   N_Vector abstol = nullptr;
   SUNNonlinearSolver nls = nullptr;
-  void* mem = nullptr;
-  std::string last_error;  // CVODE's last error message (cvErrHandler)
+  void* mem = nullptr;  // CVODE's, or ERKStep's when the integrator is ArkodeErk3
+  bool erk = false;
+  std::string last_error;  // the solver's last error message (cvErrHandler)
   ~Cvode() {
-    if (mem != nullptr) CVodeFree(&mem);
+    if (mem != nullptr) {
+      if (erk)
+        ERKStepFree(&mem);
+      else
+        CVodeFree(&mem);
+    }
     if (nls != nullptr) SUNNonlinSolFree(nls);
     if (abstol != nullptr) N_VDestroy(abstol);
     if (y != nullptr) N_VDestroy(y);
@@ -88,7 +104,8 @@ struct DriveOde::Cvode {
 };
 
 DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
-    : restart_on_jumps_(settings.restart_on_jumps) {
+    : restart_on_jumps_(settings.restart_on_jumps),
+      erk_(settings.integrator == DriveIntegrator::ArkodeErk3) {
   tau_s_[0] = robot.wheels.tau_left_s;
   tau_s_[1] = robot.wheels.tau_right_s;
   if (!(tau_s_[0] > 0.0) || !(tau_s_[1] > 0.0))
@@ -116,6 +133,21 @@ DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
     tol[kThetaL] = tol[kThetaR] = settings.abs_tol_angle_rad;
     tol[kDx] = tol[kDy] = settings.abs_tol_sway_m;
     tol[kDvx] = tol[kDvy] = settings.abs_tol_sway_rate_m_s;
+    if (erk_) {
+      // One-step: no nonlinear solver, and a reset (at a jump) keeps nothing but the state.
+      cv_->erk = true;
+      cv_->mem = ERKStepCreate(cvRhs, 0.0, cv_->y, cv_->ctx);
+      if (cv_->mem == nullptr) throw std::runtime_error("ARKODE: ERKStepCreate failed");
+      cvCheck(ERKStepSetErrHandlerFn(cv_->mem, cvErrHandler, &cv_->last_error),
+              "ERKStepSetErrHandlerFn");
+      cvCheck(ERKStepSetUserData(cv_->mem, this), "ERKStepSetUserData");
+      cvCheck(ERKStepSVtolerances(cv_->mem, settings.rel_tol, cv_->abstol), "ERKStepSVtolerances");
+      cvCheck(ERKStepSetOrder(cv_->mem, 3), "ERKStepSetOrder");
+      cvCheck(ERKStepSetMaxNumSteps(cv_->mem, settings.max_steps), "ERKStepSetMaxNumSteps");
+      if (settings.init_step_s > 0.0)
+        cvCheck(ERKStepSetInitStep(cv_->mem, settings.init_step_s), "ERKStepSetInitStep");
+      return;
+    }
     cv_->mem = CVodeCreate(CV_ADAMS, cv_->ctx);
     if (cv_->mem == nullptr) throw std::runtime_error("CVODE: CVodeCreate failed");
     cvCheck(CVodeSetErrHandlerFn(cv_->mem, cvErrHandler, &cv_->last_error), "CVodeSetErrHandlerFn");
@@ -135,9 +167,10 @@ DriveOde::~DriveOde() = default;
 
 void DriveOde::cvCheck(int flag, const char* what) const {
   if (flag >= 0) return;
-  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS 6
-  std::string text =
-      std::string("CVODE: ") + what + " failed with " + name + " (" + std::to_string(flag) + ")";
+  char* name = erk_ ? ERKStepGetReturnFlagName(flag)
+                    : CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS 6
+  std::string text = std::string(erk_ ? "ARKODE: " : "CVODE: ") + what + " failed with " + name +
+                     " (" + std::to_string(flag) + ")";
   std::free(name);
   const std::string detail = std::exchange(cv_->last_error, {});
   if (!detail.empty()) text += ": " + detail;
@@ -175,7 +208,10 @@ void DriveOde::restart() {
   }
   std::copy(y_.begin(), y_.end(), N_VGetArrayPointer(cv_->y));
   before_ = stats();
-  cvCheck(CVodeReInit(cv_->mem, t_s_, cv_->y), "CVodeReInit");
+  if (erk_)
+    cvCheck(ERKStepReset(cv_->mem, t_s_, cv_->y), "ERKStepReset");
+  else
+    cvCheck(CVodeReInit(cv_->mem, t_s_, cv_->y), "CVodeReInit");
   need_restart_ = false;
   ++reinits_;
 }
@@ -186,9 +222,14 @@ void DriveOde::advance(double t_end_s) {
     need_restart_ = true;
   }
   if (need_restart_) restart();
-  cvCheck(CVodeSetStopTime(cv_->mem, t_end_s), "CVodeSetStopTime");
   sunrealtype t_reached = t_s_;
-  cvCheck(CVode(cv_->mem, t_end_s, cv_->y, &t_reached, CV_NORMAL), "CVode");
+  if (erk_) {
+    cvCheck(ERKStepSetStopTime(cv_->mem, t_end_s), "ERKStepSetStopTime");
+    cvCheck(ERKStepEvolve(cv_->mem, t_end_s, cv_->y, &t_reached, ARK_NORMAL), "ERKStepEvolve");
+  } else {
+    cvCheck(CVodeSetStopTime(cv_->mem, t_end_s), "CVodeSetStopTime");
+    cvCheck(CVode(cv_->mem, t_end_s, cv_->y, &t_reached, CV_NORMAL), "CVode");
+  }
   const double* y = N_VGetArrayPointer(cv_->y);
   std::copy(y, y + kSize, y_.begin());
   t_s_ = t_end_s;
@@ -204,6 +245,14 @@ void DriveOde::stopAt(double t_s) {
 
 DriveOdeStats DriveOde::stats() const {
   DriveOdeStats s;
+  if (erk_) {
+    // ERKStepReset keeps its counters, so they are totals already.
+    cvCheck(ERKStepGetNumSteps(cv_->mem, &s.steps), "ERKStepGetNumSteps");
+    cvCheck(ERKStepGetNumRhsEvals(cv_->mem, &s.rhs_evals), "ERKStepGetNumRhsEvals");
+    cvCheck(ERKStepGetNumErrTestFails(cv_->mem, &s.error_test_fails), "ERKStepGetNumErrTestFails");
+    s.reinits = reinits_;
+    return s;
+  }
   cvCheck(CVodeGetNumSteps(cv_->mem, &s.steps), "CVodeGetNumSteps");
   cvCheck(CVodeGetNumRhsEvals(cv_->mem, &s.rhs_evals), "CVodeGetNumRhsEvals");
   cvCheck(CVodeGetNumErrTestFails(cv_->mem, &s.error_test_fails), "CVodeGetNumErrTestFails");

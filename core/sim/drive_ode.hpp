@@ -24,13 +24,19 @@ struct DriveOdeStats {
   long steps = 0;              // accepted internal steps
   long rhs_evals = 0;          // right-hand-side calls, cvHin's included
   long error_test_fails = 0;   // rejected step attempts
-  long nonlin_iters = 0;       // fixed-point iterations
+  long nonlin_iters = 0;       // fixed-point iterations (CVODE; 0 for the explicit ERK)
   long nonlin_conv_fails = 0;  // fixed-point failures (the step is retried smaller)
   long reinits = 0;
 };
 
+// CVODE's variable-order Adams method (the simulator's), or ARKODE's third-order explicit
+// Runge-Kutta pair (ERKStep, Bogacki-Shampine 3(2)), a one-step method: a restart costs it no
+// order ramp (drive_ode.cpp has the measurements).
+enum class DriveIntegrator { CvodeAdams, ArkodeErk3 };
+
 // Integrator settings; the defaults are what the simulator uses (see drive_ode.cpp for why).
 struct DriveOdeSettings {
+  DriveIntegrator integrator = DriveIntegrator::CvodeAdams;
   double rel_tol = 1e-5;
   double abs_tol_speed_rad_s = 1e-5;
   double abs_tol_angle_rad = 1e-6;
@@ -83,7 +89,7 @@ class DriveOde {
   // Throws std::runtime_error naming `what`, the flag and CVODE's message if flag < 0.
   void cvCheck(int flag, const char* what) const;
 
-  struct Cvode;  // SUNDIALS handles
+  struct Cvode;  // SUNDIALS handles (CVODE's or ARKODE ERKStep's)
   std::unique_ptr<Cvode> cv_;
   DriveInputs in_;
   std::array<double, kSize> y_{};
@@ -91,6 +97,7 @@ class DriveOde {
   double t_s_ = 0.0;
   bool need_restart_ = false;
   bool restart_on_jumps_ = true;
+  bool erk_ = false;  // ARKODE ERKStep instead of CVODE
   // Parameters.
   double tau_s_[2] = {0.05, 0.05};
   double max_speed_rad_s_ = 0.0, max_accel_rad_s2_ = 0.0;
