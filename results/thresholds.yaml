@@ -17,8 +17,9 @@ metrics:
   # The lidar map along the route (mapping.enabled in ci.yaml): issue 4's bar is 0.97.
   map_accuracy: {mean_min: 0.97, max_decrease_pct: 1}
   # The head camera (robot.sensors.camera.enabled in ci.yaml): no false detections, blocks
-  # localised within the issue's 5 cm, and the seven blocks along the route mapped.
+  # localised within 5 cm, and the six yellow blocks along the route mapped (the honey jars and
+  # the green cube the route passes are distractors: detections_fp stays 0).
   detections_fp: {mean_max: 0}
   detections_fn: {mean_max: 5}
   block_loc_err_mean_m: {mean_max: 0.05, max_increase_pct: 25}
-  blocks_mapped: {median_min: 7}
+  blocks_mapped: {median_min: 6}

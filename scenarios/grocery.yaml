@@ -1,5 +1,5 @@
-# The seed's grocery store (facts.md, "The seed's store", taken from the seed project's Webots
-# world): the built-in default scenario, compiled into the tool; `aislebench run` alone uses it.
+# The seed's grocery store, object for object as the seed project's Webots world file has it: the
+# built-in default scenario, compiled into the tool; `aislebench run` alone uses it.
 # World frame: x along the aisles, y across, z up; metres, radians, seconds.
 name: grocery
 seed: 1
@@ -40,9 +40,10 @@ world:
   # The table near the west wall: 5 m along y, 0.5 m along x, 1 m high.
   tables:
     - {name: table, center_m: [-13.74, 0], size_m: [0.5, 5], yaw_rad: 0, height_m: 1}
-  # The 12 reachable yellow target blocks, 0.07 m cubes, centres as in the seed's world file
-  # (z 0.575 = lower board, 1.075 = upper board). The file's 13th block, on the floor outside
-  # the south wall at (11.547, -8.506, 0.035), cannot be reached and is left out.
+  # The 10 yellow target blocks of the seed's world file: 0.07 m cubes, base and emissive colour
+  # (1, 1, 0), centres as in the file (z 0.575 = lower board, 1.075 = upper board). The file's
+  # eleventh yellow block lies on the floor outside the south wall at (11.547, -8.506, 0.035):
+  # it cannot be reached and is left out.
   blocks:
     - {center_m: [2.620, 3.589, 0.575], size_m: 0.07}
     - {center_m: [3.505, 3.589, 1.075], size_m: 0.07}
@@ -50,123 +51,180 @@ world:
     - {center_m: [-1.330, -4.053, 0.575], size_m: 0.07}
     - {center_m: [2.341, -3.533, 0.575], size_m: 0.07}
     - {center_m: [4.401, -3.533, 1.075], size_m: 0.07}
-    - {center_m: [-0.865, 0.361, 0.575], size_m: 0.07}
     - {center_m: [-2.773, 0.310, 0.575], size_m: 0.07}
     - {center_m: [0.777, 0.370, 0.575], size_m: 0.07}
     - {center_m: [-2.665, 0.200, 1.075], size_m: 0.07}
     - {center_m: [-3.261, 3.630, 1.075], size_m: 0.07}
-    - {center_m: [5.680, 7.160, 1.075], size_m: 0.07}
-  # Distractors the camera sees but must not pick: the seed's store has oranges, beer bottles,
-  # biscuit boxes, cans, honey jars and jam jars on the boards. Their exact poses are not in
-  # facts.md, so these stand between the 0.5 m block slots (x = -3 + 0.5 k), in the middle of each
-  # unit's front half, on both boards, at least 5 cm clear of every block. Sizes are typical
-  # packages (axis-aligned bounding boxes); colours are linear RGB in 0..1. The honey jars are
-  # amber and near-yellow but outside the seed's yellow test (G < 210/255, B > 30/255), so a
-  # detector that accepts them is wrong.
+  # Every other object of the seed's world file, at its pose, as axis-aligned bounding boxes;
+  # colours are linear RGB in 0..1. Where the file gives no size the object is a Webots PROTO and
+  # its documented shape is used (R2022b, z up): BeerBottle 0.06 x 0.232 m standing on its
+  # origin, Orange a sphere of radius 0.05 centred on its origin (5 cm above the board), Can
+  # 0.062 x 0.122 m centred, BiscuitBox 0.08 x 0.24 x 0.04 m stood on end (0.24 m tall, its
+  # centre 0.12 m above the board). Colours the file does not give (textured PROTOs) are the
+  # PROTOs' own recognition colours where they have one (BiscuitBox (0.92, 0.76, 0.3), Can
+  # (0.667, 0, 0)) and else the texture's dominant colour: the Heineken bottle's green glass
+  # (0.1, 0.25, 0), the file's own colour for its plain beer bottles; orange (1, 0.5, 0.05);
+  # a red cereal box (0.8, 0.25, 0.1); red jam (0.55, 0.05, 0.12).
+  # The honey jars are the HoneyJar PROTO's colour (0.839, 0.573, 0.106): yellow-orange, hue 38
+  # degrees, green 146/255, outside the seed's yellow test (G < 210) and the HSV detector's hue
+  # band (54..66 degrees), so a detector that accepts them is wrong. Two 0.07 m cubes on the
+  # boards are green (0, 1, 0): distractors of a target's size and shape.
   items:
-    # north_wall
-    - {kind: orange, center_m: [-3, 7.165, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [-0.5, 7.165, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [2, 7.165, 0.601], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [4.5, 7.165, 0.655], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [7, 7.165, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [9.5, 7.165, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: honey_jar, center_m: [-1.5, 7.165, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [1, 7.165, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: orange, center_m: [6, 7.165, 1.08], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [8.5, 7.165, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [11, 7.165, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    # north_island_n
-    - {kind: can, center_m: [-2, 4.325, 0.601], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [0.5, 4.325, 0.655], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [3, 4.325, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [5.5, 4.325, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [8, 4.325, 0.67], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [10.5, 4.325, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: honey_jar, center_m: [-3, 4.325, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [-0.5, 4.325, 1.17], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [2, 4.325, 1.08], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [4.5, 4.325, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [7, 4.325, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [9.5, 4.325, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    # north_island_s
-    - {kind: honey_jar, center_m: [-1, 3.575, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [1.5, 3.575, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [4, 3.575, 0.67], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [6.5, 3.575, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [9, 3.575, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: orange, center_m: [-2, 3.575, 1.08], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [0.5, 3.575, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [3, 3.575, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [5.5, 3.575, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [8, 3.575, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [10.5, 3.575, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    # middle_island_n
-    - {kind: honey_jar, center_m: [-2.5, 0.375, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [0, 0.375, 0.67], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [2.5, 0.375, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [5, 0.375, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [7.5, 0.375, 0.601], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [10, 0.375, 0.655], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: can, center_m: [-1, 0.375, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [1.5, 0.375, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [4, 0.375, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [6.5, 0.375, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [9, 0.375, 1.17], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    # middle_island_s
-    - {kind: orange, center_m: [-1.5, -0.375, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [1, -0.375, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [3.5, -0.375, 0.601], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [6, -0.375, 0.655], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [8.5, -0.375, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [11, -0.375, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: beer_bottle, center_m: [-2.5, -0.375, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [0, -0.375, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [2.5, -0.375, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [5, -0.375, 1.17], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [7.5, -0.375, 1.08], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [10, -0.375, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    # south_island_n
-    - {kind: jam_jar, center_m: [-3, -3.575, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [-0.5, -3.575, 0.601], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [2, -3.575, 0.655], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [4.5, -3.575, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [7, -3.575, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [9.5, -3.575, 0.67], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: honey_jar, center_m: [-1.5, -3.575, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [1, -3.575, 1.17], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [3.5, -3.575, 1.08], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [6, -3.575, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [8.5, -3.575, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [11, -3.575, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    # south_island_s
-    - {kind: beer_bottle, center_m: [-2, -4.325, 0.655], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [0.5, -4.325, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [3, -4.325, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [5.5, -4.325, 0.67], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [8, -4.325, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [10.5, -4.325, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: biscuit_box, center_m: [-3, -4.325, 1.17], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [-0.5, -4.325, 1.08], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [2, -4.325, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [4.5, -4.325, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [7, -4.325, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [9.5, -4.325, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    # south_wall
-    - {kind: honey_jar, center_m: [-1, -7.165, 0.595], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [1.5, -7.165, 0.67], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
-    - {kind: orange, center_m: [4, -7.165, 0.58], size_m: [0.08, 0.08, 0.08], color_rgb: [1, 0.55, 0.05]}
-    - {kind: jam_jar, center_m: [6.5, -7.165, 0.585], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [9, -7.165, 0.601], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: jam_jar, center_m: [-2, -7.165, 1.085], size_m: [0.075, 0.075, 0.09], color_rgb: [0.55, 0.05, 0.12]}
-    - {kind: can, center_m: [0.5, -7.165, 1.101], size_m: [0.066, 0.066, 0.122], color_rgb: [0.75, 0.76, 0.8]}
-    - {kind: beer_bottle, center_m: [3, -7.165, 1.155], size_m: [0.065, 0.065, 0.23], color_rgb: [0.45, 0.26, 0.05]}
-    - {kind: honey_jar, center_m: [5.5, -7.165, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.9, 0.78, 0.14]}
-    - {kind: honey_jar, center_m: [8, -7.165, 1.095], size_m: [0.08, 0.08, 0.11], color_rgb: [0.93, 0.72, 0.1]}
-    - {kind: biscuit_box, center_m: [10.5, -7.165, 1.17], size_m: [0.2, 0.06, 0.26], color_rgb: [0.8, 0.15, 0.12]}
+    # beer_bottle x32
+    - {kind: beer_bottle, center_m: [-3, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-2.68, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-2.36, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-2.03, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.98, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [3.3, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [3.62, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [3.95, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-3, 3.61, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-2.68, 3.61, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-2.36, 3.61, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [-2.03, 3.61, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.06, 3.61, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.38, 3.61, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.7, 3.61, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [3.03, 3.61, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.06, 7.21, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.38, 7.21, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [2.7, 7.21, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [3.03, 7.21, 0.146], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [7.56, 7.21, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [7.88, 7.21, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [8.2, 7.21, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [8.53, 7.21, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [9.3, -7.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [9.62, -7.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [9.94, -7.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [10.27, -7.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [7, -7.3, 1.156], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [7.32, -7.3, 1.156], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [7.64, -7.3, 1.156], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    - {kind: beer_bottle, center_m: [7.97, -7.3, 1.156], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
+    # orange x4
+    - {kind: orange, center_m: [-0.3, -0.3, 0.59], size_m: [0.1, 0.1, 0.1], color_rgb: [1, 0.5, 0.05]}
+    - {kind: orange, center_m: [0.32, -0.3, 0.59], size_m: [0.1, 0.1, 0.1], color_rgb: [1, 0.5, 0.05]}
+    - {kind: orange, center_m: [0.93, -0.3, 0.59], size_m: [0.1, 0.1, 0.1], color_rgb: [1, 0.5, 0.05]}
+    - {kind: orange, center_m: [1.57, -0.3, 0.59], size_m: [0.1, 0.1, 0.1], color_rgb: [1, 0.5, 0.05]}
+    # biscuit_box x8
+    - {kind: biscuit_box, center_m: [-3.11, -0.31, 0.15], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [-2.744, -0.31, 0.15], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [-2.429, -0.31, 0.15], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [-0.59, -0.31, 0.15], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [10.24, -0.3, 0.66], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [9.63, -0.3, 0.66], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [9.11, -0.3, 0.66], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    - {kind: biscuit_box, center_m: [8.65, -0.3, 0.66], size_m: [0.08, 0.04, 0.24], color_rgb: [0.92, 0.76, 0.3]}
+    # can x4
+    - {kind: can, center_m: [7.69, 0.3, 0.601], size_m: [0.062, 0.062, 0.122], color_rgb: [0.666667, 0, 0]}
+    - {kind: can, center_m: [8.09, 0.3, 0.601], size_m: [0.062, 0.062, 0.122], color_rgb: [0.666667, 0, 0]}
+    - {kind: can, center_m: [8.57, 0.3, 0.601], size_m: [0.062, 0.062, 0.122], color_rgb: [0.666667, 0, 0]}
+    - {kind: can, center_m: [9.04, 0.3, 0.601], size_m: [0.062, 0.062, 0.122], color_rgb: [0.666667, 0, 0]}
+    # cereal_box x54
+    - {kind: cereal_box, center_m: [-2.35, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.92, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.45, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-0.933, 0.295, 0.69], size_m: [0.106, 0.209, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-0.42, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [5.3, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [5.82, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [6.51, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [7.17, 0.3, 0.69], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [1.37, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [1.8, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [2.27, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [2.8, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [3.3, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [9.02, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [9.54, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [10.23, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [10.89, -3.72, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-3.25, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-2.82, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-2.35, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.82, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.32, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [4.4, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [4.92, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [5.61, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [6.27, -7.17, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-3.25, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-2.824, -0.32, 0.18], size_m: [0.081, 0.201, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-2.349, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.82, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.32, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [4.4, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [4.92, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [5.61, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [6.27, -0.32, 0.18], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-0.2, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [0.23, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [0.7, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [1.23, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [1.73, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [7.45, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [7.97, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [8.66, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [9.32, 3.58, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-3.3, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-2.87, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-2.4, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.87, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [-1.37, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [4.35, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [4.87, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [5.56, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    - {kind: cereal_box, center_m: [6.22, 7.24, 1.19], size_m: [0.08, 0.2, 0.3], color_rgb: [0.8, 0.25, 0.1]}
+    # honey_jar x10
+    - {kind: honey_jar, center_m: [-3.1, -0.37, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [-2.74, -0.37, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [-2.42, -0.37, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [-1.74, -0.37, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [-2.09, -0.37, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [-0.1, 3.63, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [0.26, 3.63, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [0.58, 3.63, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [1.26, 3.63, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    - {kind: honey_jar, center_m: [0.91, 3.63, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.839216, 0.572549, 0.105882]}
+    # jam_jar x30
+    - {kind: jam_jar, center_m: [3.16, 0.3, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [3.51, 0.3, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [2.6, 0.3, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [2.11, 0.3, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [1.54, 0.3, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [2.13, 0.3, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [1.55, 0.3, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [2.57, 0.3, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [3.15, 0.3, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [3.53, 0.3, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [3.5, 0.3, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [3.13, 0.3, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [2.56, 0.3, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [2.05, 0.3, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [1.46, 0.3, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [11.11, 4.34, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [11.46, 4.34, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [10.55, 4.34, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [10.06, 4.34, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [9.49, 4.34, 0.597], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [10.08, 4.34, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [9.5, 4.34, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [10.52, 4.34, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [11.1, 4.34, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [11.48, 4.34, 1.097], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [11.45, 4.34, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [11.08, 4.34, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [10.51, 4.34, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [10, 4.34, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    - {kind: jam_jar, center_m: [9.41, 4.34, 0.087], size_m: [0.09, 0.09, 0.115], color_rgb: [0.55, 0.05, 0.12]}
+    # green_cube x2
+    - {kind: green_cube, center_m: [-0.865, 0.361, 0.575], size_m: [0.07, 0.07, 0.07], color_rgb: [0, 1, 0]}
+    - {kind: green_cube, center_m: [5.68, 7.16, 1.075], size_m: [0.07, 0.07, 0.07], color_rgb: [0, 1, 0]}
 
 robot:
-  # Start pose in the world (facts.md): in the open space west of the shelves, facing +x.
+  # Start pose in the world file: in the open space west of the shelves, facing +x.
   start: {x_m: -5.0, y_m: 0.0, yaw_rad: 0.0}
   noise:
     enabled: true  # master switch for every injected noise source

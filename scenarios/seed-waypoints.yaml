@@ -10,8 +10,8 @@ episodes: 50
 
 robot:
   base:
-    # The Webots TIAGo's effective wheel separation is 1.089 x the nominal 0.4044 m (facts.md:
-    # the ROS 2 driver needs that multiplier for good odometry).
+    # The Webots TIAGo's effective wheel separation is 1.089 x the nominal 0.4044 m (the
+    # ROS 2 Webots driver needs that multiplier for good odometry).
     track_scale: 1.089
   wheels:
     tau_left_s: 0.6  # "one would take nearly six times as long as the other"

@@ -33,8 +33,8 @@ TEST(E2eAutonomous, OneEpisodeCollectsBlocksWithScoredPlans) {
   // Seed-fixed, so these are exact for this build; the bounds leave room for behaviour changes
   // that keep the mission working (the 50-seed figures are in the issue notes).
   EXPECT_GE(num("blocks_collected"), 8.0);
-  EXPECT_EQ(num("blocks_total"), 12.0);
-  EXPECT_GE(num("blocks_mapped"), 11.0);
+  EXPECT_EQ(num("blocks_total"), 10.0);
+  EXPECT_GE(num("blocks_mapped"), 9.0);
   EXPECT_GE(num("map_coverage"), 0.95);
   EXPECT_GE(num("map_accuracy"), 0.97);
   const double plans = num("plans");

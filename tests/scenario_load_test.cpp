@@ -21,7 +21,7 @@ TEST(ScenarioLoad, BuiltinStoreIsTheSeedsStore) {
   EXPECT_EQ(s.name, "grocery");
   EXPECT_EQ(s.seed, 1u);
   EXPECT_EQ(s.episodes, 8);
-  EXPECT_EQ(s.world.blocks.size(), 12u);
+  EXPECT_EQ(s.world.blocks.size(), 10u);
   EXPECT_EQ(s.world.shelves.size(), 8u);
   EXPECT_EQ(s.world.walls.size(), 4u);
   EXPECT_EQ(s.world.tables.size(), 1u);
@@ -118,7 +118,7 @@ TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   EXPECT_TRUE(ci.configs[0].robot.camera.enabled);
   EXPECT_TRUE(ci.configs[0].mapping.enabled);
   EXPECT_FALSE(loadScenario("").configs[0].robot.camera.enabled);  // off in the store itself
-  EXPECT_EQ(ci.configs[0].world.blocks.size(), 12u);
+  EXPECT_EQ(ci.configs[0].world.blocks.size(), 10u);
   EXPECT_EQ(ci.configs[0].name, "grocery-ci");
   EXPECT_EQ(ci.digest, loadScenario("").digest);  // same task as the store
 }

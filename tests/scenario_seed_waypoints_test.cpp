@@ -19,7 +19,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   const Scenario& s = set.configs.front();
   EXPECT_EQ(s.name, "seed-waypoints");
   EXPECT_EQ(s.episodes, 50);
-  EXPECT_EQ(s.world.blocks.size(), 12u);  // the seed's store
+  EXPECT_EQ(s.world.blocks.size(), 10u);  // the seed's store
   EXPECT_EQ(s.mission.strategy, MissionKind::Waypoints);
   ASSERT_EQ(s.mission.waypoints.size(), 9u);
   // The seed's actions (facts.md); its ninth waypoint has none, a plain turn.
