@@ -1,5 +1,5 @@
-// The Webots importer on hand-written .wbt worlds: one modelled on the seed's store (facts.md,
-// "The seed's store") compared with the built-in grocery scenario, and small worlds for
+// The Webots importer on hand-written .wbt worlds: one modelled on the seed's store compared
+// with the built-in grocery scenario, and small worlds for
 // DEF/USE, hidden fields, nested transforms, Cabinet boards, reachability and syntax errors.
 #include <gtest/gtest.h>
 
@@ -17,11 +17,12 @@ namespace ab {
 namespace {
 
 // A yellow 7 cm block as the seed's world writes it (PBR base and emissive colour 1 1 0).
-std::string block(double x, double y, double z) {
+std::string block(double x, double y, double z, const std::string& rgb = "1 1 0") {
   return "Solid {\n  translation " + std::to_string(x) + " " + std::to_string(y) + " " +
          std::to_string(z) +
-         "\n  children [\n    Shape {\n      appearance PBRAppearance { baseColor 1 1 0 "
-         "emissiveColor 1 1 0 roughness 0.5 }\n      geometry Box { size 0.07 0.07 0.07 }\n    }\n"
+         "\n  children [\n    Shape {\n      appearance PBRAppearance { baseColor " + rgb +
+         " emissiveColor " + rgb +
+         " roughness 0.5 }\n      geometry Box { size 0.07 0.07 0.07 }\n    }\n"
          "  ]\n  name \"target\"\n  boundingObject Box { size 0.07 0.07 0.07 }\n"
          "  hidden linearVelocity_0 0 0 0\n}\n";
 }
@@ -71,7 +72,9 @@ std::string seedStoreWorld() {
       {-0.865, 0.361, 0.575},  {-2.773, 0.310, 0.575}, {0.777, 0.370, 0.575},
       {-2.665, 0.200, 1.075},  {-3.261, 3.630, 1.075}, {5.680, 7.160, 1.075},
       {11.547, -8.506, 0.035}};  // the last one: on the floor outside the south wall
-  for (const auto& b : blocks) w += block(b[0], b[1], b[2]);
+  // The seventh and twelfth cubes are green in the seed's file: distractors, not targets.
+  for (int i = 0; i < 13; ++i)
+    w += block(blocks[i][0], blocks[i][1], blocks[i][2], i == 6 || i == 11 ? "0 1 0" : "1 1 0");
   // Distractors: a PROTO the importer does not model, and an amber box that is not yellow.
   w += "Orange {\n  translation -3 7.165 0.58\n}\n";
   w += "Solid {\n  translation -1.5 7.165 1.095\n  children [\n    Shape {\n      appearance "
@@ -134,21 +137,29 @@ TEST(WebotsSeedStore, MatchesTheBuiltinGroceryStore) {
   EXPECT_EQ(in.unreachable[0].reason, "outside the walls");
   EXPECT_NEAR(in.unreachable[0].block.center_m[1], -8.506, 1e-9);
 
-  ASSERT_EQ(w.items.size(), 1u);  // the amber box; the robot's own boxes are not store objects
-  EXPECT_EQ(w.items[0].kind, "honey jar");
+  // The two green cubes, the Orange PROTO (a 0.1 m sphere centred on its origin) and the amber
+  // box; the robot's own boxes are not store objects.
+  ASSERT_EQ(w.items.size(), 4u);
+  EXPECT_EQ(w.items[0].kind, "target");
+  EXPECT_EQ(w.items[0].color_rgb, (Vec3{0, 1, 0}));
+  EXPECT_NEAR(w.items[1].center_m[0], 5.680, 1e-9);
+  EXPECT_EQ(w.items[2].kind, "orange");
+  EXPECT_NEAR(w.items[2].size_m[2], 0.1, 1e-12);
+  EXPECT_NEAR(w.items[2].center_m[2], 0.58, 1e-12);
+  EXPECT_EQ(w.items[3].kind, "honey jar");
   EXPECT_TRUE(in.has_robot);
   EXPECT_EQ(in.robot_type, "TiagoSteel");
   EXPECT_NEAR(in.robot_start.x_m, -5, 1e-12);
   EXPECT_NEAR(in.robot_start.y_m, 0, 1e-12);
   EXPECT_NEAR(in.robot_start.yaw_rad, 0, 1e-12);
   const std::map<std::string, int> skipped = {
-      {"Orange", 1}, {"TexturedBackground", 1}, {"Viewpoint", 1}, {"WorldInfo", 1}};
+      {"TexturedBackground", 1}, {"Viewpoint", 1}, {"WorldInfo", 1}};
   EXPECT_EQ(in.skipped, skipped);
 
   // The YAML loads and carries the same store.
   const std::string yaml = webotsScenarioYaml(in, "seed", "seed.wbt");
   const Scenario s = loadScenarioText(yaml, "seed.yaml").configs[0];
-  EXPECT_EQ(s.world.blocks.size(), 12u);
+  EXPECT_EQ(s.world.blocks.size(), 10u);
   EXPECT_EQ(s.world.shelves.size(), 8u);
   EXPECT_NEAR(s.robot.start.x_m, -5, 1e-12);
   EXPECT_NE(yaml.find("outside the walls"), std::string::npos);

@@ -30,8 +30,12 @@ int importWebots(const std::string& world_path, const std::string& output) {
             << w.shelves.size() << " shelf units, " << w.tables.size() << " tables/obstacles, "
             << w.blocks.size() << " target blocks, " << w.items.size() << " items";
   int skipped = 0;
-  for (const auto& [type, count] : imported.skipped) skipped += count;
-  std::cerr << "; skipped " << skipped << " nodes of unknown types";
+  std::string by_type;
+  for (const auto& [type, count] : imported.skipped) {
+    skipped += count;
+    by_type += (by_type.empty() ? "" : ", ") + type + " x" + std::to_string(count);
+  }
+  std::cerr << "; skipped " << skipped << " nodes" << (by_type.empty() ? "" : " (" + by_type + ")");
   if (!imported.unreachable.empty())
     std::cerr << "; " << imported.unreachable.size()
               << " unreachable targets left out (listed in the file's header)";

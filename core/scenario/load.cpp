@@ -121,10 +121,12 @@ YAML::Node fileTree(const std::string& text, const std::string& source, ParseSta
   std::filesystem::path path = base.Scalar();
   const bool from_file = source.empty() || source[0] != '<';
   if (path.is_relative() && from_file) path = std::filesystem::path(source).parent_path() / path;
-  const std::string base_file = path.lexically_normal().string();
+  // `base: builtin` is the compiled-in store (what imported Webots worlds build on).
+  const bool builtin = base.Scalar() == "builtin";
+  const std::string base_file = builtin ? "<built-in grocery>" : path.lexically_normal().string();
   std::string base_text;
   try {
-    base_text = readFile(base_file);
+    base_text = builtin ? std::string(builtinGroceryYaml()) : readFile(base_file);
   } catch (const InputError& e) {
     r.fail(base, "base", e.what());
   }

@@ -34,7 +34,8 @@ struct LoadOptions {
 //
 // Order of resolution: the file (with its `base: other.yaml` chain merged in: keys the file does
 // not set come from the base, maps merge key by key, lists and `matrix` are replaced whole; a
-// relative base path is relative to the including file), then the --set overrides in order, then
+// relative base path is relative to the including file; `base: builtin` is the compiled-in
+// store), then the --set overrides in order, then
 // each matrix combination (configurations in the cartesian product in file order, last key
 // fastest), then --seed / -n. Each configuration is then parsed and validated on its own.
 //

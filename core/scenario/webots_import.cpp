@@ -1,6 +1,9 @@
-// The .wbt -> World conversion; see webots_import.hpp. Geometry of the Webots PROTOs (R2023):
-// Wall and Table boxes stand on their translation; a Cabinet's back is at its local x = 0, its
-// open front faces local +x, its width (columns) runs along local y and its height along z.
+// The .wbt -> World conversion; see webots_import.hpp. Every node's translation and full
+// axis-angle rotation (and a Transform's scale) compose down the tree; boxes, walls and bounding
+// primitives become world-axis extents (webots_extent.hpp). Geometry of the Webots PROTOs
+// (R2022b): Wall and Table boxes stand on their translation; a Cabinet's back is at its local
+// x = 0, its open front faces local +x, its width (columns) runs along local y and its height
+// along z; the object PROTOs are in webots_objects.hpp.
 #include "core/scenario/webots_import.hpp"
 
 #include <Eigen/Geometry>
@@ -12,19 +15,36 @@
 #include <optional>
 
 #include "core/robot/input_error.hpp"
+#include "core/scenario/webots_extent.hpp"
+#include "core/scenario/webots_objects.hpp"
 #include "core/scenario/webots_parser.hpp"
 
 namespace ab {
 namespace {
 
-using Eigen::Isometry3d;
+using Eigen::Affine3d;
 using Eigen::Vector3d;
 
 // A tree of DEF/USE copies can grow exponentially; real worlds stay far below this.
 constexpr std::size_t kMaxVisits = 2'000'000;
-// Slack for "stands on a board" and "inside the unit's footprint".
+// Slack for "stands on a board", "stands on the floor" and "inside the unit's footprint".
 constexpr double kBoardTolerance_m = 0.02;
 constexpr double kFootprintTolerance_m = 0.01;
+// A yellow Solid larger than this is not a pickable block (a yellow wall or crate).
+constexpr double kMaxTargetSize_m = 0.2;
+
+// Axis permutations written with rounded numbers (Webots' converter writes the y-up to z-up
+// turn as -0.577 -0.577 -0.577 -2.094) are made exact, so converted walls keep their sizes.
+constexpr double kSnap = 2e-3;
+Eigen::Matrix3d snapped(const Eigen::Matrix3d& r) {
+  Eigen::Matrix3d s = r;
+  for (int i = 0; i < 9; ++i) {
+    const double v = std::round(r(i));
+    if (std::abs(r(i) - v) > kSnap) return r;
+    s(i) = v;
+  }
+  return s;
+}
 
 double wrapPi(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);
@@ -36,19 +56,6 @@ double wrapHalfTurn(double a) {
   a = std::remainder(a, std::numbers::pi);
   return a <= -std::numbers::pi / 2 ? a + std::numbers::pi : a;
 }
-
-double yawOf(const Isometry3d& t) {
-  const Eigen::Matrix3d r = t.rotation();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
-struct FoundBox {
-  Vec3 center{};
-  Vec3 size{};
-  double yaw_rad = 0.0;
-  Vec3 color{};
-  std::string name;
-};
 
 // "Shelf (column, row, column span, row span)": a horizontal board when the row span is 0 and
 // the column span is not. Its top is half an inner thickness above the bottom of `row` (whose
@@ -84,6 +91,13 @@ std::optional<double> boardTop(const std::string& entry, const std::vector<doubl
   return below + outer + 0.5 * inner;
 }
 
+// One store object found in the world: its world extent, colour and name.
+struct FoundObject {
+  Extent extent;
+  Vec3 color{};
+  std::string name;
+};
+
 class Importer {
  public:
   Importer(const WbtDocument& doc, const std::string& source) : doc_(doc), source_(source) {}
@@ -92,8 +106,8 @@ class Importer {
     out_.header = doc_.header;
     out_.nodes = doc_.node_count;
     out_.externprotos = doc_.externprotos.size();
-    for (const WbtNode* n : doc_.roots) visit(*n, Isometry3d::Identity(), "");
-    classifyBoxes();
+    for (const WbtNode* n : doc_.roots) visit(*n, Affine3d::Identity());
+    classify();
     return std::move(out_);
   }
 
@@ -127,7 +141,7 @@ class Importer {
     return v->numbers;
   }
 
-  Vec3 positive3(const WbtNode& n, const std::string& field, Vec3 fallback) const {
+  Vector3d positive3(const WbtNode& n, const std::string& field, Vector3d fallback) const {
     const std::vector<double> v = numbers(n, field, 3, {fallback[0], fallback[1], fallback[2]});
     if (v[0] <= 0.0 || v[1] <= 0.0 || v[2] <= 0.0) fail(n, field, "sizes must be positive");
     return {v[0], v[1], v[2]};
@@ -137,6 +151,12 @@ class Importer {
     const double v = numbers(n, field, 1, {fallback})[0];
     if (v <= 0.0) fail(n, field, "must be positive");
     return v;
+  }
+
+  std::optional<Vec3> color(const WbtNode& n, const std::string& field) const {
+    if (!n.field(field)) return std::nullopt;
+    const std::vector<double> c = numbers(n, field, 3, {1, 1, 1});
+    return Vec3{std::clamp(c[0], 0.0, 1.0), std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0)};
   }
 
   std::string text(const WbtNode& n, const std::string& field, std::string fallback) const {
@@ -149,156 +169,247 @@ class Importer {
     return v && !v->nodes.empty() ? v->nodes.front() : nullptr;
   }
 
-  // translation + rotation (axis x y z, angle) of a node, relative to its parent.
-  Isometry3d local(const WbtNode& n) const {
+  // translation, rotation (axis x y z, angle) and, for Transform, scale, relative to the parent.
+  Affine3d local(const WbtNode& n) const {
     const std::vector<double> t = numbers(n, "translation", 3, {0, 0, 0});
     const std::vector<double> r = numbers(n, "rotation", 4, {0, 0, 1, 0});
-    Isometry3d pose = Isometry3d::Identity();
+    Affine3d pose = Affine3d::Identity();
     pose.translate(Vector3d(t[0], t[1], t[2]));
     const Vector3d axis(r[0], r[1], r[2]);
     if (axis.norm() > 0.0)
-      pose.rotate(Eigen::AngleAxisd(r[3], axis.normalized()));
+      pose.rotate(snapped(Eigen::AngleAxisd(r[3], axis.normalized()).toRotationMatrix()));
     else if (r[3] != 0.0)
       fail(n, "rotation", "the rotation axis has length zero");
+    if (n.type == "Transform" && n.field("scale")) pose.scale(positive3(n, "scale", {1, 1, 1}));
     return pose;
   }
 
   static bool isRobot(const std::string& type) {
     return type == "Robot" || type.starts_with("Tiago") || type.starts_with("TIAGo");
   }
+  static bool isGrouping(const std::string& type) {
+    return type == "Transform" || type == "Pose" || type == "Group";
+  }
 
-  void visit(const WbtNode& n, const Isometry3d& parent, const std::string& solid_name) {
+  void count(const WbtNode& n) {
     if (++visits_ > kMaxVisits)
       throw InputError(source_, n.line, "", "too many node instances (DEF/USE copies)");
+  }
+
+  void visit(const WbtNode& n, const Affine3d& parent) {
+    count(n);
     const std::string& type = n.type;
-    if (type == "Wall")
-      return out_.world.walls.push_back(standingBox(n, parent * local(n), {0.2, 1.0, 2.4}, "wall"));
+    if (type == "Wall") return standingBox(n, parent * local(n), {0.2, 1.0, 2.4}, "wall", true);
+    if (type == "Table") return standingBox(n, parent * local(n), {1.8, 1.0, 0.74}, "table", false);
     if (type == "Cabinet") return cabinet(n, parent * local(n));
-    if (type == "Table")
-      return out_.world.tables.push_back(
-          standingBox(n, parent * local(n), {1.8, 1.0, 0.74}, "table"));
     if (type == "Floor") return floor(n, parent * local(n));
-    if (type == "Shape") return shape(n, parent, solid_name);
+    if (type == "Solid") return solid(n, parent * local(n));
+    if (type == "Shape") return visibleShape(n, parent, "box");
+    if (const ProtoObject* p = findProtoObject(type)) return protoObject(n, *p, parent * local(n));
     if (isRobot(type)) {
       // The first robot is the one the benchmark drives; its own shapes are not store objects.
       if (!out_.has_robot) {
-        const Isometry3d pose = parent * local(n);
+        const Affine3d pose = parent * local(n);
         out_.has_robot = true;
         out_.robot_type = type;
-        out_.robot_start = {pose.translation().x(), pose.translation().y(), yawOf(pose)};
+        const Eigen::Matrix3d r = pose.linear();
+        out_.robot_start = {pose.translation().x(), pose.translation().y(),
+                            std::atan2(r(1, 0), r(0, 0))};
       }
       return;
     }
-    const bool solid = type == "Solid";
-    if (solid || type == "Transform" || type == "Pose" || type == "Group") {
-      const Isometry3d pose = type == "Group" ? parent : parent * local(n);
-      const std::string name = solid ? text(n, "name", "solid") : solid_name;
+    if (isGrouping(type)) {
+      const Affine3d pose = type == "Group" ? parent : parent * local(n);
       if (const WbtValue* children = n.field("children"))
-        for (const WbtNode* c : children->nodes) visit(*c, pose, name);
+        for (const WbtNode* c : children->nodes) visit(*c, pose);
       return;
     }
     ++out_.skipped[type];
   }
 
-  // Wall and Table: a box of `size` (x, y, height) standing on the node's origin.
-  BoxObstacle standingBox(const WbtNode& n, const Isometry3d& pose, Vec3 default_size,
-                          const std::string& default_name) const {
-    const Vec3 size = positive3(n, "size", default_size);
-    return {text(n, "name", default_name),
-            {pose.translation().x(), pose.translation().y()},
-            {size[0], size[1]},
-            wrapPi(yawOf(pose)),
-            size[2]};
+  // Wall and Table: a box of `size` standing on the node's origin along whichever of its own
+  // axes the rotation turns upward. Webots' R2022b PROTOs stand along their z; worlds converted
+  // from the older y-up convention turn them with rotation -0.577 -0.577 -0.577 -2.094 (local
+  // y up, x along world y, z along world x), so size (length, height, thickness) is a wall
+  // `thickness` thick along x, `length` along y and `height` tall.
+  void standingBox(const WbtNode& n, const Affine3d& pose, Vector3d default_size,
+                   const std::string& default_name, bool wall) {
+    const Vector3d size = positive3(n, "size", default_size);
+    const UpAxis up = upAxis(pose.linear());
+    Vector3d center = Vector3d::Zero();
+    center[up.axis] = 0.5 * up.sign * size[up.axis];
+    Extent e;
+    e.addBox(pose, center, size);
+    BoxObstacle box = obstacle(text(n, "name", default_name), e);
+    (wall ? out_.world.walls : out_.world.tables).push_back(std::move(box));
   }
 
-  void floor(const WbtNode& n, const Isometry3d& pose) {
+  // A box on the floor from an extent: its exact footprint when it has one, else world axes.
+  static BoxObstacle obstacle(const std::string& name, const Extent& e) {
+    const Vector3d c = e.center(), s = e.size();
+    BoxObstacle b{name, {c.x(), c.y()}, {s.x(), s.y()}, 0.0, e.hi().z()};
+    if (const std::optional<Footprint>& f = e.footprint()) {
+      b.size_m = {f->size_x_m, f->size_y_m};
+      b.yaw_rad = f->yaw_rad;
+    }
+    return b;
+  }
+
+  void floor(const WbtNode& n, const Affine3d& pose) {
     const std::vector<double> size = numbers(n, "size", 2, {10.0, 10.0});
     if (size[0] <= 0.0 || size[1] <= 0.0) fail(n, "size", "sizes must be positive");
-    const double yaw = yawOf(pose);
-    // The axis-aligned extent of the (maybe rotated) floor; several floors: their union.
-    const double hx = 0.5 * (std::abs(std::cos(yaw)) * size[0] + std::abs(std::sin(yaw)) * size[1]);
-    const double hy = 0.5 * (std::abs(std::sin(yaw)) * size[0] + std::abs(std::cos(yaw)) * size[1]);
-    double lo_x = pose.translation().x() - hx, hi_x = pose.translation().x() + hx;
-    double lo_y = pose.translation().y() - hy, hi_y = pose.translation().y() + hy;
-    if (floors_++ > 0) {
-      const World& w = out_.world;
-      lo_x = std::min(lo_x, w.floor_center_m[0] - 0.5 * w.floor_size_m[0]);
-      hi_x = std::max(hi_x, w.floor_center_m[0] + 0.5 * w.floor_size_m[0]);
-      lo_y = std::min(lo_y, w.floor_center_m[1] - 0.5 * w.floor_size_m[1]);
-      hi_y = std::max(hi_y, w.floor_center_m[1] + 0.5 * w.floor_size_m[1]);
+    Extent e;
+    e.addBox(pose, Vector3d::Zero(), Vector3d(size[0], size[1], 0.0));
+    // Several floors: their union.
+    if (floors_++ > 0)
+      out_.world_floor.add(e);
+    else
+      out_.world_floor = e;
+    const Vector3d lo = out_.world_floor.lo(), hi = out_.world_floor.hi();
+    out_.world.floor_center_m = {0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y())};
+    out_.world.floor_size_m = {hi.x() - lo.x(), hi.y() - lo.y()};
+  }
+
+  void cabinet(const WbtNode& n, const Affine3d& pose);
+
+  // A Solid: with a boundingObject, one object of the bounding extents; without, each visible
+  // Box shape (a Solid without physics may still be seen). Nested Solids are objects of their own.
+  void solid(const WbtNode& n, const Affine3d& pose) {
+    const std::string name = text(n, "name", "solid");
+    if (const WbtNode* bounds = child(n, "boundingObject")) {
+      FoundObject o;
+      o.name = name;
+      bounding(*bounds, pose, o.extent);
+      if (!o.extent.empty()) {
+        o.color = appearanceColor(n).value_or(texturedColor(name));
+        objects_.push_back(std::move(o));
+      }
+      if (const WbtValue* children = n.field("children"))
+        for (const WbtNode* c : children->nodes) nestedSolids(*c, pose);
+      return;
     }
-    out_.world.floor_center_m = {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)};
-    out_.world.floor_size_m = {hi_x - lo_x, hi_y - lo_y};
+    if (const WbtValue* children = n.field("children"))
+      for (const WbtNode* c : children->nodes) visibleChildren(*c, pose, name);
   }
 
-  void cabinet(const WbtNode& n, const Isometry3d& pose) {
-    const double depth = positive(n, "depth", 0.5);
-    const double inner = positive(n, "innerThickness", 0.02);
-    const double outer = positive(n, "outerThickness", 0.03);
-    const std::vector<double> rows = positiveList(n, "rowsHeights", {0.24, 0.2, 0.2, 0.4, 0.4});
-    const std::vector<double> cols = positiveList(n, "columnsWidths", {0.4, 0.17, 0.17});
-    const WbtValue* layout_field = n.field("layout");
-    const std::vector<std::string> layout =
-        layout_field ? layout_field->strings
-                     : std::vector<std::string>{"Shelf (1, 5, 3, 0)", "Shelf (1, 4, 3, 0)",
-                                                "Shelf (1, 3, 3, 0)", "Shelf (1, 2, 3, 0)"};
-    double width = 2.0 * outer, height = 2.0 * outer;
-    for (const double c : cols) width += c;
-    for (const double r : rows) height += r;
-
-    ShelfUnit unit;
-    unit.name = text(n, "name", "cabinet");
-    const Vector3d center = pose * Vector3d(0.5 * depth, 0.0, 0.0);
-    unit.center_m = {center.x(), center.y()};
-    unit.size_m = {width, depth};  // the unit's own x is its long side (the cabinet's local y)
-    const double yaw = yawOf(pose);
-    unit.yaw_rad = wrapHalfTurn(yaw + std::numbers::pi / 2);
-    unit.front_yaw_rad = wrapPi(yaw);
-    unit.height_m = height;
-    for (const std::string& entry : layout)
-      if (const std::optional<double> top = boardTop(entry, rows, cols.size(), outer, inner))
-        unit.board_heights_m.push_back(pose.translation().z() + *top);
-    if (unit.board_heights_m.empty())
-      unit.board_heights_m.push_back(pose.translation().z() + outer);
-    std::sort(unit.board_heights_m.begin(), unit.board_heights_m.end());
-    unit.board_heights_m.erase(
-        std::unique(unit.board_heights_m.begin(), unit.board_heights_m.end()),
-        unit.board_heights_m.end());
-    out_.world.shelves.push_back(std::move(unit));
+  // The children of a Solid with a boundingObject: only Solids inside them are new objects.
+  void nestedSolids(const WbtNode& n, const Affine3d& parent) {
+    count(n);
+    if (n.type == "Solid") return solid(n, parent * local(n));
+    if (const ProtoObject* p = findProtoObject(n.type))
+      return protoObject(n, *p, parent * local(n));
+    if (!isGrouping(n.type)) return;
+    const Affine3d pose = n.type == "Group" ? parent : parent * local(n);
+    if (const WbtValue* children = n.field("children"))
+      for (const WbtNode* c : children->nodes) nestedSolids(*c, pose);
   }
 
-  void shape(const WbtNode& n, const Isometry3d& pose, const std::string& solid_name) {
+  void visibleChildren(const WbtNode& n, const Affine3d& parent, const std::string& name) {
+    count(n);
+    if (n.type == "Shape") return visibleShape(n, parent, name);
+    if (!isGrouping(n.type)) return visit(n, parent);
+    const Affine3d pose = n.type == "Group" ? parent : parent * local(n);
+    if (const WbtValue* children = n.field("children"))
+      for (const WbtNode* c : children->nodes) visibleChildren(*c, pose, name);
+  }
+
+  void visibleShape(const WbtNode& n, const Affine3d& pose, const std::string& name) {
     const WbtNode* geometry = child(n, "geometry");
     if (!geometry) return;
     if (geometry->type != "Box") {
-      ++out_.skipped[geometry->type];
+      ++out_.skipped[geometry->type + " (visible shape of a Solid without boundingObject)"];
       return;
     }
-    FoundBox box;
-    box.size = positive3(*geometry, "size", {2.0, 2.0, 2.0});
-    box.center = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
-    box.yaw_rad = wrapPi(yawOf(pose));
-    box.name = solid_name.empty() ? "box" : solid_name;
-    box.color = {1.0, 1.0, 1.0};
-    if (const WbtNode* a = child(n, "appearance")) {
-      if (a->type == "PBRAppearance") {
-        const std::vector<double> c = numbers(*a, "baseColor", 3, {1, 1, 1});
-        box.color = {c[0], c[1], c[2]};
-      } else if (const WbtNode* m = child(*a, "material"); a->type == "Appearance" && m) {
-        const std::vector<double> c = numbers(*m, "diffuseColor", 3, {0.8, 0.8, 0.8});
-        box.color = {c[0], c[1], c[2]};
-      }
-    }
-    for (double& c : box.color) c = std::clamp(c, 0.0, 1.0);
-    boxes_.push_back(std::move(box));
+    FoundObject o;
+    o.name = name;
+    o.extent.addBox(pose, Vector3d::Zero(), positive3(*geometry, "size", {0.1, 0.1, 0.1}));
+    o.color = shapeColor(n).value_or(texturedColor(name));
+    objects_.push_back(std::move(o));
   }
 
-  void classifyBoxes();
+  // The extents of a boundingObject tree: primitives under Shape, Transform, Pose and Group.
+  void bounding(const WbtNode& n, const Affine3d& pose, Extent& e) {
+    count(n);
+    const std::string& t = n.type;
+    if (t == "Box") return e.addBox(pose, Vector3d::Zero(), positive3(n, "size", {0.1, 0.1, 0.1}));
+    if (t == "Sphere") {
+      const double r = positive(n, "radius", 0.1);
+      return e.addBox(pose, Vector3d::Zero(), Vector3d::Constant(2.0 * r));
+    }
+    if (t == "Cylinder" || t == "Capsule") {
+      const double r = positive(n, "radius", 0.05), h = positive(n, "height", 0.1);
+      return e.addBox(pose, Vector3d::Zero(),
+                      Vector3d(2.0 * r, 2.0 * r, t == "Capsule" ? h + 2.0 * r : h));
+    }
+    if (t == "Shape") {
+      if (const WbtNode* g = child(n, "geometry")) bounding(*g, pose, e);
+      return;
+    }
+    if (isGrouping(t)) {
+      const Affine3d p = t == "Group" ? pose : pose * local(n);
+      if (const WbtValue* children = n.field("children"))
+        for (const WbtNode* c : children->nodes) bounding(*c, p, e);
+      return;
+    }
+    ++out_.skipped[t + " (in a boundingObject)"];
+  }
+
+  // A Shape's colour: PBRAppearance baseColor, Appearance material diffuseColor, or the
+  // baseColor of an appearance PROTO (MattePaint...); none when only a texture gives it.
+  std::optional<Vec3> shapeColor(const WbtNode& shape) const {
+    const WbtNode* a = child(shape, "appearance");
+    if (!a) return std::nullopt;
+    if (std::optional<Vec3> c = color(*a, "baseColor")) return c;
+    if (a->type == "PBRAppearance") {
+      if (child(*a, "baseColorMap")) return std::nullopt;
+      return Vec3{1.0, 1.0, 1.0};  // PBRAppearance's default baseColor
+    }
+    if (a->type == "Appearance") {
+      if (const WbtNode* m = child(*a, "material")) {
+        if (child(*a, "texture")) return std::nullopt;
+        return color(*m, "diffuseColor").value_or(Vec3{0.8, 0.8, 0.8});
+      }
+    }
+    return std::nullopt;
+  }
+
+  // The first coloured Shape among a Solid's own children (not inside nested Solids).
+  std::optional<Vec3> appearanceColor(const WbtNode& solid) {
+    std::optional<Vec3> found;
+    const auto search = [&](const auto& self, const WbtNode& n) -> void {
+      count(n);
+      if (found) return;
+      if (n.type == "Shape") {
+        found = shapeColor(n);
+        return;
+      }
+      if (!isGrouping(n.type)) return;
+      if (const WbtValue* children = n.field("children"))
+        for (const WbtNode* c : children->nodes) self(self, *c);
+    };
+    if (const WbtValue* children = solid.field("children"))
+      for (const WbtNode* c : children->nodes) search(search, *c);
+    return found;
+  }
+
+  void protoObject(const WbtNode& n, const ProtoObject& p, const Affine3d& pose) {
+    Vector3d size(p.size_m[0], p.size_m[1], p.size_m[2]);
+    if (p.has_size_field) size = positive3(n, "size", size);
+    FoundObject o;
+    o.name = text(n, "name", std::string(p.name));
+    o.extent.addBox(pose, Vector3d(0.0, 0.0, p.origin_at_base ? 0.5 * size.z() : 0.0), size);
+    o.color = p.has_color_field ? color(n, "color").value_or(p.color_rgb) : p.color_rgb;
+    objects_.push_back(std::move(o));
+  }
+
+  void classify();
 
   const WbtDocument& doc_;
   const std::string& source_;
-  WebotsImport out_;
-  std::vector<FoundBox> boxes_;
+  struct Output : WebotsImport {
+    Extent world_floor;
+  } out_;
+  std::vector<FoundObject> objects_;
   std::size_t visits_ = 0;
   int floors_ = 0;
 };
@@ -345,37 +456,82 @@ std::string unreachableReason(const Block& b, const World& w) {
   return "not on a shelf board";
 }
 
-void Importer::classifyBoxes() {
-  for (const FoundBox& box : boxes_) {
-    if (isTargetYellow(box.color)) {
-      const Block block{box.center, *std::max_element(box.size.begin(), box.size.end())};
+// A Cabinet (Cabinet.proto): its back at local x = 0, the open front facing local +x, its
+// width (columns) along local y centred on the origin, its height along local z. Turned by any
+// rotation that keeps its z vertical; a tilted cabinet is not a shelf unit and is skipped.
+void Importer::cabinet(const WbtNode& n, const Affine3d& pose) {
+  const double depth = positive(n, "depth", 0.5);
+  const double inner = positive(n, "innerThickness", 0.02);
+  const double outer = positive(n, "outerThickness", 0.03);
+  const std::vector<double> rows = positiveList(n, "rowsHeights", {0.24, 0.2, 0.2, 0.4, 0.4});
+  const std::vector<double> cols = positiveList(n, "columnsWidths", {0.4, 0.17, 0.17});
+  const WbtValue* layout_field = n.field("layout");
+  const std::vector<std::string> layout =
+      layout_field ? layout_field->strings
+                   : std::vector<std::string>{"Shelf (1, 5, 3, 0)", "Shelf (1, 4, 3, 0)",
+                                              "Shelf (1, 3, 3, 0)", "Shelf (1, 2, 3, 0)"};
+  const UpAxis up = upAxis(pose.linear());
+  if (up.axis != 2 || up.sign < 0.0 || !up.exact) {
+    ++out_.skipped["Cabinet (tilted)"];
+    return;
+  }
+  double width = 2.0 * outer, height = 2.0 * outer;
+  for (const double c : cols) width += c;
+  for (const double r : rows) height += r;
+
+  ShelfUnit unit;
+  unit.name = text(n, "name", "cabinet");
+  const Vector3d center = pose * Vector3d(0.5 * depth, 0.0, 0.0);
+  unit.center_m = {center.x(), center.y()};
+  unit.size_m = {width, depth};  // the unit's own x is its long side (the cabinet's local y)
+  const Vector3d front = pose.linear() * Vector3d::UnitX();
+  const double yaw = std::atan2(front.y(), front.x());
+  unit.yaw_rad = wrapHalfTurn(yaw + std::numbers::pi / 2);
+  unit.front_yaw_rad = wrapPi(yaw);
+  unit.height_m = height;
+  for (const std::string& entry : layout)
+    if (const std::optional<double> top = boardTop(entry, rows, cols.size(), outer, inner))
+      unit.board_heights_m.push_back(pose.translation().z() + *top);
+  if (unit.board_heights_m.empty()) unit.board_heights_m.push_back(pose.translation().z() + outer);
+  std::sort(unit.board_heights_m.begin(), unit.board_heights_m.end());
+  unit.board_heights_m.erase(std::unique(unit.board_heights_m.begin(), unit.board_heights_m.end()),
+                             unit.board_heights_m.end());
+  out_.world.shelves.push_back(std::move(unit));
+}
+
+void Importer::classify() {
+  for (const FoundObject& o : objects_) {
+    const Vector3d c = o.extent.center(), s = o.extent.size();
+    const Vec3 center{c.x(), c.y(), c.z()};
+    const double largest = s.maxCoeff();
+    if (isTargetYellow(o.color) && largest <= kMaxTargetSize_m) {
+      const Block block{center, largest};
       const std::string why = unreachableReason(block, out_.world);
       if (why.empty())
         out_.world.blocks.push_back(block);
       else
         out_.unreachable.push_back({block, why});
-    } else if (box.center[2] - 0.5 * box.size[2] <= kBoardTolerance_m) {
+      continue;
+    }
+    bool in_shelf = false;
+    for (const ShelfUnit& u : out_.world.shelves)
+      in_shelf = in_shelf || inFootprint({c.x(), c.y()}, u.center_m, u.size_m, u.yaw_rad, 0.0);
+    if (!in_shelf && o.extent.lo().z() <= kBoardTolerance_m) {
       // Standing on the floor: an obstacle the base must drive around.
-      out_.world.tables.push_back({box.name,
-                                   {box.center[0], box.center[1]},
-                                   {box.size[0], box.size[1]},
-                                   box.yaw_rad,
-                                   box.center[2] + 0.5 * box.size[2]});
+      out_.world.tables.push_back(obstacle(o.name, o.extent));
     } else {
-      // Anything else off the floor is a distractor for the camera; items are axis-aligned.
-      const double c = std::abs(std::cos(box.yaw_rad)), s = std::abs(std::sin(box.yaw_rad));
-      out_.world.items.push_back(
-          {box.name,
-           box.center,
-           {c * box.size[0] + s * box.size[1], s * box.size[0] + c * box.size[1], box.size[2]},
-           box.color});
+      // On a board or off the floor: a distractor for the camera, world-axis box.
+      out_.world.items.push_back({baseName(o.name), center, {s.x(), s.y(), s.z()}, o.color});
     }
   }
 }
 
 }  // namespace
 
-bool isTargetYellow(const Vec3& rgb) { return rgb[0] >= 0.8 && rgb[1] >= 0.8 && rgb[2] <= 0.3; }
+bool isTargetYellow(const Vec3& rgb) {
+  return std::abs(rgb[0] - 1.0) <= kYellowTolerance[0] &&
+         std::abs(rgb[1] - 1.0) <= kYellowTolerance[1] && rgb[2] <= kYellowTolerance[2];
+}
 
 WebotsImport importWebotsWorld(std::string_view text, const std::string& source) {
   const WbtDocument doc = parseWbt(text, source);

@@ -1,6 +1,8 @@
 // Webots world -> aislebench World: the store-relevant nodes of a parsed .wbt (Wall, Cabinet,
-// Table, Floor, Solid/Shape boxes, nested Transform/Pose/Group, the robot's pose) in the world
-// frame, with unreachable targets set apart and the unknown node types counted.
+// Table, Floor, every Solid with a boundingObject of Box/Cylinder/Sphere/Capsule primitives,
+// visible Box shapes of Solids without one, the object PROTOs of webots_objects.hpp, nested
+// Transform/Pose/Group, DEF/USE, the robot's pose) in the world frame, with unreachable targets
+// set apart and what was skipped counted by type.
 #pragma once
 
 #include <map>
@@ -25,13 +27,18 @@ struct WebotsImport {
   std::string robot_type;  // e.g. "TiagoSteel"
   Pose2 robot_start;
   std::vector<UnreachableBlock> unreachable;
-  std::map<std::string, int> skipped;  // node types the importer does not model -> count
-  std::size_t nodes = 0;               // nodes in the file
+  // What was not imported, by type: node types the importer does not model, geometry it cannot
+  // bound ("Mesh (in a boundingObject)", "IndexedFaceSet (visible shape of a Solid without
+  // boundingObject)"), "Cabinet (tilted)" -> count.
+  std::map<std::string, int> skipped;
+  std::size_t nodes = 0;  // nodes in the file
   std::size_t externprotos = 0;
 };
 
-// A yellow box (target block): PBR baseColor (or Material diffuseColor) with red and green
-// >= 0.8 and blue <= 0.3; the seed's honey jars (green 0.72..0.78) fail it on purpose.
+// Targets are the yellow Solids no larger than 0.2 m: colour (baseColor, diffuseColor) within
+// kYellowTolerance of (1, 1, 0), i.e. red and green >= 0.8 and blue <= 0.3. Honey jars
+// (0.839, 0.573, 0.106) and green cubes fail it and become distractors.
+inline constexpr Vec3 kYellowTolerance{0.2, 0.2, 0.3};
 bool isTargetYellow(const Vec3& rgb);
 
 // Highest board a target may stand on and still be picked (TIAGo with the torso lifted).

@@ -88,7 +88,7 @@ std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_
       skipped += (skipped.empty() ? "" : ", ") + type + " x" + std::to_string(count);
       total += count;
     }
-    y += comment("Skipped " + std::to_string(total) + " nodes of unknown types: " + skipped + ".");
+    y += comment("Skipped " + std::to_string(total) + " nodes, by type: " + skipped + ".");
   }
   if (!in.unreachable.empty()) {
     y += comment(std::to_string(in.unreachable.size()) +
@@ -96,7 +96,8 @@ std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_
     for (const UnreachableBlock& u : in.unreachable)
       y += comment("  " + list(u.block.center_m) + ": " + u.reason);
   }
-  y += "name: " + quoted(world_name) + "\n\nworld:\n";
+  y += "# Everything but the world (robot, sensors, noise, mission) is the built-in store's.\n";
+  y += "base: builtin\nname: " + quoted(world_name) + "\n\nworld:\n";
   y +=
       "  floor: {size_m: " + list(w.floor_size_m) + ", center_m: " + list(w.floor_center_m) + "}\n";
   y += boxes("walls", w.walls);
@@ -122,7 +123,7 @@ std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_
     y += "robot:\n  start: {x_m: " + num(in.robot_start.x_m) + ", y_m: " + num(in.robot_start.y_m) +
          ", yaw_rad: " + num(in.robot_start.yaw_rad) + "}\n";
   } else {
-    y += "\n# The world file has no robot: robot.start keeps its default.\n";
+    y += "\n# The world file has no robot: robot.start is the built-in store's.\n";
   }
   return y;
 }
