@@ -1,6 +1,7 @@
-# The CI scenario: the seed's grocery store (grocery.yaml, taken whole through `base:`) with
-# fewer episodes, the head camera and the lidar map on, and both the seed's controller and its
-# velocity-matching fix, so CI sees every part that writes a column.
+# The CI scenario: the seed's grocery store (grocery.yaml, taken whole through `base:`) driven
+# along the seed's own route with its bearing controller, with and without its
+# velocity-matching fix, the head camera and the lidar map on, so CI sees every part that writes
+# a column in seconds (the autonomous mission takes minutes).
 base: grocery.yaml
 name: grocery-ci
 seed: 1
@@ -8,11 +9,36 @@ seed: 1
 # `check`'s relative bounds against results/baseline.csv could never fail.
 episodes: 12
 
-robot:
-  sensors:
-    camera: {enabled: true}
-mapping:
-  enabled: true
+# The seed's stack: turn-then-drive bearing controller, preset grasps, the 900 s watchdog.
+sim:
+  max_time_s: 900
+control:
+  controller: bearing
+  stop_position_tolerance_m: 0
+arm:
+  strategy: preset
+planner:
+  margin_m: 0.05
+exploration:
+  coverage_goal: 0.95
+  budget_s: 600
+  inflation_radius_m: 0.35
+
+# The seed's hand-tuned route, in the odometry frame (origin = start pose, x forward), with its
+# per-waypoint action: -1 turn only, 1 grab the high block, 0 grab the low block. The ninth
+# waypoint has no action in the seed's list, so it is a plain turn (-1).
+mission:
+  strategy: waypoints
+  waypoints:
+    - [0, 2.4, -1]
+    - [1.16, 2.63, 1]
+    - [6.724, 3.05, 0]
+    - [7.342, 3.07, 1]
+    - [7.34, 1.8, -1]
+    - [5.72, 1.46, 0]
+    - [2.6, 1.03, 1]
+    - [2.52, 1.06, 0]
+    - [0, 1.10]
 
 # Config 0 runs without, config 1 with the seed's wheel-speed matching.
 matrix:

@@ -253,35 +253,48 @@ robot:
     # Hokuyo URG-04LX-UG01: 667 rays over 240 degrees, 0.02 .. 5.6 m, 10 Hz.
     lidar: {enabled: true, rays: 667, range_min_m: 0.02, range_max_m: 5.6, rate_hz: 10,
             noise_std_m: 0.01, body_mask: false, mask_first: 83, mask_last: 583}
+    # The seed world's head camera: 240 x 135 pixels (the rest: core/scenario/camera_params.hpp).
+    camera: {enabled: true}
 
 sim:
   physics_step_s: 0.016  # Box2D step
   control_step_s: 0.032  # the seed's control step (Webots basicTimeStep)
-  max_time_s: 900        # watchdog per episode
+  max_time_s: 1800       # watchdog per episode
 
 odometry:
   source: encoders  # the seed's final version; `commands` is its first, drifting one
   heading: encoders
 
-control:
-  controller: bearing      # the seed's turn-then-drive controller
-  velocity_matching: false # the seed's wheel-speed matching fix, off to show the raw problem
-
-# The seed's hand-tuned route, in the odometry frame (origin = start pose, x forward), with its
-# per-waypoint action: -1 turn only, 1 grab the high block, 0 grab the low block. The ninth
-# waypoint has no action in the seed's list, so it is a plain turn (-1).
+# The main job: the autonomous pick mission (core/stack/autonomous_mission.hpp). The robot is
+# given the store plan (walls, shelves, table) but not the blocks. It explores with frontier
+# goals on its lidar map while the head camera maps yellow blocks, plans with OMPL to a
+# pre-grasp pose beside each mapped block's shelf, grasps it by IK after a close look, drops it
+# in the basket and goes on. scenarios/seed-waypoints.yaml is the seed's own hand-tuned route.
 mission:
-  strategy: waypoints
-  waypoints:
-    - [0, 2.4, -1]
-    - [1.16, 2.63, 1]
-    - [6.724, 3.05, 0]
-    - [7.342, 3.07, 1]
-    - [7.34, 1.8, -1]
-    - [5.72, 1.46, 0]
-    - [2.6, 1.03, 1]
-    - [2.52, 1.06, 0]
-    - [0, 1.10]
+  strategy: autonomous
+mapping:
+  enabled: true
+arm:
+  strategy: ik
+control:
+  # The seed's bearing controller turns on the spot at every bend of a planned path; pure
+  # pursuit follows the smoothed path.
+  controller: pure_pursuit
+  velocity_matching: false # the seed's wheel-speed matching fix (bearing controller only)
+  # At a pre-grasp pose: creep onto the point within 2 cm, then turn to the pose's heading.
+  stop_position_tolerance_m: 0.02
+  # The defaults keep the base off the shelves under the wheel lag: from rest it turns on the
+  # spot first (align_first_rad: 0.3), it slows to a stop's speed at sharp turns
+  # (corner_slow_rad: 0.8), and legs to pre-grasp poses end along the shelf front
+  # (mission.autonomous.approach_m: 0.6).
+planner:
+  # 0.1 m beyond the 0.272 m footprint: room for path following, and the 0.76 m gap between
+  # the west wall and the table (too narrow to follow a path through) is closed.
+  margin_m: 0.1
+exploration:
+  coverage_goal: 0.95
+  budget_s: 1500
+  inflation_radius_m: 0.45
 
 score:
   # KITTI's 100 .. 800 m segments at 1/100 scale: a store episode drives tens of metres.

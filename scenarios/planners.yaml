@@ -18,6 +18,12 @@ base: grocery.yaml
 name: grocery-planners
 seed: 1
 episodes: 50
+# Planning only: no camera frames, no lidar map.
+robot:
+  sensors:
+    camera: {enabled: false}
+mapping:
+  enabled: false
 mission:
   strategy: plan_queries
   queries:

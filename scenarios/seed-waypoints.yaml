@@ -18,6 +18,18 @@ robot:
     tau_right_s: 0.1
   sway:
     enabled: true
+  sensors:
+    camera: {enabled: false}  # the seed's route needs no camera: its grasps are presets
+mapping:
+  enabled: false
+sim:
+  max_time_s: 900
+planner:
+  margin_m: 0.05
+exploration:
+  coverage_goal: 0.95
+  budget_s: 600
+  inflation_radius_m: 0.35
 
 # The seed's odometry: dist = lin_vel / MAX_SPEED * MAX_SPEED_MS * dt, i.e. a believed wheel
 # radius of 0.633 / 7.0 = 0.090429 m against the true 0.0985, with AXLE_LENGTH 0.4044. Its

@@ -12,6 +12,22 @@ robot:
   start: {x_m: -5.0, y_m: 1.97, yaw_rad: 0.0}  # the aisle's centre line
   wheels:
     tau_right_s: 0.1
+  sensors:
+    camera: {enabled: false}
+mapping:
+  enabled: false
+sim:
+  max_time_s: 900
+arm:
+  strategy: preset
+control:
+  stop_position_tolerance_m: 0
+planner:
+  margin_m: 0.05
+exploration:
+  coverage_goal: 0.95
+  budget_s: 600
+  inflation_radius_m: 0.35
 
 mission:
   strategy: waypoints

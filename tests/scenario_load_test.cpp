@@ -30,11 +30,11 @@ TEST(ScenarioLoad, BuiltinStoreIsTheSeedsStore) {
   EXPECT_DOUBLE_EQ(s.robot.start.y_m, 0.0);
   EXPECT_DOUBLE_EQ(s.robot.start.yaw_rad, 0.0);
   EXPECT_TRUE(s.robot.noise_enabled);
-  EXPECT_EQ(s.mission.strategy, MissionKind::Waypoints);
-  ASSERT_EQ(s.mission.waypoints.size(), 9u);
-  const int actions[9] = {-1, 1, 0, 1, -1, 0, 1, 0, -1};
-  for (int i = 0; i < 9; ++i) EXPECT_EQ(s.mission.waypoints[i].action, actions[i]) << i;
-  EXPECT_DOUBLE_EQ(s.mission.waypoints[2].x_m, 6.724);
+  // The main job is the whole pick mission: camera, lidar map, planner, IK arm.
+  EXPECT_EQ(s.mission.strategy, MissionKind::Autonomous);
+  EXPECT_TRUE(s.robot.camera.enabled);
+  EXPECT_TRUE(s.mapping.enabled);
+  EXPECT_EQ(s.arm.strategy, ArmStrategy::Ik);
   EXPECT_DOUBLE_EQ(s.world.floor_size_m[0], 30.0);
   EXPECT_DOUBLE_EQ(s.world.floor_size_m[1], 16.1);
   EXPECT_DOUBLE_EQ(s.world.tables[0].center_m[0], -13.74);
@@ -117,10 +117,17 @@ TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   EXPECT_EQ(ci.configs[0].episodes, 12);
   EXPECT_TRUE(ci.configs[0].robot.camera.enabled);
   EXPECT_TRUE(ci.configs[0].mapping.enabled);
-  EXPECT_FALSE(loadScenario("").configs[0].robot.camera.enabled);  // off in the store itself
   EXPECT_EQ(ci.configs[0].world.blocks.size(), 10u);
   EXPECT_EQ(ci.configs[0].name, "grocery-ci");
-  EXPECT_EQ(ci.digest, loadScenario("").digest);  // same task as the store
+  // The store's world driven along the seed's route with the seed's stack.
+  const Scenario& c = ci.configs[0];
+  EXPECT_EQ(c.mission.strategy, MissionKind::Waypoints);
+  ASSERT_EQ(c.mission.waypoints.size(), 9u);
+  const int actions[9] = {-1, 1, 0, 1, -1, 0, 1, 0, -1};
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(c.mission.waypoints[i].action, actions[i]) << i;
+  EXPECT_DOUBLE_EQ(c.mission.waypoints[2].x_m, 6.724);
+  EXPECT_EQ(c.arm.strategy, ArmStrategy::Preset);
+  EXPECT_EQ(c.world.items.size(), loadScenario("").configs[0].world.items.size());
 }
 
 TEST(ScenarioLoad, AbsentKeysKeepDefaults) {

@@ -79,7 +79,8 @@ void print(const char* what, const VisionRun& r) {
 
 TEST(VisionAisle, SeedRouteDetectsAndLocalisesBlocks) {
   applyLlvmpipeSettings();
-  const Scenario s = loadScenario("").configs.at(0);
+  // The seed's route through the store (the CI scenario's first configuration).
+  const Scenario s = loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml").configs.at(0);
   const EpisodeOutput ep = runEpisode(s, 0, 0, true);
   ASSERT_FALSE(ep.trace.truth.empty());
   for (const DetectorKind kind : {DetectorKind::Seed, DetectorKind::Hsv}) {

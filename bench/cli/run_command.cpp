@@ -15,6 +15,7 @@
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
+#include "bench/cli/run_summary.hpp"
 #include "bench/cli/scenario_name.hpp"
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/csv_reader.hpp"
@@ -197,6 +198,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   journal.reset();
   std::filesystem::remove(journal_path);
 
+  printRunSummary(std::cerr, set, result.rows, wall_s, {args.output, manifestPath(args.output)});
   std::size_t errors = 0;
   for (const EpisodeRow& row : result.rows) errors += row.status == EpisodeStatus::Error;
   if (errors > 0) {

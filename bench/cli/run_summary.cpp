@@ -1,0 +1,78 @@
+// The end-of-run summary; see run_summary.hpp. Blocks are counted against blocks_reachable
+// where the CSV has that column, else against blocks_total (every target in the world).
+#include "bench/cli/run_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/compare/check.hpp"
+#include "core/score/metrics.hpp"
+
+namespace ab::cli {
+namespace {
+
+std::string fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// The finite values of one metric over the rows of one configuration.
+std::vector<double> column(const std::vector<const EpisodeRow*>& rows, const char* name) {
+  std::vector<double> values;
+  const int index = metricIndex(name);
+  if (index < 0) return values;
+  for (const EpisodeRow* r : rows)
+    if (static_cast<std::size_t>(index) < r->metrics.size() && std::isfinite(r->metrics[index]))
+      values.push_back(r->metrics[index]);
+  return values;
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+void printRunSummary(std::ostream& out, const ScenarioSet& set, const std::vector<EpisodeRow>& rows,
+                     double wall_s, const RunFiles& files) {
+  const bool has_reachable = metricIndex("blocks_reachable") >= 0;
+  const char* of = has_reachable ? "blocks_reachable" : "blocks_total";
+  double sim_s = 0.0;
+  out << "Summary of " << set.source << " (" << set.configs.size() << " configuration"
+      << (set.configs.size() == 1 ? "" : "s") << "):\n";
+  for (std::size_t c = 0; c < set.configs.size(); ++c) {
+    std::vector<const EpisodeRow*> mine;
+    int ok = 0, timeout = 0, error = 0;
+    for (const EpisodeRow& r : rows) {
+      if (r.config != static_cast<int>(c)) continue;
+      mine.push_back(&r);
+      ok += r.status == EpisodeStatus::Ok;
+      timeout += r.status == EpisodeStatus::Timeout;
+      error += r.status == EpisodeStatus::Error;
+    }
+    for (const double t : column(mine, "sim_time_s")) sim_s += t;
+    std::string label;
+    for (const auto& [key, value] : set.configs[c].swept)
+      label += (label.empty() ? " (" : ", ") + key + "=" + value;
+    if (!label.empty()) label += ")";
+    out << "  config " << c << label << ": " << mine.size() << " episodes, " << ok << " ok, "
+        << timeout << " timeout, " << error << " error\n";
+    const std::vector<double> got = column(mine, "blocks_collected"), all = column(mine, of);
+    out << "    blocks collected: median " << fixed(median(got), 1) << ", mean "
+        << fixed(mean(got), 2) << " of " << fixed(median(all), 0) << " ("
+        << (has_reachable ? "reachable" : "in the store") << ")\n";
+    out << "    collisions per episode: mean " << fixed(mean(column(mine, "collisions")), 2)
+        << "; odometry drift at the end: mean " << fixed(mean(column(mine, "drift_final_m")), 3)
+        << " m, per 100 m " << fixed(mean(column(mine, "drift_per_100m_m")), 3) << " m\n";
+  }
+  out << "  wall time " << fixed(wall_s, 1) << " s for " << rows.size() << " episodes ("
+      << fixed(wall_s > 0.0 ? sim_s / wall_s : NAN, 0) << " simulated s per wall s)\n";
+  out << "  results: " << files.csv << "; manifest: " << files.manifest << "\n";
+}
+
+}  // namespace ab::cli
