@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/scenario/input_error.hpp"
 #include "core/scenario/load.hpp"
 #include "core/scenario/webots_import.hpp"
 #include "core/scenario/webots_yaml.hpp"
@@ -188,6 +189,19 @@ TEST(WebotsWorlds, MeshSolidsUseTheirBoundingObjects) {
   const std::string yaml = webotsScenarioYaml(in, "t", "t.wbt");
   EXPECT_NE(yaml.find("Mesh (in a boundingObject) x1"), std::string::npos) << yaml;
   EXPECT_NO_THROW(loadScenarioText(yaml, "t.yaml"));
+}
+
+TEST(WebotsWorlds, TransformsThatOverflowAreBadInput) {
+  // Each translation is finite; their sum is not. An error naming the line, not inf in the YAML.
+  const std::string w =
+      "Pose { translation 1e308 0 0 children [\n"
+      "  Pose { translation 1e308 0 0 children [ Solid { boundingObject Box { } } ] } ] }\n";
+  try {
+    import(w);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);  // the Solid (line 1 is the header)
+  }
 }
 
 }  // namespace

@@ -191,6 +191,13 @@ class Importer {
     return type == "Transform" || type == "Pose" || type == "Group";
   }
 
+  // Huge but finite numbers can overflow once transforms compose: bad input, not a crash.
+  void finite(const WbtNode& n, const Extent& e) const {
+    if (!e.empty() && !(e.lo().allFinite() && e.hi().allFinite()))
+      throw InputError(source_, n.line, n.type,
+                       "position or size out of range (not finite after the transforms)");
+  }
+
   void count(const WbtNode& n) {
     if (++visits_ > kMaxVisits)
       throw InputError(source_, n.line, "", "too many node instances (DEF/USE copies)");
@@ -210,6 +217,8 @@ class Importer {
       // The first robot is the one the benchmark drives; its own shapes are not store objects.
       if (!out_.has_robot) {
         const Affine3d pose = parent * local(n);
+        if (!pose.matrix().allFinite())
+          throw InputError(source_, n.line, type, "position out of range (not finite)");
         out_.has_robot = true;
         out_.robot_type = type;
         const Eigen::Matrix3d r = pose.linear();
@@ -240,6 +249,7 @@ class Importer {
     center[up.axis] = 0.5 * up.sign * size[up.axis];
     Extent e;
     e.addBox(pose, center, size);
+    finite(n, e);
     BoxObstacle box = obstacle(text(n, "name", default_name), e);
     (wall ? out_.world.walls : out_.world.tables).push_back(std::move(box));
   }
@@ -260,6 +270,7 @@ class Importer {
     if (size[0] <= 0.0 || size[1] <= 0.0) fail(n, "size", "sizes must be positive");
     Extent e;
     e.addBox(pose, Vector3d::Zero(), Vector3d(size[0], size[1], 0.0));
+    finite(n, e);
     // Several floors: their union.
     if (floors_++ > 0)
       out_.world_floor.add(e);
@@ -280,6 +291,7 @@ class Importer {
       FoundObject o;
       o.name = name;
       bounding(*bounds, pose, o.extent);
+      finite(n, o.extent);
       if (!o.extent.empty()) {
         o.color = appearanceColor(n).value_or(texturedColor(name));
         objects_.push_back(std::move(o));
@@ -323,6 +335,7 @@ class Importer {
     FoundObject o;
     o.name = name;
     o.extent.addBox(pose, Vector3d::Zero(), positive3(*geometry, "size", {0.1, 0.1, 0.1}));
+    finite(n, o.extent);
     o.color = shapeColor(n).value_or(texturedColor(name));
     objects_.push_back(std::move(o));
   }
@@ -398,6 +411,7 @@ class Importer {
     FoundObject o;
     o.name = text(n, "name", std::string(p.name));
     o.extent.addBox(pose, Vector3d(0.0, 0.0, p.origin_at_base ? 0.5 * size.z() : 0.0), size);
+    finite(n, o.extent);
     o.color = p.has_color_field ? color(n, "color").value_or(p.color_rgb) : p.color_rgb;
     objects_.push_back(std::move(o));
   }
@@ -496,6 +510,9 @@ void Importer::cabinet(const WbtNode& n, const Affine3d& pose) {
   std::sort(unit.board_heights_m.begin(), unit.board_heights_m.end());
   unit.board_heights_m.erase(std::unique(unit.board_heights_m.begin(), unit.board_heights_m.end()),
                              unit.board_heights_m.end());
+  Extent check;
+  check.addBox(pose, Vector3d(0.5 * depth, 0.0, 0.5 * height), Vector3d(depth, width, height));
+  finite(n, check);
   out_.world.shelves.push_back(std::move(unit));
 }
 
