@@ -26,6 +26,16 @@ EpisodeOutput runWith(const std::string& file, const std::vector<Override>& sets
 }
 
 const std::string kUmbmark = std::string(AB_SOURCE_DIR) + "/scenarios/umbmark.yaml";
+// The seed's route through the store (ci.yaml, one configuration, camera and map off).
+const std::string kRoute = std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml";
+const std::vector<Override> kRouteOnly = {
+    {"matrix", "{}"}, {"robot.sensors.camera.enabled", "false"}, {"mapping.enabled", "false"}};
+
+std::vector<Override> route(std::vector<Override> more) {
+  std::vector<Override> sets = kRouteOnly;
+  sets.insert(sets.end(), more.begin(), more.end());
+  return sets;
+}
 
 TEST(EpisodeDrift, NoiseOffSquaresDriftUnderOneMillimetrePer100m) {
   // Ten 4 m squares with 40 turns on the spot: over 150 m driven.
@@ -40,8 +50,8 @@ TEST(EpisodeDrift, NoiseOffSquaresDriftUnderOneMillimetrePer100m) {
 
 TEST(EpisodeDrift, NoiseOffStoreRouteDriftsUnderOneMillimetrePer100m) {
   // The seed's route (about 20 m, with the store's unequal wheel lag bending the path): wheel lag
-  // alone, with exact encoders, must not make odometry drift (facts.md).
-  const EpisodeOutput out = runWith("", {{"robot.noise.enabled", "false"}});
+  // alone, with exact encoders, must not make odometry drift.
+  const EpisodeOutput out = runWith(kRoute, route({{"robot.noise.enabled", "false"}}));
   ASSERT_GT(metric(out, "distance_m"), 15.0);
   EXPECT_EQ(metric(out, "waypoints_reached"), 9.0);
   EXPECT_LT(metric(out, "drift_per_100m_m"), 0.001)
@@ -50,8 +60,9 @@ TEST(EpisodeDrift, NoiseOffStoreRouteDriftsUnderOneMillimetrePer100m) {
 }
 
 TEST(EpisodeDrift, NoiseOnDriftsMoreThanNoiseOff) {
-  const double off = metric(runWith("", {{"robot.noise.enabled", "false"}}), "drift_final_m");
-  const double on = metric(runWith("", {}), "drift_final_m");
+  const double off =
+      metric(runWith(kRoute, route({{"robot.noise.enabled", "false"}})), "drift_final_m");
+  const double on = metric(runWith(kRoute, route({})), "drift_final_m");
   EXPECT_GT(on, 2.0 * off) << "on " << on << " off " << off;
 }
 

@@ -40,8 +40,14 @@ class ScriptedPort : public SensorPort {
 
 TEST(StackCameraReads, NoFrameIsReadWhileTheArmWorks) {
   LoadOptions options;
+  // The store with the seed's waypoint stack (preset grasps), camera on, no lidar map.
   options.overrides = {{"robot.sensors.camera.enabled", "true"},
-                       {"robot.sensors.lidar.enabled", "false"}};
+                       {"robot.sensors.lidar.enabled", "false"},
+                       {"mapping.enabled", "false"},
+                       {"mission.strategy", "waypoints"},
+                       {"mission.waypoints", "[[0, 2.4, -1]]"},
+                       {"arm.strategy", "preset"},
+                       {"control.controller", "bearing"}};
   const Scenario scenario =
       loadScenarioText(std::string(builtinGroceryYaml()), "grocery.yaml", options).configs[0];
   const ArmModel arm = tiagoSteelArm();
