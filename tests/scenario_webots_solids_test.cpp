@@ -204,5 +204,25 @@ TEST(WebotsWorlds, TransformsThatOverflowAreBadInput) {
   }
 }
 
+TEST(WebotsWorlds, TheRobotStandsOnTheFloor) {
+  // A robot off the floor is bad input naming its line.
+  try {
+    import("Floor { size 4 4 }\nTiagoSteel { translation 3 0 0.095 }\n");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+  // Without a Floor node the floor spans what was imported, 1 m around; without a robot the
+  // start is the floor's centre, so the written scenario loads.
+  const WebotsImport in = import(
+      "Wall { translation 20 0 0 size 0.2 6 2 }\n"
+      "Wall { translation 30 0 0 size 0.2 6 2 }\n");
+  EXPECT_NEAR(in.world.floor_center_m[0], 25, kTol);
+  EXPECT_NEAR(in.world.floor_size_m[0], 10.2 + 2, kTol);
+  EXPECT_NEAR(in.world.floor_size_m[1], 6 + 2, kTol);
+  EXPECT_NEAR(in.robot_start.x_m, 25, kTol);
+  EXPECT_NO_THROW(loadScenarioText(webotsScenarioYaml(in, "t", "t.wbt"), "t.yaml"));
+}
+
 }  // namespace
 }  // namespace ab

@@ -108,6 +108,7 @@ class Importer {
     out_.externprotos = doc_.externprotos.size();
     for (const WbtNode* n : doc_.roots) visit(*n, Affine3d::Identity());
     classify();
+    settleFloorAndStart();
     return std::move(out_);
   }
 
@@ -221,6 +222,7 @@ class Importer {
           throw InputError(source_, n.line, type, "position out of range (not finite)");
         out_.has_robot = true;
         out_.robot_type = type;
+        robot_line_ = n.line;
         const Eigen::Matrix3d r = pose.linear();
         out_.robot_start = {pose.translation().x(), pose.translation().y(),
                             std::atan2(r(1, 0), r(0, 0))};
@@ -417,6 +419,7 @@ class Importer {
   }
 
   void classify();
+  void settleFloorAndStart();
 
   const WbtDocument& doc_;
   const std::string& source_;
@@ -426,6 +429,7 @@ class Importer {
   std::vector<FoundObject> objects_;
   std::size_t visits_ = 0;
   int floors_ = 0;
+  int robot_line_ = 0;
 };
 
 // A point strictly inside a box's footprint (grown by `margin`).
@@ -514,6 +518,47 @@ void Importer::cabinet(const WbtNode& n, const Affine3d& pose) {
   check.addBox(pose, Vector3d(0.5 * depth, 0.0, 0.5 * height), Vector3d(depth, width, height));
   finite(n, check);
   out_.world.shelves.push_back(std::move(unit));
+}
+
+// The robot must stand on the floor. Without a Floor node the floor spans everything imported
+// (1 m around it); without a robot the episode starts at the floor's centre.
+void Importer::settleFloorAndStart() {
+  World& w = out_.world;
+  if (floors_ == 0) {
+    Extent all;
+    const auto add2 = [&all](double x, double y, double hx, double hy) {
+      all.addBox(Affine3d::Identity(), Vector3d(x, y, 0.0), Vector3d(2 * hx, 2 * hy, 0.0));
+    };
+    // A rectangle of `size` turned by `yaw`: its world-axis half extents.
+    const auto addTurned = [&add2](const Vec2& c, const Vec2& size, double yaw) {
+      const double co = std::abs(std::cos(yaw)), si = std::abs(std::sin(yaw));
+      add2(c[0], c[1], 0.5 * (co * size[0] + si * size[1]), 0.5 * (si * size[0] + co * size[1]));
+    };
+    for (const auto* list : {&w.walls, &w.tables})
+      for (const BoxObstacle& b : *list) addTurned(b.center_m, b.size_m, b.yaw_rad);
+    for (const ShelfUnit& u : w.shelves) addTurned(u.center_m, u.size_m, u.yaw_rad);
+    for (const Block& b : w.blocks)
+      add2(b.center_m[0], b.center_m[1], 0.5 * b.size_m, 0.5 * b.size_m);
+    for (const Item& i : w.items)
+      add2(i.center_m[0], i.center_m[1], 0.5 * i.size_m[0], 0.5 * i.size_m[1]);
+    if (out_.has_robot) add2(out_.robot_start.x_m, out_.robot_start.y_m, 0.0, 0.0);
+    if (!all.empty()) {
+      constexpr double kMargin_m = 1.0;
+      const Vector3d lo = all.lo(), hi = all.hi();
+      w.floor_center_m = {0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y())};
+      w.floor_size_m = {hi.x() - lo.x() + 2 * kMargin_m, hi.y() - lo.y() + 2 * kMargin_m};
+      if (!(std::isfinite(w.floor_size_m[0]) && std::isfinite(w.floor_size_m[1])))
+        throw InputError(source_, 0, "", "the world's objects span more than a double can hold");
+    }
+  }
+  if (!out_.has_robot) {
+    out_.robot_start = {w.floor_center_m[0], w.floor_center_m[1], 0.0};
+    return;
+  }
+  const Pose2& p = out_.robot_start;
+  if (std::abs(p.x_m - w.floor_center_m[0]) > 0.5 * w.floor_size_m[0] ||
+      std::abs(p.y_m - w.floor_center_m[1]) > 0.5 * w.floor_size_m[1])
+    throw InputError(source_, robot_line_, out_.robot_type, "the robot stands outside the floor");
 }
 
 void Importer::classify() {

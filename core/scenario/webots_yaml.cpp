@@ -118,13 +118,10 @@ std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_
     lines.push_back("{kind: " + quoted(it.kind) + ", center_m: " + list(it.center_m) +
                     ", size_m: " + list(it.size_m) + ", color_rgb: " + list(it.color_rgb) + "}");
   y += section("items", lines);
-  if (in.has_robot) {
-    y += "\n" + comment("The " + in.robot_type + "'s pose in the world file.");
-    y += "robot:\n  start: {x_m: " + num(in.robot_start.x_m) + ", y_m: " + num(in.robot_start.y_m) +
-         ", yaw_rad: " + num(in.robot_start.yaw_rad) + "}\n";
-  } else {
-    y += "\n# The world file has no robot: robot.start is the built-in store's.\n";
-  }
+  y += "\n" + (in.has_robot ? comment("The " + in.robot_type + "'s pose in the world file.")
+                            : "# The world file has no robot: the start is the floor's centre.\n");
+  y += "robot:\n  start: {x_m: " + num(in.robot_start.x_m) + ", y_m: " + num(in.robot_start.y_m) +
+       ", yaw_rad: " + num(in.robot_start.yaw_rad) + "}\n";
   return y;
 }
 
