@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 #include "core/scenario/webots_import.hpp"
 #include "core/scenario/webots_yaml.hpp"
