@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/batch/result_csv.hpp"
+#include "core/compare/rliable_report.hpp"
 #include "core/compare/text_table.hpp"
 #include "core/robot/input_error.hpp"
 
@@ -135,6 +136,7 @@ std::string textReport(const RunComparison& c) {
       if (!unmeasured(m)) rows.push_back(metricCells(m, false));
     out += alignedTable(rows) + unmeasuredLine(g);
   }
+  if (c.rliable && c.rliable->pairs > 0) out += "\n" + rliableText(*c.rliable);
   return out + "\n" + legend();
 }
 
@@ -150,6 +152,7 @@ std::string markdownReport(const RunComparison& c) {
     const std::string skipped = unmeasuredLine(g);
     if (!skipped.empty()) out += "\n" + skipped;
   }
+  if (c.rliable && c.rliable->pairs > 0) out += "\n```\n" + rliableText(*c.rliable) + "```\n";
   return out + "\n" + legend();
 }
 
@@ -218,6 +221,7 @@ std::string jsonReport(const RunComparison& c) {
          {"metrics", metrics}});
   }
   j["configs"] = groups;
+  if (c.rliable) j["rliable"] = rliableJson(*c.rliable);
   return j.dump(2) + "\n";
 }
 

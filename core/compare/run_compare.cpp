@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace ab {
@@ -40,7 +41,42 @@ std::size_t countPairs(const RunTable& base, const RowGroup& b, const RunTable& 
   }));
 }
 
+std::vector<std::pair<std::string, std::string>> configOf(const std::vector<std::string>& columns,
+                                                          const std::vector<std::string>& key) {
+  std::vector<std::pair<std::string, std::string>> config;
+  for (std::size_t i = 0; i < columns.size(); ++i) config.emplace_back(columns[i], key[i]);
+  return config;
+}
+
 }  // namespace
+
+std::vector<PairedStratum> pairedStrata(const RunTable& base, const RunTable& candidate,
+                                        const std::string& metric) {
+  std::vector<PairedStratum> strata;
+  const int bm = base.metricColumn(metric), cm = candidate.metricColumn(metric);
+  if (bm < 0 || cm < 0) return strata;
+  const std::vector<std::string> columns = commonParameters(base, candidate);
+  const std::vector<RowGroup> candidate_groups = groupRows(candidate, columns);
+  for (const RowGroup& b : groupRows(base, columns)) {
+    const RowGroup* c = findGroup(candidate_groups, b.key);
+    if (!c) continue;
+    std::map<std::string, double> by_seed;
+    for (std::size_t r : c->rows)
+      by_seed.emplace(candidate.rows[r].seed,
+                      candidate.rows[r].values[static_cast<std::size_t>(cm)]);
+    PairedStratum s;
+    s.label = configLabel(configOf(columns, b.key));
+    for (std::size_t r : b.rows) {
+      const auto it = by_seed.find(base.rows[r].seed);
+      const double v = base.rows[r].values[static_cast<std::size_t>(bm)];
+      if (it == by_seed.end() || !std::isfinite(v) || !std::isfinite(it->second)) continue;
+      s.base.push_back(v);
+      s.candidate.push_back(it->second);
+    }
+    strata.push_back(std::move(s));
+  }
+  return strata;
+}
 
 std::string configLabel(const std::vector<std::pair<std::string, std::string>>& config) {
   if (config.empty()) return "all rows";
@@ -82,7 +118,7 @@ RunComparison compareRuns(const RunTable& base, const RunTable& candidate,
   const RowGroup empty;
   for (const std::vector<std::string>& key : keys) {
     GroupComparison group;
-    for (std::size_t i = 0; i < columns.size(); ++i) group.config.emplace_back(columns[i], key[i]);
+    group.config = configOf(columns, key);
     const RowGroup* b = findGroup(base_groups, key);
     const RowGroup* c = findGroup(candidate_groups, key);
     if (!b) group.note = "only in the candidate run";
@@ -110,6 +146,9 @@ RunComparison compareRuns(const RunTable& base, const RunTable& candidate,
     }
     out.groups.push_back(std::move(group));
   }
+  if (base.metricColumn(kRliableMetric) >= 0 && candidate.metricColumn(kRliableMetric) >= 0)
+    out.rliable = rliableSummary(kRliableMetric, pairedStrata(base, candidate, kRliableMetric),
+                                 settings.bootstrap);
   return out;
 }
 

@@ -2,11 +2,13 @@
 // configuration, by episode seed; every metric compared per configuration.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/compare/metric_compare.hpp"
+#include "core/compare/rliable.hpp"
 #include "core/compare/run_table.hpp"
 
 namespace ab {
@@ -26,7 +28,18 @@ struct RunComparison {
   CompareSettings settings;
   std::vector<GroupComparison> groups;
   std::vector<std::string> notes;  // forced incompatibilities, missing manifests
+  // rliable's summaries of blocks collected over the seed pairs of every configuration, when
+  // both runs have the column.
+  std::optional<RliableSummary> rliable;
 };
+
+// The metric the rliable summaries are made for: the task's score.
+inline constexpr const char* kRliableMetric = "blocks_collected";
+
+// Per configuration of both runs, the values of `metric` paired by seed (pairs where either side
+// did not measure it are dropped).
+std::vector<PairedStratum> pairedStrata(const RunTable& base, const RunTable& candidate,
+                                        const std::string& metric);
 
 // "a=1, b=x", or "all rows" for a run without swept parameters.
 std::string configLabel(const std::vector<std::pair<std::string, std::string>>& config);
