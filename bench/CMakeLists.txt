@@ -13,7 +13,7 @@ target_link_libraries(ab_cli PUBLIC aislebench_core OpenCV::core OpenCV::imgproc
 add_executable(aislebench ${cli_sources})
 # The libraries are linked here too so their version headers are visible to build_info.cpp.
 target_link_libraries(aislebench PRIVATE ab_cli aislebench_core CLI11::CLI11 box2d::box2d
-                      SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core TBB::tbb
+                      SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core OpenCV::videoio TBB::tbb
                       nlohmann_json::nlohmann_json)
 target_include_directories(aislebench PRIVATE ${OMPL_INCLUDE_DIRS})
 

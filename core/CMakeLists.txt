@@ -12,7 +12,7 @@ endfunction()
 # simulator's truth. cmake/robot_wall.cmake fails the configure if a robot-side module links
 # the simulator's side, and the robot_wall test fails if one of its sources includes it.
 set(ab_modules geom rng io robot score arm perception mapping planning stack scenario sim camera
-    batch compare)
+    batch compare report)
 set(ab_present)
 foreach(module ${ab_modules})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -1,12 +1,11 @@
-// The built tool's compare, check and plot commands on small synthetic CSVs and manifests:
-// exit codes (0 / 1 / 2), refusal of mismatched runs, the JUnit file and the PNG files.
+// The built tool's compare, check and report commands on small synthetic CSVs and manifests:
+// exit codes (0 / 1 / 2), refusal of mismatched runs, the JUnit file and the HTML report.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "tests/compare_test_support.hpp"
@@ -108,19 +107,23 @@ TEST_F(CompareE2E, CheckExitCodesAndJUnit) {
   EXPECT_NE(out.find("bad.yaml:2: drift_final_m.mean_mx: unknown bound"), std::string::npos) << out;
 }
 
-TEST_F(CompareE2E, PlotWritesPictures) {
+TEST_F(CompareE2E, ReportWritesOnePageWithTheComparison) {
   writeRun("a.csv", 1.0, "00ce99ff626b2d37");
   writeRun("b.csv", 1.2, "00ce99ff626b2d37");
   std::string out;
-  ASSERT_EQ(tool("plot " + path("a.csv") + " " + path("b.csv") + " -o " + path("plots"), out), 0)
+  ASSERT_EQ(
+      tool("report " + path("a.csv") + " " + path("b.csv") + " -o " + path("rep") + " --no-replays",
+           out),
+      0)
       << out;
-  for (const char* name :
-       {"drift_final_m.png", "drift_final_m_diff.png", "waypoints_reached.png"}) {
-    const cv::Mat image = cv::imread(path("plots/") + name);
-    EXPECT_FALSE(image.empty()) << name;
-    EXPECT_EQ(image.cols, 900) << name;
-  }
-  EXPECT_FALSE(fs::exists(path("plots/status_ok.png")));
+  std::ifstream page(path("rep/index.html"));
+  std::stringstream html;
+  html << page.rdbuf();
+  EXPECT_NE(html.str().find("\"comparisons\":[{"), std::string::npos);
+  EXPECT_NE(html.str().find("drift_final_m"), std::string::npos);
+  // Runs with different digests are refused unless forced, as by compare.
+  writeRun("c.csv", 1.0, "1111111111111111");
+  EXPECT_EQ(tool("report " + path("a.csv") + " " + path("c.csv") + " -o " + path("rep2"), out), 2);
 }
 
 }  // namespace

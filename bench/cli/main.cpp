@@ -1,7 +1,8 @@
 // aislebench: the command line tool's entry point. Parses with CLI11, dispatches to the
 // subcommand and maps every failure to the contract's exit codes (never a crash).
-#include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
+
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -33,10 +34,12 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version",
                          "aislebench " + build.tool_version + " (" + build.git_commit + ")");
     const std::vector<Command> commands = {
-        addRunCommand(app, context), addMergeCommand(app, context), addListCommand(app, context),
-        addCompareCommand(app, context), addCheckCommand(app, context), addPlotCommand(app, context),
-        addArmCommand(app, context), addImportCommand(app, context),
-        addRenderCommand(app, context), addSummarizeCommand(app, context)};
+        addRunCommand(app, context),      addMergeCommand(app, context),
+        addListCommand(app, context),     addCompareCommand(app, context),
+        addCheckCommand(app, context),    addReportCommand(app, context),
+        addReplayCommand(app, context),   addArmCommand(app, context),
+        addImportCommand(app, context),   addRenderCommand(app, context),
+        addSummarizeCommand(app, context)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

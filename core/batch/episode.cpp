@@ -153,6 +153,7 @@ class EpisodeLoop {
     if (keep_trace_) {
       trace_.truth.push_back(truth);
       trace_.odometry.push_back(odom);
+      recordReplayFrame(trace_.replay, world_, stack_);
     }
   }
 

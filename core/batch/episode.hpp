@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "core/batch/episode_row.hpp"
+#include "core/batch/replay_frames.hpp"
 #include "core/batch/worker_resources.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/mapping/cell_map.hpp"
-#include "core/stack/base_planner.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/stack/base_planner.hpp"
 
 namespace ab {
 
@@ -25,6 +26,7 @@ struct EpisodeTrace {
   std::optional<CellMap> built_map;    // the robot's map at the end (mapping on)
   std::vector<PlanTrace> plans;
   std::vector<Eigen::Vector2d> exploration_goals_m;  // in the order the explorer chose them
+  ReplayRecording replay;  // lidar, arm, basket, map snapshots for report and replay
 };
 
 struct EpisodeOutput {

@@ -42,7 +42,9 @@ class EpisodeWorld final : public SensorPort {
   double time_s() const override { return base_.time_s(); }
   EncoderReading encoders() override { return base_.encoders(); }
   CompassReading compass() override { return base_.compass(); }
-  const LidarScan* lidar() override { return base_.lidar(); }
+  const LidarScan* lidar() override { return last_scan_ = base_.lidar(); }
+  // What the last lidar() call returned (nullptr: no new sweep then); valid until the next call.
+  const LidarScan* lastLidar() const { return last_scan_; }
   const CameraImage* camera() override;
   ArmReading arm() override { return arm_.reading(); }
 
@@ -62,6 +64,7 @@ class EpisodeWorld final : public SensorPort {
   std::vector<BlockView> frame_truth_;
   bool scene_loaded_ = false;
   std::vector<int> scene_blocks_;  // store block index of each block loaded into the renderer
+  const LidarScan* last_scan_ = nullptr;
 };
 
 }  // namespace ab

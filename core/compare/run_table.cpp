@@ -1,4 +1,4 @@
-// Reading result CSVs and manifests for compare/check/plot; see run_table.hpp.
+// Reading result CSVs and manifests for compare/check/report; see run_table.hpp.
 #include "core/compare/run_table.hpp"
 
 #include <algorithm>
@@ -62,8 +62,11 @@ RunTable runFromCsv(const CsvTable& csv, std::optional<std::string> digest) {
     row.line = csv.lines[r];
     row.params.assign(cells.begin() + static_cast<long>(config) + 1,
                       cells.begin() + static_cast<long>(episode));
+    row.config = cells[config];
+    row.episode = cells[episode];
     row.seed = cells[seed];
     row.status = cells[status];
+    if (message >= 0) row.message = cells[static_cast<std::size_t>(message)];
     const bool ok = row.status == "ok";
     row.values.push_back(ok ? 1.0 : 0.0);
     for (std::size_t c = status + 1; c < metric_end; ++c) {

@@ -15,8 +15,11 @@ inline constexpr const char* kStatusOkMetric = "status_ok";
 
 struct RunRow {
   std::vector<std::string> params;  // aligned with RunTable::parameters
-  std::string seed;                 // the seed column, as written
+  std::string config;               // the config and episode columns, as written
+  std::string episode;
+  std::string seed;  // the seed column, as written
   std::string status;
+  std::string message;  // the message column ("" without one)
   // Aligned with RunTable::metrics; NaN = empty cell. A row whose status is not ok has NaN in
   // every metric but status_ok: an episode the watchdog or an error cut short did not measure
   // the task, so it counts only through status_ok (see compare_report for the reasoning).

@@ -1,0 +1,113 @@
+// `aislebench report RUN.csv [OTHER.csv...] -o DIR [--replay K,...]`: one HTML page,
+// DIR/index.html, that opens offline: per configuration the distributions of the metrics, for
+// several runs the comparison against the first with rliable's summaries, the planner x smoother
+// table, the episode table and animated replays of episodes re-simulated from their seeds.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <system_error>
+
+#include "bench/cli/commands.hpp"
+#include "core/batch/episode.hpp"
+#include "core/compare/run_compare.hpp"
+#include "core/report/replay_json.hpp"
+#include "core/report/replay_source.hpp"
+#include "core/report/report_data.hpp"
+#include "core/report/report_page.hpp"
+#include "core/scenario/input_error.hpp"
+
+namespace ab::cli {
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> runs;
+  std::string output;
+  std::vector<std::string> replay;  // empty: the default selection
+  int worst = 5;
+  bool no_replays = false;
+  bool force = false;
+};
+
+// Re-simulates the selected episodes of run `index` into input.replays.
+void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
+  const RunTable& run = input.runs[index];
+  const std::vector<std::size_t> rows =
+      args.replay.empty() ? defaultReplayRows(run, static_cast<std::size_t>(args.worst))
+                          : selectReplayRows(run, args.replay);
+  if (rows.empty()) return;
+  ScenarioSet set;
+  try {
+    set = scenarioOfRun(run.path);
+  } catch (const InputError& e) {
+    if (!args.replay.empty()) throw;  // asked for by name: an error
+    input.notes.push_back("no replays of " + run.path + ": " + e.what());
+    std::cerr << "aislebench: note: no replays of " << run.path << ": " << e.what() << "\n";
+    return;
+  }
+  for (std::size_t r : rows) {
+    const RunRow& row = run.rows[r];
+    const int config = std::stoi(row.config), episode = std::stoi(row.episode);
+    if (config < 0 || static_cast<std::size_t>(config) >= set.configs.size()) continue;
+    const Scenario& s = set.configs[static_cast<std::size_t>(config)];
+    std::cerr << "aislebench: replaying " << run.path << " config " << config << " episode "
+              << episode << "\n";
+    EpisodeOutput ep = runEpisode(s, config, episode, true);
+    if (std::to_string(ep.row.seed) != row.seed) {
+      input.notes.push_back("replay of " + run.path + " config " + row.config + " episode " +
+                            row.episode + " skipped: its seed is " + std::to_string(ep.row.seed) +
+                            " now, the run wrote " + row.seed);
+      continue;
+    }
+    const std::vector<Block> blocks = drawEpisodeSetup(s, ep.row.seed).blocks;
+    input.replays[replayKey(index, row.config, row.episode)] =
+        replayJson(s, ep.row, blocks, ep.trace);
+  }
+}
+
+int reportCommand(const ReportArgs& args) {
+  ReportInput input;
+  for (const std::string& path : args.runs) input.runs.push_back(loadRun(path));
+  for (std::size_t i = 1; i < input.runs.size(); ++i) {
+    requireComparable(input.runs[0], input.runs[i], args.force);
+    input.compared.push_back(compareRuns(input.runs[0], input.runs[i], {}));
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(args.output, ec);
+  if (ec || !std::filesystem::is_directory(args.output))
+    throw InputError(args.output, 0, "-o", "cannot create the output directory");
+  if (!args.no_replays)
+    for (std::size_t i = 0; i < input.runs.size(); ++i) addReplays(args, i, input);
+  const std::filesystem::path file = std::filesystem::path(args.output) / "index.html";
+  std::ofstream out(file, std::ios::binary);
+  out << reportPage(reportData(input));
+  if (!out.flush()) throw InputError(file.string(), 0, "", "cannot write the report");
+  std::cout << file.string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addReportCommand(CLI::App& app, const Context&) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "report",
+      "Write one offline HTML page for runs: plots, comparison with rliable summaries, episode "
+      "table and replays re-simulated from the episodes' seeds");
+  sub->add_option("runs", args->runs, "Run CSVs (the first is the reference)")->required();
+  sub->add_option("-o,--output", args->output, "Folder for index.html")->required();
+  sub->add_option("--replay", args->replay,
+                  "Episodes to replay: K (episode K of every configuration) or C:K; default: the "
+                  "--worst episodes by blocks collected and every error or timeout")
+      ->delimiter(',')
+      ->type_name("K|C:K,...");
+  sub->add_option("--worst", args->worst, "Worst episodes replayed by default")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_flag("--no-replays", args->no_replays, "Re-simulate no episode");
+  sub->add_flag("--force", args->force,
+                "Compare runs even when their scenario digests or columns differ");
+  return {sub, [args] { return reportCommand(*args); }};
+}
+
+}  // namespace ab::cli

@@ -1,0 +1,28 @@
+// Where a report's replays come from: the scenario a run was made from, rebuilt from the run's
+// manifest (its scenario file, --set overrides, seed and episode count), and which episodes to
+// re-simulate (by default the worst by blocks collected and every error or timeout).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/compare/run_table.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ab {
+
+// Loads the scenario of the run at `csv_path` from its manifest. Throws InputError naming the
+// manifest when it is missing or unreadable, and when the scenario loaded now has another digest
+// than the one the run recorded (the file changed since: the replay would not be that episode).
+ScenarioSet scenarioOfRun(const std::string& csv_path);
+
+// The `worst` rows with the fewest blocks collected among those that ended ok (ties in file
+// order), then every row whose status is not ok, in file order.
+std::vector<std::size_t> defaultReplayRows(const RunTable& run, std::size_t worst = 5);
+
+// Rows named by "K" (episode K of every configuration) or "C:K" (configuration C, episode K).
+// Throws InputError naming --replay for a malformed item or one that matches no row.
+std::vector<std::size_t> selectReplayRows(const RunTable& run,
+                                          const std::vector<std::string>& items);
+
+}  // namespace ab

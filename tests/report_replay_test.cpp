@@ -1,0 +1,88 @@
+// Replay recording on the real simulator: keeping the trace records frames at the replay period
+// with lidar sweeps, arm state and map snapshots without changing a single result of the episode,
+// and the replay JSON carries them with a map encoding that decodes to the grid's cells.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/batch/episode.hpp"
+#include "core/report/replay_json.hpp"
+#include "core/scenario/load.hpp"
+
+namespace ab {
+namespace {
+
+Scenario shortSeedRun() {
+  LoadOptions options;
+  options.overrides = {parseOverride("sim.max_time_s=12"), parseOverride("mapping.enabled=true")};
+  return loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml", options)
+      .configs.front();
+}
+
+TEST(ReportReplay, RecordingFramesChangesNoResult) {
+  const Scenario s = shortSeedRun();
+  const EpisodeOutput plain = runEpisode(s, 0, 3, false);
+  const EpisodeOutput traced = runEpisode(s, 0, 3, true);
+  ASSERT_NE(plain.row.status, EpisodeStatus::Error) << plain.row.message;
+  EXPECT_EQ(plain.row.seed, traced.row.seed);
+  ASSERT_EQ(plain.row.metrics.size(), traced.row.metrics.size());
+  for (std::size_t i = 0; i < plain.row.metrics.size(); ++i) {
+    if (std::isnan(plain.row.metrics[i]))
+      EXPECT_TRUE(std::isnan(traced.row.metrics[i])) << i;
+    else
+      EXPECT_EQ(plain.row.metrics[i], traced.row.metrics[i]) << i;
+  }
+  EXPECT_TRUE(plain.trace.replay.frames.empty());
+}
+
+TEST(ReportReplay, FramesSampleTheEpisodeWithLidarArmAndMaps) {
+  const Scenario s = shortSeedRun();
+  const EpisodeOutput out = runEpisode(s, 0, 3, true);
+  const ReplayRecording& rec = out.trace.replay;
+  ASSERT_GT(rec.frames.size(), 40u);  // 12 s at 0.2 s
+  for (std::size_t i = 1; i < rec.frames.size(); ++i)
+    EXPECT_GE(rec.frames[i].t_s - rec.frames[i - 1].t_s, rec.frame_period_s - 1e-6);
+  EXPECT_GT(rec.frames.back().t_s, 11.0);
+  EXPECT_GT(rec.lidar_angle_step_rad, 0.0);
+  const ReplayFrame& late = rec.frames.back();
+  EXPECT_FALSE(late.lidar_m.empty());
+  EXPECT_EQ(late.arm_joints.size(), 8u);  // torso and seven arm joints
+  EXPECT_EQ(late.grasp_state.empty(), false);
+  // The robot moved, and its belief follows its truth within a metre over 12 s.
+  EXPECT_GT(std::hypot(late.truth.x_m - rec.frames[0].truth.x_m,
+                       late.truth.y_m - rec.frames[0].truth.y_m),
+            0.5);
+  EXPECT_LT(std::hypot(late.truth.x_m - late.belief.x_m, late.truth.y_m - late.belief.y_m), 1.0);
+  ASSERT_GE(rec.maps.size(), 3u);  // at 0, 4 and 8 s
+  for (std::size_t i = 1; i < rec.maps.size(); ++i)
+    EXPECT_GE(rec.maps[i].t_s - rec.maps[i - 1].t_s, rec.map_period_s - 1e-6);
+  // The map grows: more cells known at the end than at the start.
+  auto known = [](const CellMap& m) {
+    std::size_t n = 0;
+    for (Cell c : m.cells) n += c != Cell::Unknown;
+    return n;
+  };
+  EXPECT_GT(known(rec.maps.back().map), known(rec.maps.front().map));
+
+  const nlohmann::json j =
+      replayJson(s, out.row, drawEpisodeSetup(s, out.row.seed).blocks, out.trace);
+  EXPECT_EQ(j["frames"].size(), rec.frames.size());
+  EXPECT_EQ(j["route"].size(), s.mission.waypoints.size() + 1);  // the start, then each waypoint
+  EXPECT_EQ(j["store"]["blocks"].size(), drawEpisodeSetup(s, out.row.seed).blocks.size());
+  // The run-length tokens add up to the grid's cells, in order.
+  const CellMap& last = rec.maps.back().map;
+  const std::string rle = runLengthCells(last);
+  std::vector<Cell> decoded;
+  for (std::size_t at = 0; at < rle.size();) {
+    const std::size_t comma = std::min(rle.find(',', at), rle.size());
+    const std::string token = rle.substr(at, comma - at);
+    const int code = std::stoi(token.substr(0, token.find(':')));
+    const std::size_t count = std::stoul(token.substr(token.find(':') + 1));
+    decoded.insert(decoded.end(), count, static_cast<Cell>(code));
+    at = comma + 1;
+  }
+  EXPECT_EQ(decoded, last.cells);
+}
+
+}  // namespace
+}  // namespace ab
