@@ -176,7 +176,7 @@ function rliable(body, c) {
     encoding: { y: { field: 'what', type: 'nominal', title: null } },
     layer: [{ mark: { type: 'rule', strokeWidth: 3, color: '#4c78a8' }, encoding: { x: { field: 'lo', type: 'quantitative', scale: { domain: [0, 1] }, title: 'probability' }, x2: { field: 'hi' } } },
       { mark: { type: 'point', filled: true, size: 90, color: 'black' }, encoding: { x: { field: 'p', type: 'quantitative' }, tooltip: [{ field: 'p', format: '.3f' }, { field: 'lo', format: '.3f' }, { field: 'hi', format: '.3f' }] } },
-      { data: { values: [{ half: 0.5 }] }, mark: { type: 'rule', strokeDash: [4, 4], color: 'grey' }, encoding: { x: { field: 'half', type: 'quantitative' } } }],
+      { data: { values: [{ what: 'P(improvement)', half: 0.5 }] }, mark: { type: 'rule', strokeDash: [4, 4], color: 'grey' }, encoding: { x: { field: 'half', type: 'quantitative' } } }],
   });
 }
 
