@@ -2,6 +2,7 @@
 // DIR/index.html, that opens offline: per configuration the distributions of the metrics, for
 // several runs the comparison against the first with rliable's summaries, the planner x smoother
 // table, the episode table and animated replays of episodes re-simulated from their seeds.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "core/report/report_data.hpp"
 #include "core/report/report_page.hpp"
 #include "core/scenario/input_error.hpp"
+#include "core/score/metrics.hpp"
 
 namespace ab::cli {
 namespace {
@@ -28,6 +30,25 @@ struct ReportArgs {
   bool no_replays = false;
   bool force = false;
 };
+
+// Why a re-simulated episode is not the one the run wrote ("" when its status and the measured
+// values of blocks_collected and sim_time_s agree to the CSV's printed digits).
+std::string rowMismatch(const RunTable& run, const RunRow& row, const EpisodeRow& again) {
+  const std::string status(statusName(again.status));
+  if (status != row.status) return "status " + status + ", the run wrote " + row.status;
+  for (const char* name : {"blocks_collected", "sim_time_s"}) {
+    const int column = run.metricColumn(name), index = metricIndex(name);
+    if (column < 0 || index < 0) continue;
+    const double written = row.values[static_cast<std::size_t>(column)];
+    const double now = again.metrics[static_cast<std::size_t>(index)];
+    if (std::isnan(written)) continue;  // rows that did not end ok carry no values
+    const int decimals = metricRegistry()[static_cast<std::size_t>(index)].decimals;
+    if (std::fabs(written - now) > 0.51 * std::pow(10.0, -decimals))
+      return std::string(name) + " " + std::to_string(now) + ", the run wrote " +
+             std::to_string(written);
+  }
+  return "";
+}
 
 // Re-simulates the selected episodes of run `index` into input.replays.
 void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
@@ -59,6 +80,10 @@ void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
                             " now, the run wrote " + row.seed);
       continue;
     }
+    if (const std::string why = rowMismatch(run, row, ep.row); !why.empty())
+      input.notes.push_back("the replay of " + run.path + " config " + row.config + " episode " +
+                            row.episode + " does not reproduce its row (" + why +
+                            "): the scenario's robot settings or the tool changed since the run");
     const std::vector<Block> blocks = drawEpisodeSetup(s, ep.row.seed).blocks;
     input.replays[replayKey(index, row.config, row.episode)] =
         replayJson(s, ep.row, blocks, ep.trace);
