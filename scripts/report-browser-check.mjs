@@ -127,6 +127,19 @@ async function main() {
     const shot = await s('Page.captureScreenshot', { format: 'png' });
     writeFileSync(join(outDir, 'report-replay.png'), Buffer.from(shot.data, 'base64'));
   }
+  // With several runs, the comparison and its rliable plots.
+  const compared = await evaluate(`(() => { const h = document.querySelector('#compare-body h3');
+      if (!h) return false; h.scrollIntoView(); return true; })()`);
+  if (compared) {
+    const shot = await s('Page.captureScreenshot', { format: 'png' });
+    writeFileSync(join(outDir, 'report-comparison.png'), Buffer.from(shot.data, 'base64'));
+    const rliable = await evaluate(`(() => { const p = [...document.querySelectorAll('#compare-body .plot')];
+        if (!p.length) return false; p[0].scrollIntoView({ block: 'center' }); return true; })()`);
+    if (rliable) {
+      const shot2 = await s('Page.captureScreenshot', { format: 'png' });
+      writeFileSync(join(outDir, 'report-rliable.png'), Buffer.from(shot2.data, 'base64'));
+    }
+  }
   await evaluate('window.scrollTo(0, 0)');
   const top = await s('Page.captureScreenshot', { format: 'png' });
   writeFileSync(join(outDir, 'report-top.png'), Buffer.from(top.data, 'base64'));

@@ -142,7 +142,7 @@ function comparison() {
 function rliable(body, c) {
   const r = c.rliable, base = data.runs[0].label, cand = c.candidate.replace(/^.*\//, '').replace(/\.csv$/, '');
   const p = document.createElement('p');
-  p.innerHTML = `<b>${esc(r.metric)}</b>, rliable summaries over ${r.pairs} seed pairs in ${r.strata} configurations ` +
+  p.innerHTML = `<b>${esc(r.metric)}</b>, rliable summaries over ${r.pairs} seed pairs in ${r.strata} configuration${r.strata === 1 ? '' : 's'} ` +
     `(95% seed-paired stratified bootstrap): IQM ${fmt(r.iqm.base)} → ${fmt(r.iqm.candidate)} ` +
     `(diff ${fmt(r.iqm.diff)} [${fmt(r.iqm.diff_ci[0])}, ${fmt(r.iqm.diff_ci[1])}]); ` +
     `P(candidate > base) + ½P(equal) = ${fmt(r.p_improvement.value)} [${fmt(r.p_improvement.ci[0])}, ${fmt(r.p_improvement.ci[1])}]`;
@@ -173,10 +173,10 @@ function rliable(body, c) {
   embed(grid, {
     title: 'P(' + cand + ' > ' + base + ') + ½P(equal), paired by seed', width: 260, height: 60,
     data: { values: [{ what: 'P(improvement)', p: r.p_improvement.value, lo: r.p_improvement.ci[0], hi: r.p_improvement.ci[1] }] },
-    encoding: { y: { field: 'what', type: 'nominal', title: null } },
-    layer: [{ mark: { type: 'rule', strokeWidth: 3, color: '#4c78a8' }, encoding: { x: { field: 'lo', type: 'quantitative', scale: { domain: [0, 1] }, title: 'probability' }, x2: { field: 'hi' } } },
-      { mark: { type: 'point', filled: true, size: 90, color: 'black' }, encoding: { x: { field: 'p', type: 'quantitative' }, tooltip: [{ field: 'p', format: '.3f' }, { field: 'lo', format: '.3f' }, { field: 'hi', format: '.3f' }] } },
-      { data: { values: [{ what: 'P(improvement)', half: 0.5 }] }, mark: { type: 'rule', strokeDash: [4, 4], color: 'grey' }, encoding: { x: { field: 'half', type: 'quantitative' } } }],
+    layer: [{ mark: { type: 'rule', strokeWidth: 3, color: '#4c78a8' }, encoding: { y: { field: 'what', type: 'nominal', title: null }, x: { field: 'lo', type: 'quantitative', scale: { domain: [0, 1] }, title: 'probability' }, x2: { field: 'hi' } } },
+      { mark: { type: 'point', filled: true, size: 90, color: 'black' }, encoding: { y: { field: 'what', type: 'nominal' }, x: { field: 'p', type: 'quantitative' }, tooltip: [{ field: 'p', format: '.3f' }, { field: 'lo', format: '.3f' }, { field: 'hi', format: '.3f' }] } },
+      // The even chance: a vertical line across the plot.
+      { data: { values: [{ half: 0.5 }] }, mark: { type: 'rule', strokeDash: [4, 4], color: 'grey' }, encoding: { x: { field: 'half', type: 'quantitative' } } }],
   });
 }
 
