@@ -8,7 +8,7 @@
 
 #include "core/report/replay_source.hpp"
 #include "core/report/report_data.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

@@ -10,7 +10,7 @@
 
 #include "bench/cli/commands.hpp"
 #include "bench/cli/replay_frame.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
 namespace ab::cli {

@@ -16,7 +16,7 @@
 #include "core/report/replay_source.hpp"
 #include "core/report/report_data.hpp"
 #include "core/report/report_page.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/score/metrics.hpp"
 
 namespace ab::cli {

@@ -8,7 +8,7 @@
 
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
 namespace ab {
