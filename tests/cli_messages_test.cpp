@@ -60,7 +60,7 @@ TEST(CliMessages, TheBareToolAndHelpListEveryCommand) {
   const Result help = tool("--help");
   EXPECT_EQ(bare.code, 2) << bare.out;
   EXPECT_EQ(help.code, 0) << help.out;
-  for (const char* command : {"run", "merge", "list", "compare", "check", "plot", "arm",
+  for (const char* command : {"run", "merge", "list", "compare", "check", "report", "replay", "arm",
                               "import-webots", "render", "summarize"})
     for (const Result* r : {&bare, &help}) {
       const std::string line = std::string("\n  ") + command + " ";

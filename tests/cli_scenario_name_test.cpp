@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "bench/cli/scenario_name.hpp"
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
 namespace ab::cli {

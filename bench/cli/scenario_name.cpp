@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
 namespace ab::cli {

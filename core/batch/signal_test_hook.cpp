@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/scenario/input_error.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
 namespace {
