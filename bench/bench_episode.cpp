@@ -2,7 +2,7 @@
 // waypoint episode (lidar on at 10 Hz), on one thread and on several at once, and of the
 // autonomous pick mission (scenarios/autonomous.yaml: camera, map, planner, arm) on one thread
 // and on two (the batch runner's throughput on a 2-core machine). BM_AutonomousFidelity prices
-// the sensor and step rates the speed target could trade (issue 5): each variant is the
+// the sensor and step rates the speed target could trade (a sim-s per wall-s target): each variant is the
 // autonomous scenario with --set overrides, and reports its blocks beside its speed.
 #include <benchmark/benchmark.h>
 

@@ -14,7 +14,7 @@ metrics:
   ate_rmse_m: {mean_max: 0.1, max_increase_pct: 25}
   cross_track_rmse_m: {mean_max: 0.15, max_increase_pct: 25}
   collisions: {mean_max: 1.5, max_increase_pct: 50}
-  # The lidar map along the route (mapping.enabled in ci.yaml): issue 4's bar is 0.97.
+  # The lidar map along the route (mapping.enabled in ci.yaml): the bar is 0.97.
   map_accuracy: {mean_min: 0.97, max_decrease_pct: 1}
   # The head camera (robot.sensors.camera.enabled in ci.yaml): no false detections, blocks
   # localised within 5 cm, and the six yellow blocks along the route mapped (the honey jars and

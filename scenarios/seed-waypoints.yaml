@@ -1,4 +1,4 @@
-# The seed team's run (reference/seed-report.md): its nine waypoints in its odometry frame with
+# The reference project's run (CU Boulder CSCI 3302 TIAGo grocery project): its nine waypoints in its odometry frame with
 # their turn-only / high / low actions, its turn-then-drive bearing controller with its
 # wheel-speed matching fix, its joint presets, in its store (grocery.yaml, taken whole through
 # `base:`) with its noise: the left wheel's lag six times the right's, the lifted torso swaying.

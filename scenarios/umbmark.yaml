@@ -21,7 +21,7 @@ robot:
   start: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}
   noise:
     enabled: true
-  # The injected systematic errors UMBmark should recover (facts.md: E_d = 1.002, E_b = 1.01);
+  # The injected systematic errors UMBmark should recover (E_d = 1.002, E_b = 1.01, as in Borenstein & Feng's simulated check);
   # odometry keeps the nominal values, so the squares do not close.
   base:
     wheel_diameter_ratio: 1.002

@@ -9,24 +9,12 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/tool_runner.hpp"
+
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr together, as a terminal shows them
-};
-
-Result tool(const std::string& args) {
-  const std::string command = std::string(AB_TOOL) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  Result r;
-  std::array<char, 4096> buffer{};
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = ab::test::ToolResult;
+Result tool(const std::string& args) { return ab::test::runTool(args); }
 
 const std::string kCi = std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml";
 

@@ -1,7 +1,7 @@
 // End-to-end test of the autonomous pick mission (scenarios/autonomous.yaml) through the built
 // tool: one episode explores the store, maps the blocks with the camera, plans with OMPL and
 // grasps by IK; its row must show blocks in the basket, exact-reference planner scores and a
-// map that passes issue 4's bar, and --ompl-log must hold one run per plan.
+// map that passes the 0.97 accuracy bar, and --ompl-log must hold one run per plan.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -12,24 +12,12 @@
 #include <sstream>
 #include <string>
 
+#include "tests/tool_runner.hpp"
+
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Result tool(const std::string& args) {
-  const std::string command = std::string(AB_TOOL) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  Result r;
-  std::array<char, 4096> buffer{};
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = ab::test::ToolResult;
+Result tool(const std::string& args) { return ab::test::runTool(args); }
 
 std::string plugin(const std::string& name) {
   return std::string(AB_PLUGIN_DIR) + "/libab_test_plugin_" + name + ".so";

@@ -22,7 +22,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   EXPECT_EQ(s.world.blocks.size(), 10u);  // the seed's store
   EXPECT_EQ(s.mission.strategy, MissionKind::Waypoints);
   ASSERT_EQ(s.mission.waypoints.size(), 9u);
-  // The seed's actions (facts.md); its ninth waypoint has none, a plain turn.
+  // The reference project's actions; its ninth waypoint has none, a plain turn.
   const int actions[9] = {-1, 1, 0, 1, -1, 0, 1, 0, -1};
   for (int i = 0; i < 9; ++i) {
     const Waypoint& w = s.mission.waypoints[i];

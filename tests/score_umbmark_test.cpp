@@ -81,7 +81,7 @@ UmbmarkResult runUmbmark(const Kinematics& belief, const Kinematics& truth) {
 TEST(Umbmark, RecoversInjectedEdAndEbFromKinematicSimulation) {
   const double ed = 1.002, eb = 1.01;
   const UmbmarkResult r = runUmbmark(Kinematics{}, trueKinematics(ed, eb));
-  // facts.md: recovered to about 0.1 %; the issue asks for 10 % of the injected deviation.
+  // A simulated check recovers them to about 0.1 %; this asks for 10 % of the injected deviation.
   EXPECT_NEAR(r.ed, ed, 1e-3 * ed);
   EXPECT_NEAR(r.eb, eb, 1e-3 * eb);
   EXPECT_NEAR(r.ed - 1.0, ed - 1.0, 0.1 * (ed - 1.0));

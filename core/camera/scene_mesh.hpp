@@ -41,7 +41,7 @@ struct SceneMesh {
 // Throws std::invalid_argument for more.
 SceneMesh buildStoreMesh(const World& world, const std::vector<Block>& blocks);
 
-// The target blocks' colour: emissive yellow (1, 1, 0), not shaded (facts.md).
+// The target blocks' colour: emissive yellow (1, 1, 0), not shaded (the reference world's blocks).
 inline constexpr std::uint8_t kBlockRgb[3] = {255, 255, 0};
 
 }  // namespace ab

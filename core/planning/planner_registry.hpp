@@ -1,5 +1,5 @@
 // The planners `planner.name` may select, with the facts `aislebench list planners` prints:
-// asymptotic optimality (facts.md) and whether a run is reproducible from its seed here.
+// asymptotic optimality (as OMPL 1.5 documents it) and whether a run is reproducible from its seed here.
 #pragma once
 
 #include <span>

@@ -10,7 +10,7 @@ enum class LocalizationMethod { Odometry, Mcl };
 enum class LocalizationMap { Known, Built };  // MCL's likelihood field: true map or built map
 enum class ExplorationKind { NearestFrontier, InformationGain, RrtWander };
 
-// The seed's rule (facts.md): every lidar hit adds `increment` to its cell, capped at `cap`;
+// The reference project's rule: every lidar hit adds `increment` to its cell, capped at `cap`;
 // a cell is an obstacle above `threshold`. No free-space update.
 struct SeedRuleParams {
   double increment = 0.003;

@@ -47,7 +47,7 @@ struct CompassParams {
   double noise_std_rad = 0.002;
 };
 
-// Hokuyo URG-04LX-UG01 (facts.md).
+// Hokuyo URG-04LX-UG01 as the Webots TIAGo carries it.
 struct LidarParams {
   bool enabled = true;
   int rays = 667;

@@ -1,4 +1,4 @@
-// The seed's store (facts.md) built in code, with a robot parked in an aisle: a fixture for the
+// The reference project's store built in code, with a robot parked in an aisle: a fixture for the
 // simulator's tests and benchmarks that does not depend on the YAML loader.
 #pragma once
 
