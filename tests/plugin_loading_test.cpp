@@ -1,7 +1,8 @@
 // Loading user components from plugins, through the built tool (AB_TOOL): a plugin controller
 // that rebuilds the built-in bearing controller gives the built-in's bytes and is recorded in
 // the manifest; bad plugins and bad component names or parameters are exit 2 with a message
-// naming the cause; a plugin controller that throws or returns NaN gives error rows (exit 3).
+// naming the cause; a plugin controller that throws or returns NaN gives error rows (exit 3);
+// --check-determinism passes the built-ins and names the episode a device-entropy plugin changed.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -134,6 +135,19 @@ TEST_F(PluginLoading, ListComponentsShowsThePluginsParameters) {
   EXPECT_NE(r.out.find("pure_pursuit"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("plugin_bearing"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("control.params.drive_gain"), std::string::npos) << r.out;
+}
+
+TEST_F(PluginLoading, CheckDeterminismPassesTheBuiltInsAndCatchesDeviceEntropy) {
+  const Result ok = tool("run " + route_ + " --check-determinism -o " + out("ok.csv"));
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("gave the same 2 rows byte for byte"), std::string::npos) << ok.out;
+  const Result bad =
+      tool("run " + route_ + " --plugin " + plugin("random") +
+           " --set control.controller=random_controller --check-determinism -o " + out("bad.csv"));
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_NE(bad.out.find("--check-determinism: config 0 episode 0 differs in column "),
+            std::string::npos)
+      << bad.out;
 }
 
 }  // namespace

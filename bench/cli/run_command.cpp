@@ -19,6 +19,7 @@
 #include "bench/cli/scenario_name.hpp"
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/csv_reader.hpp"
+#include "core/batch/determinism_check.hpp"
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
@@ -48,6 +49,7 @@ struct RunArgs {
   std::string ompl_log;
   int episode = 0;
   bool resume = false;
+  bool check_determinism = false;
   // Which options were given (CLI11 fills the values only then).
   CLI::Option* episodes_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
@@ -207,6 +209,24 @@ int runCommand(const RunArgs& args, const Context& context) {
   std::filesystem::remove(journal_path);
 
   printRunSummary(std::cerr, set, result.rows, wall_s, {args.output, manifestPath(args.output)});
+  if (args.check_determinism) {
+    BatchOptions again;
+    again.jobs = options.jobs;
+    again.selection = options.selection;
+    again.require_finite = true;
+    again.reverse = true;
+    const BatchResult second = runBatch(set, runEpisode, again);
+    if (const std::optional<RowDifference> d = firstDifference(set, result.rows, second.rows)) {
+      std::cerr << "aislebench: --check-determinism: config " << d->config << " episode "
+                << d->episode << " differs in column " << d->column << " ('" << d->first
+                << "' in the first pass, '" << d->second
+                << "' in the second): a component depends on something other than its inputs "
+                   "and seeds (a clock, device entropy, shared state)\n";
+      return kExitRegression;
+    }
+    std::cerr << "aislebench: --check-determinism: a second pass in reverse order gave the same "
+              << second.rows.size() << " rows byte for byte\n";
+  }
   std::size_t errors = 0;
   for (const EpisodeRow& row : result.rows) errors += row.status == EpisodeStatus::Error;
   if (errors > 0) {
@@ -266,6 +286,9 @@ Command addRunCommand(CLI::App& app, const Context& context) {
                                       "Run only episode K (0-based, as in the CSV) of every "
                                       "config; its rows equal the full batch's")
                           ->check(atLeast(0));
+  sub->add_flag("--check-determinism", args->check_determinism,
+                "Run every episode a second time (other workers, reverse order) and exit 1 "
+                "naming the first episode and column that differ");
   sub->add_flag("--resume", args->resume,
                 "Continue an interrupted run of the same command from OUT.csv.journal: only "
                 "the missing rows run, and the CSV equals an uninterrupted run's");

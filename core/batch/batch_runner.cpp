@@ -152,6 +152,7 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < plan.size(); ++i)
     if (!slots[i]) todo.push_back(i);
+  if (options.reverse) std::reverse(todo.begin(), todo.end());
 
   const int jobs = options.jobs == 0 ? defaultJobs() : options.jobs;
   std::atomic<std::size_t> done{plan.size() - todo.size()};

@@ -48,6 +48,9 @@ struct BatchOptions {
   // An infinite metric makes the row status=error (see runRow). The CLI sets it: real episodes
   // report "not measured" as NaN, so inf there means a state went non-finite.
   bool require_finite = false;
+  // Start the rows in the reverse of plan order (--check-determinism's second pass: other rows
+  // meet in the workers, in another order). The result is in plan order all the same.
+  bool reverse = false;
 };
 
 struct BatchResult {

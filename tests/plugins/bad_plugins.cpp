@@ -1,9 +1,11 @@
 // Test plugins that the loader must refuse or isolate, one per compile definition:
 // AB_BAD_ABI (another ABI version), AB_DUPLICATE (takes the built-in name "bearing"),
 // AB_NOT_A_PLUGIN (a library without the entry point), AB_THROWING (a controller that throws
-// after 5 s of simulated driving), AB_NAN (one that returns a non-finite command).
+// after 5 s of simulated driving), AB_NAN (one that returns a non-finite command), AB_RANDOM
+// (one that adds device entropy to its command: what --check-determinism must catch).
 #include <cmath>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 #include "core/robot/plugin_api.hpp"
@@ -24,6 +26,9 @@ class Faulty final : public ab::Controller {
     if (t_s_ > 5.0) throw std::runtime_error("the test controller gave up");
 #elif defined(AB_NAN)
     if (t_s_ > 5.0) return {std::nan(""), 1.0};
+#elif defined(AB_RANDOM)
+    std::random_device entropy;
+    return {2.0 + 1e-3 * (entropy() % 100), 2.0};
 #endif
     return {2.0, 2.0};
   }
@@ -35,6 +40,8 @@ class Faulty final : public ab::Controller {
 constexpr const char* kName = "bearing";
 #elif defined(AB_THROWING)
 constexpr const char* kName = "throwing";
+#elif defined(AB_RANDOM)
+constexpr const char* kName = "random_controller";
 #else
 constexpr const char* kName = "nan_controller";
 #endif
