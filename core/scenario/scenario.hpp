@@ -72,8 +72,8 @@ struct Scenario {
   Randomization randomize;
 
   // The registry the scenario's component names were checked against and its parts are made
-  // from (never null after loading; the built-ins unless plugins were loaded).
-  const Components* components = nullptr;
+  // from: the built-ins unless plugins were loaded (LoadOptions::components).
+  const Components* components = &builtinComponents();
 
   // The swept keys and this configuration's values, as the matrix gave them (CSV columns).
   std::vector<std::pair<std::string, std::string>> swept;
