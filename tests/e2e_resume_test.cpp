@@ -71,9 +71,18 @@ class Resume : public ::testing::Test {
   // Runs the tool to its end with `extra_env` added to this process's environment.
   Outcome run(const std::vector<std::string>& args,
               const std::vector<std::string>& extra_env = {}) const {
+    // The inherited environment without the test hook and without any variable extra_env sets:
+    // getenv() returns the first match, so an inherited ASAN_OPTIONS would win over ours.
+    const auto overridden = [&](const std::string& var) {
+      const std::string name = var.substr(0, var.find('=') + 1);
+      if (name == "AISLEBENCH_TEST_SIGNAL=") return true;
+      for (const std::string& x : extra_env)
+        if (x.rfind(name, 0) == 0) return true;
+      return false;
+    };
     std::vector<std::string> env;
     for (char** e = environ; *e != nullptr; ++e)
-      if (std::string(*e).rfind("AISLEBENCH_TEST_SIGNAL=", 0) != 0) env.push_back(*e);
+      if (!overridden(*e)) env.push_back(*e);
     env.insert(env.end(), extra_env.begin(), extra_env.end());
     std::vector<char*> argv, envp;
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
