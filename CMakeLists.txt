@@ -65,6 +65,7 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of plugin librarie
 
 add_subdirectory(core)
 add_subdirectory(bench)
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -52,3 +52,8 @@ foreach(src ${bench_sources})
   # Benchmarks that load a shipped scenario file find it here.
   target_compile_definitions(${name} PRIVATE AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The plugin-overhead benchmark loads the test plugin that rebuilds the bearing controller.
+add_dependencies(bench_plugin_overhead ab_test_plugin_bearing)
+target_compile_definitions(bench_plugin_overhead PRIVATE
+  AB_BEARING_PLUGIN="$<TARGET_FILE:ab_test_plugin_bearing>")

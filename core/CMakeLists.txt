@@ -1,9 +1,14 @@
 # The aislebench core library: one static library per concept folder, so each builds and is
 # tested on its own; aislebench_core is all of them together.
+# Sources include each other from the project's root ("core/robot/..."); an installed consumer
+# includes the same paths from include/aislebench (cmake/install.cmake).
+set(ab_include_dirs $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                    $<INSTALL_INTERFACE:include/aislebench>)
+
 function(ab_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_library(ab_${name} STATIC ${M_SOURCES})
-  target_include_directories(ab_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(ab_${name} PUBLIC ${ab_include_dirs})
   target_link_libraries(ab_${name} PUBLIC ${M_DEPS})
 endfunction()
 
@@ -24,6 +29,7 @@ endforeach()
 add_library(aislebench_core INTERFACE)
 list(REVERSE ab_present)
 target_link_libraries(aislebench_core INTERFACE ${ab_present})
+set(ab_present ${ab_present} PARENT_SCOPE)  # installed by cmake/install.cmake
 
 include(${PROJECT_SOURCE_DIR}/cmake/robot_wall.cmake)
 ab_check_robot_wall(ROBOT ab_arm ab_perception ab_mapping ab_planning ab_stack

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/robot/plugin_api.hpp"
 #include "tests/tool_runner.hpp"
 
 namespace {
@@ -74,6 +75,33 @@ TEST_F(PluginLoading, ItsOwnParameterChangesTheRun) {
   EXPECT_NE(slurp(out("slow.csv")), slurp(out("builtin.csv")));
 }
 
+// A scenario names its plugins itself (`plugins:`, relative to the file); the run, a replay
+// and the report's re-simulation load them from there or from the manifest.
+TEST_F(PluginLoading, AScenarioListsItsPluginsRelativeToItself) {
+  const std::filesystem::path rel = std::filesystem::relative(plugin("bearing"), dir_);
+  std::ofstream(dir_ / "mine.yaml") << "base: " AB_SOURCE_DIR "/scenarios/seed-waypoints.yaml\n"
+                                    << "plugins: [" << rel.string() << "]\n"
+                                    << "control: {controller: plugin_bearing}\n";
+  const Result mine = tool("run " + out("mine.yaml") + " -n 2 -j 2 -o " + out("mine.csv"));
+  ASSERT_EQ(mine.code, 0) << mine.out;
+  EXPECT_NE(slurp(out("mine.csv.json")).find("controller plugin_bearing"), std::string::npos);
+  // Listed in the file and given with --plugin: one library, loaded once (no duplicate name).
+  const Result both = tool("run " + out("mine.yaml") + " -n 2 --plugin " + plugin("bearing") +
+                           " -o " + out("both.csv"));
+  ASSERT_EQ(both.code, 0) << both.out;
+  EXPECT_EQ(slurp(out("mine.csv")), slurp(out("both.csv")));
+  const Result replay = tool("replay " + out("mine.yaml") + " --episode 1 --at 5 -o " +
+                             out("frame.png"));
+  EXPECT_EQ(replay.code, 0) << replay.out;
+  // A missing library is reported at its line of the scenario.
+  std::ofstream(dir_ / "missing.yaml") << "base: mine.yaml\n"
+                                       << "plugins:\n  - libnot_there.so\n";
+  const Result missing = tool("run " + out("missing.yaml") + " -o " + out("x.csv"));
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("missing.yaml:3: plugins: "), std::string::npos) << missing.out;
+  EXPECT_NE(missing.out.find("no such file"), std::string::npos) << missing.out;
+}
+
 TEST_F(PluginLoading, BadPluginsAreBadInput) {
   struct Case {
     std::string path, says;
@@ -82,7 +110,9 @@ TEST_F(PluginLoading, BadPluginsAreBadInput) {
        {Case{out("missing.so"), "no such file"},
         Case{std::string(AB_SOURCE_DIR) + "/README.md", "not a loadable shared library"},
         Case{plugin("not_a_plugin"), "not an aislebench plugin"},
-        Case{plugin("bad_abi"), "plugin ABI 100, this aislebench speaks ABI 1"},
+        Case{plugin("bad_abi"), "plugin ABI " + std::to_string(AISLEBENCH_PLUGIN_ABI + 99) +
+                                    ", this aislebench speaks ABI " +
+                                    std::to_string(AISLEBENCH_PLUGIN_ABI)},
         Case{plugin("duplicate"), "'bearing' is already registered by built-in"}}) {
     const Result r = tool("run " + route_ + " --plugin " + c.path + " -o " + out("x.csv"));
     EXPECT_EQ(r.code, 2) << c.path << "\n" << r.out;

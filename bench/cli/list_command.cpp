@@ -113,16 +113,20 @@ int listComponents(const std::vector<std::string>& plugin_paths) {
     std::snprintf(text, sizeof text, "%g", v);
     return std::string(text);
   };
-  for (const auto& e : components.controllers.entries()) {
-    rows.push_back({"controller (control.controller)", e.name, e.origin, e.summary});
-    for (const ParamSpec& p : e.params)
-      params.push_back({e.name, "control.params." + p.name, p.unit.empty() ? "-" : p.unit,
-                        number(p.default_value), "[" + number(p.min) + ", " + number(p.max) + "]",
-                        p.meaning});
-  }
+  forEachTable(components, [&](const TableKeys& keys, const auto& table) {
+    for (const auto& e : table.entries()) {
+      rows.push_back({std::string(keys.kind) + " (" + keys.name_key + ")", e.name, e.origin,
+                      e.summary});
+      for (const ParamSpec& p : e.params)
+        params.push_back({e.name, std::string(keys.params_key) + "." + p.name,
+                          p.unit.empty() ? "-" : p.unit, number(p.default_value),
+                          "[" + number(p.min) + ", " + number(p.max) + "]", p.meaning});
+    }
+  });
   printTable(rows);
   std::cout << "\nThe built-in components take their settings from their section's keys "
-               "(control.*; `aislebench run --help`, scenarios/grocery.yaml).\n";
+               "(control.*, mapping.*, planner.*, ...; `aislebench run --help`, "
+               "scenarios/grocery.yaml).\n";
   if (params.size() > 1) {
     std::cout << "\nComponent parameters:\n";
     printTable(params);

@@ -19,6 +19,7 @@
 #include "bench/cli/render_top_view.hpp"
 #include "bench/cli/scenario_name.hpp"
 #include "core/batch/episode.hpp"
+#include "core/batch/plugin_registry.hpp"
 #include "core/camera/head_camera.hpp"
 #include "core/camera/llvmpipe_settings.hpp"
 #include "core/perception/blob_detector.hpp"
@@ -35,6 +36,7 @@ struct RenderArgs {
   int episode = 0;
   std::string output;
   std::vector<std::string> sets;
+  std::vector<std::string> plugins;
   int every = 25;  // control steps between camera frames (25 x 32 ms = 0.8 s)
   std::vector<std::string> what = {"all"};
 };
@@ -143,6 +145,9 @@ void writeTopView(const EpisodeReplay& r, const BlockMap& map, const std::string
 int renderCommand(const RenderArgs& args) {
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
+  PluginRegistry registry;
+  for (const std::string& path : args.plugins) registry.load(path);
+  registry.bind(load);
   const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
   if (args.config >= static_cast<int>(set.configs.size()))
     throw InputError("--config", 0, "",
@@ -199,6 +204,9 @@ Command addRenderCommand(CLI::App& app, const Context&) {
                   "Override a scenario key, e.g. --set perception.detector=hsv")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
+  sub->add_option("--plugin", args->plugins,
+                  "Load a component plugin the run was made with (as for run); repeatable")
+      ->type_name("LIB.so");
   sub->add_option("--every", args->every, "Control steps between camera frames")
       ->check(atLeast(1))
       ->capture_default_str();

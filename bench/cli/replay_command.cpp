@@ -10,6 +10,7 @@
 
 #include "bench/cli/commands.hpp"
 #include "bench/cli/replay_frame.hpp"
+#include "core/batch/plugin_registry.hpp"
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
@@ -22,6 +23,7 @@ struct ReplayArgs {
   int episode = 0;
   std::string output;
   std::vector<std::string> sets;
+  std::vector<std::string> plugins;
   double fps = 25.0;  // frames are 0.2 simulated s apart: 25 fps plays 5x faster than real time
   double at_s = -1.0;
 };
@@ -55,6 +57,9 @@ int replayCommand(const ReplayArgs& args) {
     throw InputError("--at", 0, "", "a .png output needs --at T (the simulated time to show)");
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
+  PluginRegistry registry;
+  for (const std::string& path : args.plugins) registry.load(path);
+  registry.bind(load);
   const ScenarioSet set = loadScenario(args.scenario, load);
   if (args.config >= static_cast<int>(set.configs.size()))
     throw InputError("--config", 0, "",
@@ -108,6 +113,9 @@ Command addReplayCommand(CLI::App& app, const Context&) {
   sub->add_option("--set", args->sets, "Override a scenario key, as for run")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
+  sub->add_option("--plugin", args->plugins,
+                  "Load a component plugin the run was made with (as for run); repeatable")
+      ->type_name("LIB.so");
   sub->add_option("--fps", args->fps, "Video frames per second (one frame per 0.2 sim s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

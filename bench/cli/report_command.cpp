@@ -58,8 +58,9 @@ void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
                           : selectReplayRows(run, args.replay);
   if (rows.empty()) return;
   ScenarioSet set;
+  PluginRegistry registry;  // the plugins the run loaded, for as long as its episodes replay
   try {
-    set = scenarioOfRun(run.path);
+    set = scenarioOfRun(run.path, registry);
   } catch (const InputError& e) {
     if (!args.replay.empty()) throw;  // asked for by name: an error
     input.notes.push_back("no replays of " + run.path + ": " + e.what());

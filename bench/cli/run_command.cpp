@@ -23,7 +23,7 @@
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
-#include "core/batch/plugins.hpp"
+#include "core/batch/plugin_registry.hpp"
 #include "core/batch/progress.hpp"
 #include "core/batch/result_csv.hpp"
 #include "core/batch/row_journal.hpp"
@@ -105,11 +105,11 @@ int runCommand(const RunArgs& args, const Context& context) {
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   if (*args.seed_opt) load.seed = parseSeed(args.seed);
   if (*args.episodes_opt) load.episodes = args.episodes;
-  // The registry: the built-ins and what each plugin adds (it outlives the scenarios and batch).
-  Components components = componentsWithBuiltins();
-  std::vector<LoadedPlugin> plugins;
-  for (const std::string& path : args.plugins) plugins.push_back(loadPlugin(path, components));
-  load.components = &components;
+  // The registry: the built-ins and what each plugin adds, from --plugin and the scenario's
+  // plugins: list (it outlives the scenarios and the batch).
+  PluginRegistry registry;
+  for (const std::string& path : args.plugins) registry.load(path);
+  registry.bind(load);
   const std::string scenario = resolveScenario(args.scenario, scenarioDir());
   if (!scenario.empty()) {
     // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
@@ -200,7 +200,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   manifest.selection = options.selection;
   manifest.rows = result.rows.size();
   manifest.batch_key = key;
-  manifest.plugins = plugins;
+  manifest.plugins = registry.loaded();
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
   writeFileAtomically(timingPath(args.output),
                       timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));

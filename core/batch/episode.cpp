@@ -1,10 +1,12 @@
-// One episode: the control loop between the simulated robot and its software, the mission
-// protocol (the seed's waypoint route, or UMBmark's squares) and the scoring; see episode.hpp.
+// One episode: the control loop between the simulated robot and its software (the scenario's
+// RobotProgram), the mission protocol (the reference project's waypoint route, UMBmark's
+// squares, the autonomous mission) and the scoring; see episode.hpp.
 #include "core/batch/episode.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -16,6 +18,7 @@
 #include "core/score/metrics.hpp"
 #include "core/stack/plan_queries.hpp"
 #include "core/stack/robot_stack.hpp"
+#include "core/stack/route_follower.hpp"
 
 namespace ab {
 namespace {
@@ -29,38 +32,35 @@ class EpisodeLoop {
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm, scenario.mission.strategy),
                cameraRenderer(setup.robot.camera, resources)),
         knowledge_(robotKnowledge(scenario)),
-        stack_(knowledge_, arm_, setup.seed, keep_trace, *scenario.components),
+        random_(setup.seed),
+        program_(makeProgram(scenario, knowledge_, random_, keep_trace)),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));
   }
 
-  // Drives `route` (odometry frame) from where the robot is, or without one the autonomous
-  // mission; false when time ran out.
-  bool drive(std::optional<std::vector<RoutePoint>> route, RunTrajectories& run) {
+  // One run of the program from where the robot is; `route` (odometry frame) is the mission's
+  // nominal route, scored against (none for the autonomous mission). False when time ran out.
+  bool drive(const RunStart& start, const std::vector<RoutePoint>& route, RunTrajectories& run) {
     const Pose2 true_start = world_.base().truth().pose;
     run.route_world.emplace_back(true_start.x_m, true_start.y_m);
-    if (route) {
-      for (const RoutePoint& p : *route) {
-        const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
-        run.route_world.emplace_back(w.x_m, w.y_m);
-      }
-      stack_.startRoute(world_, std::move(*route));
-    } else {
-      stack_.startAutonomous(world_);
+    for (const RoutePoint& p : route) {
+      const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
+      run.route_world.emplace_back(w.x_m, w.y_m);
     }
+    guarded([&] { program_->begin(world_, start); });
     Pose2 last = true_start;
     bool finished = false;
-    std::vector<std::string> events;
     for (;;) {
       if (world_.time_s() >= scenario_.sim.max_time_s - 1e-9) break;
-      events.clear();
+      sink_.events().clear();
       const int frames_before = framesSeen();
-      const RobotCommand cmd = stack_.step(world_, events);
+      guarded([&] { program_->step(world_, sink_); });
+      const RobotCommand cmd = checked(sink_.take());
       if (framesSeen() != frames_before) scoreFrame();
       record(true_start, run);
-      for (const std::string& e : events) addEvent(e);
-      if (stack_.routeDone()) {
+      for (const std::string& e : sink_.events()) addEvent(e);
+      if (program_->finished()) {
         finished = true;
         break;
       }
@@ -100,10 +100,10 @@ class EpisodeLoop {
                      : std::string(text));
       }
     }
-    run.odometry_end = stack_.odometryPose();
+    run.odometry_end = program_->odometryPose();
     run.truth_end = true_start.between(world_.base().truth().pose);
     // The autonomous mission's route is the paths it planned and drove (world frame).
-    if (AutonomousMission* m = stack_.autonomous())
+    if (AutonomousMission* m = stack() ? stack()->autonomous() : nullptr)
       for (const Eigen::Vector2d& p : m->drivenPaths()) run.route_world.emplace_back(p.x(), p.y());
     return finished;
   }
@@ -116,7 +116,9 @@ class EpisodeLoop {
   }
 
   EpisodeWorld& world() { return world_; }
-  RobotStack& stack() { return stack_; }
+  RobotProgram& program() { return *program_; }
+  // The built-in stack when it is the program (its vision, map and plans are scored).
+  RobotStack* stack() { return program_->builtinStack(); }
   double distance_m() const { return distance_m_; }
   double lastBlock_s() const { return last_block_s_; }
   const DetectionTotals& detections() const { return detections_; }
@@ -125,43 +127,83 @@ class EpisodeLoop {
   EpisodeTrace& trace() { return trace_; }
 
  private:
+  static std::unique_ptr<RobotProgram> makeProgram(const Scenario& scenario,
+                                                   const RobotKnowledge& knowledge,
+                                                   const RandomStreams& random, bool keep_trace) {
+    const Components& components = *scenario.components;
+    const ProgramTable::Entry* entry = components.programs.find(scenario.program.name);
+    if (!entry) throw std::logic_error("unknown robot program " + scenario.program.name);
+    const ProgramContext context{knowledge, scenario.program.params, components, random,
+                                 keep_trace};
+    std::unique_ptr<RobotProgram> made;
+    try {
+      made = entry->make(context);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("robot program '" + entry->name + "': " + e.what());
+    }
+    if (!made) throw std::runtime_error("robot program '" + entry->name + "' made nothing");
+    return made;
+  }
+
+  // Runs a call into the program; what it throws names the program in the episode's error.
+  template <class Call>
+  void guarded(const Call& call) {
+    try {
+      call();
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      const std::string name = "robot program '" + scenario_.program.name + "'";
+      throw std::runtime_error(what.rfind(name, 0) == 0 ? what : name + ": " + what);
+    }
+  }
+
+  // A non-finite wheel set-point would poison the physics: the program's error, named.
+  const RobotCommand& checked(const RobotCommand& cmd) const {
+    if (!std::isfinite(cmd.wheels.left_rad_s) || !std::isfinite(cmd.wheels.right_rad_s))
+      throw std::runtime_error("robot program '" + scenario_.program.name +
+                               "' commanded a non-finite wheel speed");
+    return cmd;
+  }
+
   static CameraRenderer* cameraRenderer(const CameraParams& camera, WorkerResources* resources) {
     if (!camera.enabled) return nullptr;
     if (!resources) throw std::logic_error("the camera needs a worker's renderer");
     return &resources->renderer(camera.width_px, camera.height_px);
   }
 
-  int framesSeen() const {
-    const BlockPerception* p = stack_.perception();
+  int framesSeen() {
+    const BlockPerception* p = stack() ? stack()->perception() : nullptr;
     return p ? p->frames() : 0;
   }
 
   // The stack's blobs in the frame it just saw against the blocks visible in that frame.
   void scoreFrame() {
     std::vector<ImageDetection> found;
-    for (const Blob& b : stack_.perception()->lastBlobs()) found.push_back({b.u_px, b.v_px});
+    for (const Blob& b : stack()->perception()->lastBlobs()) found.push_back({b.u_px, b.v_px});
     detections_.add(matchDetections(world_.frameTruth(), found));
   }
 
   void record(const Pose2& true_start, RunTrajectories& run) {
     const double t = world_.time_s();
     const StampedPose2 truth{t, world_.base().truth().pose};
-    const StampedPose2 odom{t, true_start.compose(stack_.odometryPose())};
+    const StampedPose2 odom{t, true_start.compose(program_->odometryPose())};
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
-    belief_world_.push_back(stack_.worldPose());
+    belief_world_.push_back(program_->worldPose());
     if (keep_trace_) {
       trace_.truth.push_back(truth);
       trace_.odometry.push_back(odom);
-      recordReplayFrame(trace_.replay, world_, stack_);
+      recordReplayFrame(trace_.replay, world_, *program_);
     }
   }
 
   const Scenario& scenario_;
   ArmModel arm_;
   EpisodeWorld world_;
-  RobotKnowledge knowledge_;  // what the robot is told; the stack keeps a reference
-  RobotStack stack_;
+  RobotKnowledge knowledge_;  // what the robot is told; the program keeps a reference
+  RandomStreams random_;      // the robot software's random numbers
+  std::unique_ptr<RobotProgram> program_;
+  CommandSink sink_;
   bool keep_trace_;
   int substeps_ = 2;
   double distance_m_ = 0.0;
@@ -199,9 +241,10 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     // stay NaN, written empty like any column an episode does not measure).
     if (scenario.mission.strategy == MissionKind::PlanQueries) {
       const Pose2& start = setup.robot.start;
+      const RandomStreams random(setup.seed);
       PlanQueriesResult q =
-          runPlanQueries(robotKnowledge(scenario), {start.x_m, start.y_m}, stackSeed(setup.seed, 2),
-                         stackSeed(setup.seed, 4), keep_trace);
+          runPlanQueries(robotKnowledge(scenario), {start.x_m, start.y_m}, random.seed("planner"),
+                         random.seed("plan_queries"), keep_trace);
       fill(row, planScores(q.quality));
       if (keep_trace) out.trace.plans = std::move(q.plans);
       row.status = EpisodeStatus::Ok;
@@ -215,6 +258,10 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     std::vector<RunTrajectories>& runs = in.runs;
     bool finished = true;
     int reached = 0;
+    const auto countReached = [&reached, &loop] {
+      const int n = loop.program().waypointsReached();
+      reached = n < 0 || reached < 0 ? -1 : reached + n;
+    };
     if (scenario.mission.strategy == MissionKind::Square) {
       // UMBmark (Borenstein & Feng 1996): runs_per_direction clockwise squares, then as many
       // counter-clockwise, each from the same true start with odometry reset, as the experimenter
@@ -227,43 +274,47 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
         loop.addEvent(std::string("umbmark run ") + std::to_string(k) +
                       (clockwise ? " clockwise" : " counter-clockwise"));
         runs.emplace_back();
-        finished = loop.drive(squareRoute(scenario.mission.square.side_m, clockwise), runs.back());
-        reached += loop.stack().pointsReached();
+        finished = loop.drive({k, 2 * n}, squareRoute(scenario.mission.square.side_m, clockwise),
+                              runs.back());
+        countReached();
       }
     } else if (scenario.mission.strategy == MissionKind::Autonomous) {
       runs.emplace_back();
-      finished = loop.drive(std::nullopt, runs.back());
+      finished = loop.drive({}, {}, runs.back());
     } else {
       runs.emplace_back();
-      finished = loop.drive(waypointRoute(scenario.mission), runs.back());
-      reached = loop.stack().pointsReached();
+      finished = loop.drive({}, waypointRoute(scenario.mission), runs.back());
+      countReached();
     }
 
     in.sim_time_s = loop.world().base().time_s();
     in.distance_m = loop.distance_m();
     in.collisions = loop.world().base().collisions();
     in.waypoints_reached = reached;
-    in.lidar_min_range_m = loop.stack().lidarMinRange_m();
+    in.lidar_min_range_m = loop.world().lidarMinRange_m();
     in.square = scenario.mission.strategy == MissionKind::Square;
     in.square_side_m = scenario.mission.square.side_m;
     in.runs_per_direction = scenario.mission.square.runs_per_direction;
     in.nominal_track_m = scenario.odometry.track_m;
     in.score = &scenario.score;
     fill(row, scoreEpisode(in).values);
+    if (reached < 0)  // the program does not say: not measured
+      setMetric(row, "waypoints_reached", std::numeric_limits<double>::quiet_NaN());
     if (scenario.mission.strategy != MissionKind::Square) {
       const World& store = loop.world().store();
       fill(row, graspScores(loop.world().armTruth(), static_cast<int>(store.blocks.size()),
                             loop.lastBlock_s()));
-      if (const BlockPerception* p = loop.stack().perception())
+      RobotStack* stack = loop.stack();
+      if (const BlockPerception* p = stack ? stack->perception() : nullptr)
         fill(row, visionScores(loop.detections(), store.blocks, p->map()));
       std::vector<Pose2> truth;  // a waypoint mission is one run
       for (const StampedPose2& p : runs.front().truth) truth.push_back(p.pose);
       fill(row, localizationScores(truth, loop.beliefWorld()));
-      if (const OccupancyGrid* map = loop.stack().model().map()) {
+      if (const OccupancyGrid* map = stack ? stack->model().map() : nullptr) {
         fill(row, mapScores(store, *map, setup.robot.start));
         if (keep_trace) loop.trace().built_map = map->cellMap();
       }
-      if (AutonomousMission* m = loop.stack().autonomous()) {
+      if (AutonomousMission* m = stack ? stack->autonomous() : nullptr) {
         fill(row, planScores(m->planner().quality()));
         if (keep_trace) {
           loop.trace().plans = std::move(m->planner().plans());

@@ -3,6 +3,9 @@
 #include "core/batch/episode_world.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ab {
 
@@ -19,8 +22,11 @@ EpisodeWorld::EpisodeWorld(const Scenario& scenario, const EpisodeSetup& setup, 
       arm_(arm, scenario.arm_physics, store_, toJointVector(arm_start.joints), arm_start.finger_m),
       renderer_(renderer),
       head_(headJoints(setup.robot.camera)),
-      frame_interval_s_(1.0 / setup.robot.camera.rate_hz),
-      camera_rng_(setup.seed, Stream::Camera) {
+      camera_min_interval_s_(1.0 / setup.robot.camera.rate_hz),
+      frame_interval_s_(camera_min_interval_s_),
+      camera_rng_(setup.seed, Stream::Camera),
+      control_step_s_(scenario.sim.control_step_s),
+      lidar_max_rate_hz_(setup.robot.lidar.enabled ? setup.robot.lidar.rate_hz : 0.0) {
   arm_.command(arm_start, 0.0);
   if (setup.robot.camera.enabled && renderer_) {
     camera_.emplace(*renderer_, setup.robot.camera, setup.robot.noise_enabled);
@@ -59,8 +65,64 @@ void EpisodeWorld::reloadSceneIfBlocksMoved() {
   scene_blocks_ = std::move(on_shelf);
 }
 
+void EpisodeWorld::enable(Sensor sensor, double period_s) {
+  if (!(period_s >= 0.0) || !std::isfinite(period_s))
+    throw std::invalid_argument("a sensor's sampling period must be a finite number >= 0 s");
+  Sampling& s = sampling_[static_cast<std::size_t>(sensor)];
+  const double t = base_.time_s();
+  if (period_s > 0.0 && sensor == Sensor::Lidar) {
+    if (lidar_max_rate_hz_ <= 0.0) throw std::logic_error("this robot has no lidar");
+    // No faster than a sweep takes; the datasheet's own period keeps its exact grid.
+    const double rate_hz =
+        period_s <= 1.0 / lidar_max_rate_hz_ ? lidar_max_rate_hz_ : 1.0 / period_s;
+    base_.setLidarRate(rate_hz);
+    period_s = 1.0 / rate_hz;
+  }
+  if (period_s > 0.0 && sensor == Sensor::Camera) {
+    if (!camera_) throw std::logic_error("this robot has no head camera");
+    period_s = std::max(period_s, camera_min_interval_s_);
+  }
+  if (s.period_s == 0.0) s.next_s = t;  // an enabled sensor samples at once
+  s.period_s = period_s;
+  if (sensor == Sensor::Camera && period_s > 0.0) {
+    if (frame_interval_s_ != period_s) next_frame_s_ = std::min(next_frame_s_, t + period_s);
+    frame_interval_s_ = period_s;
+  }
+}
+
+bool EpisodeWorld::sampleDue(Sensor sensor, const char* what) {
+  Sampling& s = sampling_[static_cast<std::size_t>(sensor)];
+  if (s.period_s == 0.0)
+    throw std::logic_error(std::string(what) + " read while disabled: enable it first");
+  const double t = base_.time_s();
+  if (s.period_s <= control_step_s_) return true;  // every control step reads a new sample
+  if (t + 1e-9 < s.next_s) return false;
+  s.next_s = t + s.period_s;
+  return true;
+}
+
+EncoderReading EpisodeWorld::encoders() {
+  if (sampleDue(Sensor::Encoders, "the wheel encoders were")) encoders_ = base_.encoders();
+  return encoders_;
+}
+
+CompassReading EpisodeWorld::compass() {
+  if (sampleDue(Sensor::Compass, "the compass was")) compass_ = base_.compass();
+  return compass_;
+}
+
+const LidarScan* EpisodeWorld::lidar() {
+  if (sampling_[static_cast<std::size_t>(Sensor::Lidar)].period_s == 0.0)
+    return last_scan_ = nullptr;  // disabled: no sweep is computed
+  last_scan_ = base_.lidar();
+  if (last_scan_)
+    for (const double r : last_scan_->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
+  return last_scan_;
+}
+
 const CameraImage* EpisodeWorld::camera() {
-  if (!camera_) return nullptr;
+  if (!camera_ || sampling_[static_cast<std::size_t>(Sensor::Camera)].period_s == 0.0)
+    return nullptr;  // disabled: nothing is rendered
   const double t = base_.time_s();
   if (t + 1e-9 < next_frame_s_) return nullptr;
   next_frame_s_ = t + frame_interval_s_;

@@ -1,8 +1,11 @@
 // The simulated robot of one episode as its software sees it: the base in its store (SimWorld),
-// the arm and gripper (ArmSim) and the head camera (HeadCamera), behind one SensorPort. Owns the
+// the arm and gripper (ArmSim) and the head camera (HeadCamera), behind one SensorPort whose
+// sensors sample at the periods the program enables them with (all off until then). Owns the
 // episode's copy of the world with its (maybe re-laid) blocks; ground truth is for scoring only.
 #pragma once
 
+#include <array>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -39,17 +42,23 @@ class EpisodeWorld final : public SensorPort {
   const std::vector<BlockView>& frameTruth() const { return frame_truth_; }
 
   // SensorPort
+  void enable(Sensor sensor, double period_s) override;
   double time_s() const override { return base_.time_s(); }
-  EncoderReading encoders() override { return base_.encoders(); }
-  CompassReading compass() override { return base_.compass(); }
-  const LidarScan* lidar() override { return last_scan_ = base_.lidar(); }
+  EncoderReading encoders() override;
+  CompassReading compass() override;
+  const LidarScan* lidar() override;
   // What the last lidar() call returned (nullptr: no new sweep then); valid until the next call.
   const LidarScan* lastLidar() const { return last_scan_; }
+  // The shortest range of every sweep the robot read (+inf before the first).
+  double lidarMinRange_m() const { return lidar_min_range_m_; }
   const CameraImage* camera() override;
   ArmReading arm() override { return arm_.reading(); }
 
  private:
   void reloadSceneIfBlocksMoved();
+  // Whether an enabled encoder or compass takes a new sample now (else its last one is read);
+  // reading it while disabled is the program's error.
+  bool sampleDue(Sensor sensor, const char* what);
 
   World store_;
   SimWorld base_;
@@ -57,6 +66,7 @@ class EpisodeWorld final : public SensorPort {
   CameraRenderer* renderer_;
   std::optional<HeadCamera> camera_;
   HeadJoints head_;
+  double camera_min_interval_s_;  // at the camera's frame rate
   double frame_interval_s_;
   Rng camera_rng_;
   double next_frame_s_ = 0.0;
@@ -65,6 +75,17 @@ class EpisodeWorld final : public SensorPort {
   bool scene_loaded_ = false;
   std::vector<int> scene_blocks_;  // store block index of each block loaded into the renderer
   const LidarScan* last_scan_ = nullptr;
+  double lidar_min_range_m_ = std::numeric_limits<double>::infinity();
+  // Each sensor's period (0 = disabled) and when its next sample is due.
+  struct Sampling {
+    double period_s = 0.0;
+    double next_s = 0.0;
+  };
+  std::array<Sampling, 4> sampling_{};
+  double control_step_s_;
+  double lidar_max_rate_hz_;  // 0: the robot has no lidar
+  EncoderReading encoders_;
+  CompassReading compass_;
 };
 
 }  // namespace ab

@@ -70,16 +70,23 @@ LoadedPlugin loadPlugin(const std::string& path, Components& components) {
     fail(path, "built for plugin ABI " + std::to_string(abi()) + ", this aislebench speaks ABI " +
                    std::to_string(AISLEBENCH_PLUGIN_ABI) + ": rebuild it against this version");
   out.version = version() ? version() : "";
-  const std::size_t before = components.controllers.entries().size();
+  std::vector<std::size_t> before;
+  forEachTable(components, [&](const TableKeys&, const auto& table) {
+    before.push_back(table.entries().size());
+  });
   PluginRegistrar registrar(components, path);
   try {
     registration(registrar);
   } catch (const std::exception& e) {
     fail(path, std::string("registration failed: ") + e.what());
   }
-  const auto& added = components.controllers.entries();
-  for (std::size_t i = before; i < added.size(); ++i)
-    out.components.push_back("controller " + added[i].name);
+  std::size_t t = 0;
+  forEachTable(components, [&](const TableKeys& keys, const auto& table) {
+    const auto& added = table.entries();
+    for (std::size_t i = before[t]; i < added.size(); ++i)
+      out.components.push_back(std::string(keys.kind) + " " + added[i].name);
+    ++t;
+  });
   return out;
 }
 

@@ -6,7 +6,8 @@
 
 namespace ab {
 
-void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, const RobotStack& stack) {
+void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& program) {
+  const RobotStack* stack = program.builtinStack();
   if (const LidarScan* scan = world.lastLidar()) {
     if (rec.lidar_angle_step_rad == 0.0) {
       rec.lidar_angle_min_rad = scan->angle_min_rad;
@@ -24,9 +25,9 @@ void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, const RobotSta
     ReplayFrame f;
     f.t_s = t;
     f.truth = world.base().truth().pose;
-    f.belief = stack.worldPose();
+    f.belief = program.worldPose();
     f.lidar_m = rec.last_ranges_m;
-    f.grasp_state = graspStateName(stack.grasp().state());
+    if (stack) f.grasp_state = graspStateName(stack->grasp().state());
     const JointVector& q = world.armTruth().joints();
     f.arm_joints.assign(q.data(), q.data() + q.size());
     f.held_block = world.armTruth().heldBlock();
@@ -38,8 +39,8 @@ void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, const RobotSta
     rec.next_map_s = t + rec.map_period_s;
     MapSnapshot m;
     m.t_s = t;
-    if (const OccupancyGrid* grid = stack.model().map()) m.map = grid->cellMap();
-    if (const BlockPerception* p = stack.perception())
+    if (const OccupancyGrid* grid = stack ? stack->model().map() : nullptr) m.map = grid->cellMap();
+    if (const BlockPerception* p = stack ? stack->perception() : nullptr)
       for (const MappedBlock& b : p->map().blocks())
         m.blocks_seen_m.emplace_back(b.position_m.x(), b.position_m.y());
     rec.maps.push_back(std::move(m));

@@ -16,14 +16,14 @@
 namespace ab {
 
 class EpisodeWorld;
-class RobotStack;
+class RobotProgram;
 
 struct ReplayFrame {
   double t_s = 0.0;
-  Pose2 truth, belief;  // world frame; belief = the stack's world pose
+  Pose2 truth, belief;  // world frame; belief = the program's world pose
   // The newest lidar sweep's ranges (every kLidarStride-th ray; +inf = nothing in range).
   std::vector<float> lidar_m;
-  std::string grasp_state;         // the grasp machine's state name ("move" while driving)
+  std::string grasp_state;  // the built-in grasp machine's state ("move" while driving; else empty)
   std::vector<double> arm_joints;  // true joints: [0] torso (m), [1..7] arm (rad)
   int held_block = -1;
   int blocks_in_basket = 0;
@@ -52,8 +52,9 @@ struct ReplayRecording {
   std::vector<float> last_ranges_m;
 };
 
-// Called once per control step after the stack's step: records a frame and a map snapshot when
-// their periods have passed. Reads the world's truth (arm, basket) and the stack's beliefs.
-void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, const RobotStack& stack);
+// Called once per control step after the program's step: records a frame and a map snapshot
+// when their periods have passed. Reads the world's truth (arm, basket) and the program's
+// beliefs (the map and the camera's blocks only from the built-in stack).
+void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& program);
 
 }  // namespace ab

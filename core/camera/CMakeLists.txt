@@ -2,7 +2,7 @@
 # (no GL), which the robot's perception links; ab_camera adds the OSMesa renderer and the
 # simulated camera with its noise.
 add_library(ab_camera_model STATIC camera_model.cpp head_kinematics.cpp)
-target_include_directories(ab_camera_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ab_camera_model PUBLIC ${ab_include_dirs})
 target_link_libraries(ab_camera_model PUBLIC ab_geom Eigen3::Eigen)
 
 ab_module(camera

@@ -8,6 +8,7 @@
 
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
+#include "core/batch/plugins.hpp"
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
@@ -32,7 +33,7 @@ bool isNumber(const std::string& s) {
 
 }  // namespace
 
-ScenarioSet scenarioOfRun(const std::string& csv_path) {
+ScenarioSet scenarioOfRun(const std::string& csv_path, PluginRegistry& registry) {
   const std::string manifest = manifestPath(csv_path);
   if (!std::filesystem::exists(manifest))
     throw InputError(manifest, 0, "", "no manifest beside the run: its scenario is unknown");
@@ -42,6 +43,17 @@ ScenarioSet scenarioOfRun(const std::string& csv_path) {
   std::string source = j["scenario"]["source"].get<std::string>();
   if (source.rfind("<built-in", 0) == 0) source.clear();
   LoadOptions load;
+  if (j.contains("plugins") && j["plugins"].is_array())
+    for (const nlohmann::json& p : j["plugins"]) {
+      const std::string path = p.value("path", std::string());
+      const std::string recorded_sha = p.value("sha256", std::string());
+      if (fileSha256(path) != recorded_sha)
+        throw InputError(manifest, 0, "plugins",
+                         "the plugin " + path + " is not the build the run loaded (sha256 " +
+                             recorded_sha + "): it changed since the run");
+      registry.load(path);
+    }
+  registry.bind(load);
   if (j.contains("command_line"))
     for (const std::string& set : setOptions(j["command_line"].get<std::vector<std::string>>()))
       load.overrides.push_back(parseOverride(set));

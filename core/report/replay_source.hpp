@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/batch/plugin_registry.hpp"
 #include "core/compare/run_table.hpp"
 #include "core/scenario/scenario.hpp"
 
@@ -14,7 +15,9 @@ namespace ab {
 // Loads the scenario of the run at `csv_path` from its manifest. Throws InputError naming the
 // manifest when it is missing or unreadable, and when the scenario loaded now has another digest
 // than the one the run recorded (the file changed since: the replay would not be that episode).
-ScenarioSet scenarioOfRun(const std::string& csv_path);
+// The plugins the run loaded are loaded into `registry` (which must outlive the set), each
+// checked against the sha256 the run recorded.
+ScenarioSet scenarioOfRun(const std::string& csv_path, PluginRegistry& registry);
 
 // The `worst` rows with the fewest blocks collected among those that ended ok (ties in file
 // order), then every row whose status is not ok, in file order.

@@ -9,14 +9,6 @@
 
 namespace ab {
 
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash) {
-  for (const unsigned char c : bytes) {
-    hash ^= c;
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
-
 std::string taskText(const Scenario& scenario) {
   Scenario copy = scenario;  // the tables bind to mutable structs; text() only reads them
   Table task;

@@ -7,12 +7,10 @@
 #include <string_view>
 #include <vector>
 
+#include "core/rng/random_streams.hpp"  // fnv1a64
 #include "core/scenario/scenario.hpp"
 
 namespace ab {
-
-// 64-bit FNV-1a (offset 0xcbf29ce484222325, prime 0x100000001b3).
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce484222325ull);
 
 // Canonical "key=value" lines of the task: seed and every world, mission, sim, score and
 // randomize key except the robot parameter draws (those are robot settings).

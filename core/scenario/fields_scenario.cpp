@@ -47,8 +47,8 @@ Field waypointsField(std::vector<Waypoint>& ref) {
   return f;
 }
 
-// `matrix` and `base` are resolved on the YAML tree before a configuration is read (load.cpp);
-// here they are only known keys.
+// `matrix`, `base` and `plugins` are resolved on the YAML tree before a configuration is read
+// (load.cpp); here they are only known keys.
 Field treeField(std::string key) {
   Field f;
   f.key = std::move(key);
@@ -73,6 +73,7 @@ Table scenarioFields(Scenario& s) {
       intField("episodes", s.episodes, closed(1, 10000000)),
       treeField("base"),
       treeField("matrix"),
+      treeField("plugins"),
 
       realField("sim.physics_step_s", sim.physics_step_s, {0.0, 1.0, true, false}),
       realField("sim.control_step_s", sim.control_step_s, pos),
@@ -86,6 +87,9 @@ Table scenarioFields(Scenario& s) {
       realField("odometry.track_m", o.track_m, pos),
       realField("odometry.left_gain", o.left_gain, pos),
       realField("odometry.right_gain", o.right_gain, pos),
+
+      textField("program.name", s.program.name),  // a registered name, checked after parsing
+      componentParamsField("program.params", s.program.params),
 
       textField("control.controller", c.controller),  // a registered name, checked after parsing
       componentParamsField("control.params", c.params),

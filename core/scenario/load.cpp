@@ -157,6 +157,28 @@ YAML::Node buildTree(const std::string& text, const LoadOptions& options, ParseS
   return root;
 }
 
+// Hands each library of the merged tree's `plugins:` list to options.load_plugin. A failure is
+// reported at the list's entry (file, line, key plugins) with the loader's own message.
+void loadPlugins(const YAML::Node& root, ParseState& state, const LoadOptions& options) {
+  const YAML::Node& croot = root;
+  const YAML::Node list = croot["plugins"];
+  if (!list.IsDefined() || list.IsNull()) return;
+  const Reader r = Reader(state).child(list);
+  if (!list.IsSequence()) r.fail(list, "plugins", "expected a list of plugin library paths");
+  for (const YAML::Node& item : list) {
+    std::filesystem::path path = r.text(item, "plugins");
+    if (!options.load_plugin) r.fail(item, "plugins", "this command does not load plugins");
+    const std::string file = r.file();
+    if (path.is_relative() && file != "--set" && file.rfind('<', 0) != 0)
+      path = std::filesystem::path(file).parent_path() / path;
+    try {
+      options.load_plugin(path.lexically_normal().string());
+    } catch (const InputError& e) {
+      r.fail(item, "plugins", e.what());
+    }
+  }
+}
+
 struct MatrixEntry {
   std::string key;
   std::size_t count = 0;
@@ -265,6 +287,7 @@ ScenarioSet loadScenarioText(const std::string& yaml_text, const std::string& so
     ParseState probe;
     probe.file = source_name;
     const YAML::Node root = buildTree(yaml_text, options, probe);
+    loadPlugins(root, probe, options);
     const std::vector<MatrixEntry> matrix = readMatrix(root, probe);
     std::size_t configs = 1;
     for (const MatrixEntry& e : matrix) {

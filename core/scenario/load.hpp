@@ -2,6 +2,7 @@
 // InputError naming file, line and key; unknown keys are errors.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,6 +29,11 @@ struct LoadOptions {
   // The registry component names and parameters are checked against (nullptr: the built-ins).
   // It must outlive the loaded scenarios.
   const Components* components = nullptr;
+  // Loads one library of the scenario's `plugins:` list into `components` (the caller's
+  // registry; core/batch/plugins.hpp). Called once per listed path, a relative one taken from
+  // the directory of the file that lists it, before any configuration is parsed. Without it, a
+  // scenario that lists plugins is an error.
+  std::function<void(const std::string& path)> load_plugin;
 };
 
 // path empty = the built-in grocery store (scenarios/grocery.yaml compiled into the tool).

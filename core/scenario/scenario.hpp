@@ -56,6 +56,7 @@ struct Scenario {
   int episodes = 8;
 
   World world;
+  ProgramSettings program;  // the robot software that runs (a registered RobotProgram)
   RobotParams robot;
   SimParams sim;
   OdometryParams odometry;

@@ -100,15 +100,23 @@ void resolveComponents(Scenario& s, const ParseState& state) {
     const Location at = state.where(key);
     throw InputError(at.file, at.line, key, message);
   };
-  const ControllerTable& controllers = s.components->controllers;
-  const ControllerTable::Entry* controller = controllers.find(s.control.controller);
-  if (!controller)
-    fail("control.controller",
-         "unknown controller '" + s.control.controller + "'; registered: " + controllers.names());
-  const auto [name, problem] = checkParams(controller->params, s.control.params.values());
-  if (!problem.empty())
-    fail("control.params." + name, problem + " (controller '" + controller->name + "')");
-  s.control.params = resolveParams(controller->params, s.control.params.values());
+  // A named component of `table` with its parameters: the name must be registered and the
+  // parameters must fit the component's own schema (then they are resolved with its defaults).
+  const auto resolve = [&fail](const auto& table, const std::string& kind,
+                               const std::string& name_key, const std::string& name,
+                               const std::string& params_key, ComponentParams& params) {
+    const auto* entry = table.find(name);
+    if (!entry)
+      fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names());
+    const auto [param, problem] = checkParams(entry->params, params.values());
+    if (!problem.empty())
+      fail(params_key + "." + param, problem + " (" + kind + " '" + entry->name + "')");
+    params = resolveParams(entry->params, params.values());
+  };
+  resolve(s.components->programs, "robot program", "program.name", s.program.name,
+          "program.params", s.program.params);
+  resolve(s.components->controllers, "controller", "control.controller", s.control.controller,
+          "control.params", s.control.params);
 }
 
 }  // namespace ab

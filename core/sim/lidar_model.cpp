@@ -43,6 +43,12 @@ bool LidarModel::due(double t_s) const {
   return t_s * p_.rate_hz + kScheduleSlack >= static_cast<double>(next_index_);
 }
 
+void LidarModel::setRate(double rate_hz, double t_s) {
+  if (rate_hz == p_.rate_hz) return;
+  p_.rate_hz = rate_hz;
+  next_index_ = static_cast<std::int64_t>(std::ceil(t_s * rate_hz - kScheduleSlack));
+}
+
 const LidarScan& LidarModel::sweep(double t_s, const Pose2& base_pose, StaticRayCaster& caster) {
   next_index_ = static_cast<std::int64_t>(std::floor(t_s * p_.rate_hz + kScheduleSlack)) + 1;
   const Pose2 sensor = base_pose.compose({p_.mount_x_m, p_.mount_y_m, 0.0});

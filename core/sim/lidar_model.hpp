@@ -20,6 +20,10 @@ class LidarModel {
 
   // A new sweep is due at time t_s (sweeps are on the fixed grid k / rate_hz).
   bool due(double t_s) const;
+  // From t_s on, sweeps are on the grid k / rate_hz (the program chose a longer period); the
+  // first one at or after t_s. The same rate changes nothing.
+  void setRate(double rate_hz, double t_s);
+  double rate_hz() const { return p_.rate_hz; }
   // Takes the sweep now, instantaneously at `base_pose`, and schedules the next one.
   const LidarScan& sweep(double t_s, const Pose2& base_pose, StaticRayCaster& caster);
 

@@ -387,6 +387,8 @@ CompassReading SimWorld::compass() {
   return r;
 }
 
+void SimWorld::setLidarRate(double rate_hz) { impl_->lidar.setRate(rate_hz, time_s()); }
+
 const LidarScan* SimWorld::lidar() {
   Impl& m = *impl_;
   if (!m.robot.lidar.enabled) return nullptr;

@@ -49,6 +49,9 @@ class SimWorld final : public SensorPort {
   // Encoder counts continue from where they were, as on a real robot that is carried.
   void placeRobot(const Pose2& pose);
 
+  // The lidar's sweep rate from now on (at most its datasheet rate, robot.sensors.lidar.rate_hz).
+  void setLidarRate(double rate_hz);
+
   // SensorPort
   double time_s() const override;
   EncoderReading encoders() override;

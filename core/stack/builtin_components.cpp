@@ -2,12 +2,18 @@
 // core/robot/components.hpp.
 #include "core/robot/components.hpp"
 #include "core/stack/bearing_controller.hpp"
+#include "core/stack/builtin_program.hpp"
 #include "core/stack/pursuit_controller.hpp"
 
 namespace ab {
 
 Components componentsWithBuiltins() {
   Components c;
+  c.programs.add({"builtin_stack",
+                  "the built-in robot software: odometry, lidar map and localiser, vision, "
+                  "planner, controller and grasp, as the mission and the other sections say",
+                  {},
+                  [](const ProgramContext& k) { return std::make_unique<BuiltinStackProgram>(k); }});
   c.controllers.add(
       {"bearing",
        "the reference project's turn-then-drive bearing controller "

@@ -4,16 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/rng/rng.hpp"
 
 namespace ab {
-std::uint64_t stackSeed(std::uint64_t episode_seed, int k) {
-  Rng rng(episode_seed, Stream::Stack);
-  std::uint64_t s = rng.next();
-  for (int i = 0; i < k; ++i) s = rng.next();
-  return s;
-}
-
 ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
   const ArmPreset& q = mission == MissionKind::Autonomous ? arm.tuck : arm.basket;
   ArmCommand c;
@@ -24,18 +16,18 @@ ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
 }
 
 RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
-                       std::uint64_t episode_seed, bool keep_plans, const Components& components)
+                       const RandomStreams& random, bool keep_plans, const Components& components)
     : knowledge_(knowledge),
       odometry_(knowledge.robot.odometry),
       follower_(knowledge.control, knowledge.robot.odometry, components),
       grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, knowledge.mission.strategy),
-             stackSeed(episode_seed, 0)),
-      model_(knowledge, knowledge.start, stackSeed(episode_seed, 1)) {
+             random.seed("ik")),
+      model_(knowledge, knowledge.start, random.seed("particle_filter")) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception);
   if (knowledge.mission.strategy == MissionKind::Autonomous)
-    mission_.emplace(knowledge, arm.base_height_m, stackSeed(episode_seed, 2),
-                     stackSeed(episode_seed, 3), keep_plans, components);
+    mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"),
+                     random.seed("explorer"), keep_plans, components);
 }
 
 // The compass is read only when odometry takes its heading from it: an unused sensor costs
@@ -45,7 +37,20 @@ CompassReading RobotStack::readCompass(SensorPort& sensors) const {
                                                                      : CompassReading{};
 }
 
+// The sensors the stack reads, each at the rate its consumers use: the encoders every control
+// step, the compass only when odometry takes its heading from it, the lidar and the camera at
+// their full rates when the robot has them.
+void RobotStack::enableSensors(SensorPort& sensors) const {
+  const BelievedRobot& robot = knowledge_.robot;
+  sensors.enable(Sensor::Encoders, knowledge_.control_step_s);
+  if (robot.odometry.heading == HeadingSource::Compass)
+    sensors.enable(Sensor::Compass, knowledge_.control_step_s);
+  if (robot.lidar.present) sensors.enable(Sensor::Lidar, 1.0 / robot.lidar.rate_hz);
+  if (perception_) sensors.enable(Sensor::Camera, 1.0 / robot.camera.rate_hz);
+}
+
 void RobotStack::resetOdometry(SensorPort& sensors) {
+  enableSensors(sensors);
   encoders_ = sensors.encoders();
   odometry_.reset(encoders_, readCompass(sensors));
   applied_ = {};
@@ -73,8 +78,6 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
   encoders_ = sensors.encoders();
   odometry_.update(encoders_, readCompass(sensors), applied_);
   const LidarScan* scan = knowledge_.robot.lidar.present ? sensors.lidar() : nullptr;
-  if (scan)
-    for (double r : scan->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
   model_.update(odometry_.pose(), scan);
   // While the arm works the base stands still and the mission waits, so the head camera is not
   // read (as a controller disables a camera it does not need): a frame then would only repeat

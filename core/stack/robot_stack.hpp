@@ -12,6 +12,7 @@
 #include "core/arm/grasp_machine.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/sensor_port.hpp"
+#include "core/rng/random_streams.hpp"
 #include "core/robot/robot_knowledge.hpp"
 #include "core/stack/autonomous_mission.hpp"
 #include "core/stack/block_perception.hpp"
@@ -23,10 +24,10 @@ namespace ab {
 
 class RobotStack {
  public:
-  // `arm` must outlive the stack; `episode_seed` seeds the stack's own random numbers (IK,
-  // particle filter, planner, explorer). `keep_plans`: the autonomous mission keeps its plans.
-  // `components`: the registry its parts are made from (control.controller, ...).
-  RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm, std::uint64_t episode_seed,
+  // `arm` must outlive the stack; `random` gives the stack's own random numbers (the streams
+  // "ik", "particle_filter", "planner", "explorer"). `keep_plans`: the autonomous mission keeps
+  // its plans. `components`: the registry its parts are made from (control.controller, ...).
+  RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm, const RandomStreams& random,
              bool keep_plans = false, const Components& components = builtinComponents());
 
   // Resets odometry at the robot's current place and starts following `route` from there.
@@ -44,7 +45,6 @@ class RobotStack {
   AutonomousMission* autonomous() { return mission_ ? &*mission_ : nullptr; }
   int pointsReached() const { return follower_.reached(); }
   const Pose2& odometryPose() const { return odometry_.pose(); }
-  double lidarMinRange_m() const { return lidar_min_range_m_; }
   const GraspMachine& grasp() const { return grasp_; }
   // The pose belief in the world frame: the start pose the robot is given (the scenario's
   // nominal start, without any start jitter) composed with odometry, or the localiser's.
@@ -55,6 +55,7 @@ class RobotStack {
 
  private:
   CompassReading readCompass(SensorPort& sensors) const;
+  void enableSensors(SensorPort& sensors) const;
   void resetOdometry(SensorPort& sensors);
   // The seed's grasp at a waypoint with action 1 (high block) or 0 (low block).
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
@@ -69,12 +70,7 @@ class RobotStack {
   std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
   EncoderReading encoders_;
-  double lidar_min_range_m_ = std::numeric_limits<double>::infinity();
 };
-
-// The k-th seed of the stack's parts, drawn in a fixed order from the episode's Stack stream:
-// 0 = IK restarts, 1 = particle filter, 2 = planner, 3 = explorer, 4 = plan-query goals.
-std::uint64_t stackSeed(std::uint64_t episode_seed, int k);
 
 // The arm command in force while the base drives, gripper open: the seed's basket preset, or
 // for the autonomous mission the tuck preset.

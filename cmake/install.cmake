@@ -1,0 +1,40 @@
+# `cmake --install`: the libraries, the headers, the tool, the shipped scenarios and a CMake
+# package, so that out-of-tree code says `find_package(aislebench)` and links
+#   aislebench::robot       the robot API a plugin or a RobotProgram is written against
+#                           (core/robot, core/io, core/geom, core/rng; position-independent, so a
+#                           plugin's shared library can link it)
+#   aislebench::aislebench  everything, for programs that load scenarios and run batches.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# A plugin is a shared library, so what it links statically must be position-independent.
+set_target_properties(ab_robot ab_rng PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(aislebench_robot INTERFACE)
+target_link_libraries(aislebench_robot INTERFACE ab_robot)
+set_target_properties(aislebench_robot PROPERTIES EXPORT_NAME robot)
+set_target_properties(aislebench_core PROPERTIES EXPORT_NAME aislebench)
+add_library(aislebench::robot ALIAS aislebench_robot)
+add_library(aislebench::aislebench ALIAS aislebench_core)
+
+set(ab_installed ab_camera_model ${ab_present} aislebench_core aislebench_robot)
+install(TARGETS ${ab_installed} EXPORT aislebenchTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS aislebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION include/aislebench/core
+        FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/aislebench/scenarios)
+
+set(ab_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/aislebench)
+install(EXPORT aislebenchTargets NAMESPACE aislebench:: DESTINATION ${ab_cmake_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/aislebenchConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/aislebenchConfig.cmake
+                              INSTALL_DESTINATION ${ab_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/aislebenchConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/aislebenchConfig.cmake
+              ${PROJECT_BINARY_DIR}/aislebenchConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindOpenCVModules.cmake
+        DESTINATION ${ab_cmake_dir})

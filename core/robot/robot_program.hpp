@@ -1,0 +1,97 @@
+// The whole robot software as one component: a RobotProgram is stepped once per control step
+// with the robot's sensors and a command sink, as a Webots controller's main loop is. The
+// built-in stack is one program ("builtin_stack"); a user brings another by registering it
+// (core/robot/plugin_api.hpp, or Components::programs in a program that runs batches) and
+// naming it in a scenario: `program: {name: my_program, params: {gain: 2}}`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/geom/pose2.hpp"
+#include "core/io/commands.hpp"
+#include "core/io/sensor_port.hpp"
+#include "core/rng/random_streams.hpp"
+#include "core/robot/component_params.hpp"
+#include "core/robot/robot_knowledge.hpp"
+
+namespace ab {
+
+struct Components;
+class RobotStack;
+
+// Which program a scenario runs, and its own parameters (program.params), resolved against the
+// program's schema when the scenario is loaded.
+struct ProgramSettings {
+  std::string name = "builtin_stack";
+  ComponentParams params;
+};
+
+// Where the program's commands go. Wheel speeds hold until set again (Webots' setVelocity);
+// a head or arm target holds until the next one. Events are free text for the episode's trace.
+class CommandSink {
+ public:
+  void setWheels(const WheelCommand& wheels) { command_.wheels = wheels; }
+  void setHead(const HeadCommand& head) { command_.head = head; }
+  void setArm(const ArmCommand& arm) { command_.arm = arm; }
+  void log(std::string event) { events_.push_back(std::move(event)); }
+
+  // The simulator's side: this step's commands (the head and arm targets are handed on once).
+  RobotCommand take() {
+    RobotCommand c = command_;
+    command_.head.reset();
+    command_.arm.reset();
+    return c;
+  }
+  std::vector<std::string>& events() { return events_; }
+
+ private:
+  RobotCommand command_;
+  std::vector<std::string> events_;
+};
+
+// One run of the mission: UMBmark's squares are 2n runs, each from the same mark with the
+// robot put back on it; every other mission is one run.
+struct RunStart {
+  int index = 0;
+  int count = 1;
+};
+
+class RobotProgram {
+ public:
+  virtual ~RobotProgram() = default;
+  // A run begins with the robot at rest where it starts; its odometry frame starts here.
+  virtual void begin(SensorPort& sensors, const RunStart& run) = 0;
+  // One control step: read what it needs from `sensors`, send commands to `commands`.
+  virtual void step(SensorPort& sensors, CommandSink& commands) = 0;
+  // The run is over: the episode ends it (or starts the next run).
+  virtual bool finished() const = 0;
+
+  // What the program believes, scored against the truth every control step: its dead-reckoned
+  // pose in the run's odometry frame (drift, UMBmark) and its pose in the store's frame
+  // (localisation error).
+  virtual Pose2 odometryPose() const = 0;
+  virtual Pose2 worldPose() const = 0;
+  // Waypoints of the mission's route it has reached so far, when it follows that route
+  // (negative: it does not say; the column stays empty).
+  virtual int waypointsReached() const { return -1; }
+
+  // The built-in stack, for the scores only it reports (vision, map, plans); nullptr for any
+  // other program.
+  virtual RobotStack* builtinStack() { return nullptr; }
+};
+
+// What a program is made from: all the robot may know, its own parameters, the registry (to
+// reuse built-in parts by name), its random numbers (only from these streams) and whether the
+// episode keeps a trace (plans and the like may then be kept for it).
+struct ProgramContext {
+  const RobotKnowledge& knowledge;
+  const ComponentParams& params;
+  const Components& components;
+  const RandomStreams& random;
+  bool keep_trace = false;
+};
+
+}  // namespace ab
