@@ -26,7 +26,10 @@ void OmplLogCollector::write(const std::string& path, const ScenarioSet& set) co
                             std::to_string(first.planner.max_collision_checks));
   for (const Run& r : runs) {
     const Scenario& s = set.configs[static_cast<std::size_t>(r.config)];
-    std::string label(findPlanner(s.planner.name).ompl_name);
+    // OMPL's class name for its planners; a planner of another kind by its registered name.
+    std::string label = s.planner.name;
+    for (const PlannerInfo& info : plannerRegistry())
+      if (info.name == s.planner.name) label = info.ompl_name;
     if (set.configs.size() > 1) label += " config " + std::to_string(r.config);
     log.addRun(label, r.run);
   }

@@ -244,7 +244,7 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
       const RandomStreams random(setup.seed);
       PlanQueriesResult q =
           runPlanQueries(robotKnowledge(scenario), {start.x_m, start.y_m}, random.seed("planner"),
-                         random.seed("plan_queries"), keep_trace);
+                         random.seed("plan_queries"), keep_trace, *scenario.components);
       fill(row, planScores(q.quality));
       if (keep_trace) out.trace.plans = std::move(q.plans);
       row.status = EpisodeStatus::Ok;

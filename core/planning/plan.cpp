@@ -1,87 +1,52 @@
-// One seeded, budgeted OMPL plan plus smoothing and the exact reference (see plan.hpp).
+// One plan from a planner component, smoothed and scored against the exact reference (see
+// plan.hpp).
 #include "core/planning/plan.hpp"
 
-#include <ompl/base/PlannerData.h>
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-
-#include "core/planning/cspace.hpp"
-#include "core/planning/ompl_setup.hpp"
+#include "core/planning/builtin_planners.hpp"
 #include "core/planning/planner_registry.hpp"
 #include "core/planning/seeded_ompl.hpp"
 #include "core/planning/smoothing.hpp"
+#include "core/robot/input_error.hpp"
 
 namespace ab {
-namespace ob = ompl::base;
 
-namespace {
+PlanResult planPath(const VisibilityGraph& space, Planner& planner, const PlannerParams& params,
+                    const PlanRequest& request) {
+  PlanResult result;
+  result.optimal = space.shortestPath(request.start_m, request.goal_m);
+  PlanAttempt a = planner.plan({request.start_m, request.goal_m, request.seed,
+                                request.collect_graph});
+  result.solved = a.solved;
+  result.status = std::move(a.status);
+  result.status_code = a.status_code;
+  result.iterations = a.iterations;
+  result.collision_checks = a.collision_checks;
+  if (a.solved) result.raw_path_m = std::move(a.path_m);
+  result.graph_edges_m = std::move(a.graph_edges_m);
 
-Eigen::Vector2d position(const ob::State* s) {
-  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-  return {v->values[0], v->values[1]};
+  CheckCounters smoothing;
+  result.smoothed_path_m = smoothPath(space.cspace(), result.raw_path_m, params.smoother, params,
+                                      derivePlanSeeds(request.seed).simplifier, smoothing);
+  result.smoothing_checks = smoothing.total();
+  return result;
 }
 
-std::vector<std::array<Eigen::Vector2d, 2>> graphEdges(const ob::Planner& planner) {
-  ob::PlannerData data(planner.getSpaceInformation());
-  planner.getPlannerData(data);
-  std::vector<std::array<Eigen::Vector2d, 2>> edges;
-  std::vector<unsigned int> out;
-  for (unsigned int v = 0; v < data.numVertices(); ++v) {
-    data.getEdges(v, out);
-    const Eigen::Vector2d a = position(data.getVertex(v).getState());
-    for (unsigned int w : out) edges.push_back({a, position(data.getVertex(w).getState())});
+std::unique_ptr<Planner> makeBuiltinPlanner(const BinaryGrid& cspace, const PlannerParams& params) {
+  const PlannerTable::Entry* entry = builtinPlanners().find(params.name);
+  if (!entry) {
+    (void)findPlanner(params.name);  // throws, naming the known planners
+    std::string message(params.name);  // a planner of the table that is refused
+    message += ": ";
+    message += findPlanner(params.name).note;
+    throw InputError("", 0, "planner.name", message);
   }
-  return edges;
+  return entry->make({cspace, params, params.params});
 }
-
-}  // namespace
 
 PlanResult planPath(const VisibilityGraph& space, const PlannerParams& params,
                     const PlanRequest& request) {
-  const PlannerInfo& info = findPlanner(params.name);
-  const BinaryGrid& cspace = space.cspace();
-  const PlanSeeds seeds = derivePlanSeeds(request.seed);
-  PlanResult result;
-  result.optimal = space.shortestPath(request.start_m, request.goal_m);
-
-  CheckCounters counters;
-  const ob::SpaceInformationPtr si = makeGridSpaceInformation(cspace, seeds.samplers, counters);
-  auto problem = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(si), goal(si);
-  setPosition(start.get(), request.start_m);
-  setPosition(goal.get(), request.goal_m);
-  problem->setStartAndGoalStates(start, goal);
-  problem->setOptimizationObjective(std::make_shared<SeededPathLength>(si));
-
-  const ob::PlannerPtr planner = makeSeededPlanner(info, si, params, seeds.planner);
-  planner->setProblemDefinition(problem);
-  planner->setup();
-  // The budget counts work: one evaluation per planner loop iteration, plus the checks made.
-  const auto max_iterations = static_cast<std::uint64_t>(params.max_iterations);
-  const auto max_checks = static_cast<std::uint64_t>(params.max_collision_checks);
-  std::uint64_t evaluations = 0;
-  const ob::PlannerTerminationCondition budget([&] {
-    ++evaluations;
-    return evaluations > max_iterations || counters.total() >= max_checks;
-  });
-  const ob::PlannerStatus status = planner->solve(budget);
-  result.status = status.asString();
-  result.status_code = static_cast<int>(ob::PlannerStatus::StatusType(status));
-  result.iterations = evaluations;
-  result.collision_checks = counters.total();
-  result.solved = problem->hasExactSolution();
-  if (result.solved) {
-    const auto* path = problem->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-    result.raw_path_m = toPoints(*path);
-  }
-  if (request.collect_graph) result.graph_edges_m = graphEdges(*planner);
-
-  CheckCounters smoothing;
-  result.smoothed_path_m =
-      smoothPath(cspace, result.raw_path_m, params.smoother, params, seeds.simplifier, smoothing);
-  result.smoothing_checks = smoothing.total();
-  return result;
+  const std::unique_ptr<Planner> planner = makeBuiltinPlanner(space.cspace(), params);
+  return planPath(space, *planner, params, request);
 }
 
 }  // namespace ab

@@ -1,15 +1,18 @@
-// One plan: a seeded OMPL planner from a start point to a goal point on the configuration space,
-// with its budget in iterations and collision checks, the chosen smoothing, the planner's tree or
-// roadmap for pictures and the exact shortest path for scoring.
+// One plan: a planner (a registered component: OMPL's by allocator, the exact visibility-graph
+// planner, a user's) from a start point to a goal point on the configuration space, with its
+// budget in iterations and collision checks, the chosen smoothing, the planner's tree or roadmap
+// for pictures and the exact shortest path for scoring.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/planning/visibility_graph.hpp"
+#include "core/robot/planner.hpp"
 #include "core/robot/planner_params.hpp"
 
 namespace ab {
@@ -36,10 +39,18 @@ struct PlanResult {
   ShortestPath optimal;  // the exact reference between the same points
 };
 
-// Plans on `space.cspace()`; the visibility graph also gives `optimal`. Throws ab::InputError
-// for an unknown or refused planner name. A start or goal that is not a valid point gives an
-// unsolved result with OMPL's "Invalid start"/"Invalid goal" status.
+// Plans with `planner` on `space.cspace()` (the space it was made for), then smooths the path
+// with params.smoother; the visibility graph gives `optimal`. An OMPL planner reports a start
+// or goal that is not a valid point as unsolved with OMPL's "Invalid start"/"Invalid goal".
+PlanResult planPath(const VisibilityGraph& space, Planner& planner, const PlannerParams& params,
+                    const PlanRequest& request);
+
+// The same with the built-in planner params.name, made for this one plan. Throws ab::InputError
+// for an unknown or refused name.
 PlanResult planPath(const VisibilityGraph& space, const PlannerParams& params,
                     const PlanRequest& request);
+
+// The built-in planner params.name on `cspace`; InputError as above.
+std::unique_ptr<Planner> makeBuiltinPlanner(const BinaryGrid& cspace, const PlannerParams& params);
 
 }  // namespace ab

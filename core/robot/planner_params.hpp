@@ -1,15 +1,19 @@
-// The robot's path planning software (planner.*): which OMPL planner, its budget, the smoother
-// and the configuration-space inflation.
+// The robot's path planning software (planner.*): which planner (a registered name, with its
+// own parameters planner.params), its budget, the smoother and the configuration-space
+// inflation.
 #pragma once
 
 #include <string>
+
+#include "core/robot/component_params.hpp"
 
 namespace ab {
 
 enum class SmootherKind { None, Shortcut, BSpline, Seed };
 
 struct PlannerParams {
-  std::string name = "rrtconnect";  // a name from `aislebench list planners`
+  std::string name = "rrtconnect";  // a registered planner (`aislebench list components`)
+  ComponentParams params;           // its own parameters, resolved against its schema at load
   SmootherKind smoother = SmootherKind::Shortcut;
   // Budgets count work, never seconds; a plan stops at whichever is reached first.
   int max_iterations = 20000;          // planner loop iterations (termination-condition checks)

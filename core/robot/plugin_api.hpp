@@ -17,7 +17,7 @@
 #include "core/robot/components.hpp"
 
 // Bumped whenever a type that crosses the plugin boundary changes.
-#define AISLEBENCH_PLUGIN_ABI 2
+#define AISLEBENCH_PLUGIN_ABI 3
 
 namespace ab {
 
@@ -31,6 +31,10 @@ class PluginRegistrar {
   void addController(ControllerTable::Entry entry) {
     entry.origin = origin_;
     components_.controllers.add(std::move(entry));
+  }
+  void addPlanner(PlannerTable::Entry entry) {
+    entry.origin = origin_;
+    components_.planners.add(std::move(entry));
   }
   void addProgram(ProgramTable::Entry entry) {
     entry.origin = origin_;

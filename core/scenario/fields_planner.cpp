@@ -1,5 +1,5 @@
-// The planner section of the schema (PlannerParams). Planner names are checked against the
-// planner registry when the planner is made (core/planning); here they are text.
+// The planner section of the schema (PlannerParams). Planner names and their own parameters
+// are checked against the component registry after parsing (validate.cpp); here they are text.
 #include "core/scenario/fields.hpp"
 
 namespace ab {
@@ -7,6 +7,7 @@ namespace ab {
 Table plannerFields(PlannerParams& p) {
   return {
       textField("planner.name", p.name),
+      componentParamsField("planner.params", p.params),
       enumField("planner.smoother", p.smoother,
                 {{"none", SmootherKind::None},
                  {"shortcut", SmootherKind::Shortcut},

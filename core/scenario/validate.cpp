@@ -117,6 +117,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
           "program.params", s.program.params);
   resolve(s.components->controllers, "controller", "control.controller", s.control.controller,
           "control.params", s.control.params);
+  resolve(s.components->planners, "planner", "planner.name", s.planner.name, "planner.params",
+          s.planner.params);
 }
 
 }  // namespace ab

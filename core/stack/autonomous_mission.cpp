@@ -43,7 +43,7 @@ AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double bas
       plan_(knowledge.store),
       base_height_m_(base_height_m),
       rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
-      planner_(knowledge, plan_seed, keep_plans),
+      planner_(knowledge, plan_seed, keep_plans, components),
       explorer_(knowledge.exploration, explore_seed),
       follower_(knowledge.control, knowledge.robot.odometry, components),
       targets_(params_),

@@ -2,6 +2,7 @@
 #include "core/stack/base_planner.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/mapping/true_map.hpp"
 #include "core/planning/cspace.hpp"
@@ -15,12 +16,28 @@ BinaryGrid planGrid(const RobotKnowledge& k) {
   return rasterizeWorld(plan, floorGeometry(plan, k.mapping.resolution_m));
 }
 
+std::unique_ptr<Planner> makePlanner(const Components& components, const BinaryGrid& cspace,
+                                     const PlannerParams& params) {
+  const PlannerTable::Entry* entry = components.planners.find(params.name);
+  if (!entry) throw std::logic_error("unknown planner " + params.name);
+  std::unique_ptr<Planner> made;
+  try {
+    made = entry->make({cspace, params, params.params});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("planner '" + entry->name + "': " + e.what());
+  }
+  if (!made) throw std::runtime_error("planner '" + entry->name + "' made nothing");
+  return made;
+}
+
 }  // namespace
 
-BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans)
+BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans,
+                         const Components& components)
     : params_(knowledge.planner),
       raw_(planGrid(knowledge)),
       graph_(inflateGrid(raw_, knowledge.robot.footprint_radius_m + knowledge.planner.margin_m)),
+      planner_(makePlanner(components, graph_.cspace(), params_)),
       rng_(seed, Stream::Stack),
       keep_plans_(keep_plans),
       collect_graph_(keep_plans && knowledge.planner.name != "bitstar" &&
@@ -67,7 +84,15 @@ std::optional<std::vector<Eigen::Vector2d>> BasePlanner::plan(const Eigen::Vecto
   request.goal_m = goal_m;
   request.seed = rng_.next();
   request.collect_graph = collect_graph_;
-  PlanResult r = planPath(graph_, params_, request);
+  PlanResult r;
+  try {
+    r = planPath(graph_, *planner_, params_, request);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind("planner '", 0) == 0
+                                 ? what
+                                 : "planner '" + params_.name + "': " + what);
+  }
   std::optional<std::vector<Eigen::Vector2d>> path;
   const double step_m = raw_.geometry.resolution_m;
   PathQuality smoothed, raw;

@@ -1,4 +1,5 @@
-// The mission's path planning for the base: seeded OMPL plans (planner.*) on the configuration
+// The mission's path planning for the base: seeded plans of the registered planner planner.name
+// (OMPL's, the exact visibility-graph planner or a user's) on the configuration
 // space of the store plan the robot is given (walls, shelves, tables; never blocks or items),
 // inflated by the footprint radius + planner.margin_m, each scored against the exact shortest
 // path in the same space (path_* columns) and kept for pictures when asked.
@@ -6,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "core/planning/plan.hpp"
 #include "core/planning/visibility_graph.hpp"
 #include "core/rng/rng.hpp"
+#include "core/robot/components.hpp"
 #include "core/robot/robot_knowledge.hpp"
 #include "core/score/path_quality.hpp"
 
@@ -34,7 +37,9 @@ class BasePlanner {
   // `seed` drives every plan (plan k gets the k-th draw of its stream); `keep_plans` keeps each
   // PlanResult for plans(), with the planner's tree except for bitstar/abitstar (OMPL 1.5.2's
   // BITstar::getPlannerData fills a function-local static set: not safe beside other workers).
-  BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans);
+  // `components` gives the planner (planner.name, checked when the scenario was loaded).
+  BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans,
+              const Components& components);
 
   // The path to follow (smoothed, world frame, from the start point to the goal), or nullopt
   // when the planner found no exact solution within its budget. A start a little inside the
@@ -58,6 +63,7 @@ class BasePlanner {
   PlannerParams params_;
   BinaryGrid raw_;
   VisibilityGraph graph_;
+  std::unique_ptr<Planner> planner_;  // made once per episode, for graph_'s space
   Rng rng_;  // one draw per plan
   bool keep_plans_;
   bool collect_graph_;

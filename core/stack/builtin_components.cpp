@@ -1,6 +1,7 @@
 // The built-in components, registered through the same tables a plugin uses; see
 // core/robot/components.hpp.
 #include "core/robot/components.hpp"
+#include "core/planning/builtin_planners.hpp"
 #include "core/stack/bearing_controller.hpp"
 #include "core/stack/builtin_program.hpp"
 #include "core/stack/pursuit_controller.hpp"
@@ -26,6 +27,7 @@ Components componentsWithBuiltins() {
                      [](const ControllerContext& k) {
                        return std::make_unique<PursuitController>(k.control, k.odometry);
                      }});
+  addBuiltinPlanners(c.planners);
   return c;
 }
 

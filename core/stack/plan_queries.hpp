@@ -21,10 +21,10 @@ struct PlanQueriesResult {
 
 // mission.queries.count queries from `start_m` (the robot's start, moved onto the free space as
 // BasePlanner moves a start): goals from `goal_seed` (sampleGoalChain), plans from
-// `planner_seed` (BasePlanner). A failed query does not change the next one's start: the chain
-// of goals is the same whatever the planner finds.
+// `planner_seed` (BasePlanner, with the planner `components` names). A failed query does not
+// change the next one's start: the chain of goals is the same whatever the planner finds.
 PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::Vector2d& start_m,
                                  std::uint64_t planner_seed, std::uint64_t goal_seed,
-                                 bool keep_plans);
+                                 bool keep_plans, const Components& components);
 
 }  // namespace ab
