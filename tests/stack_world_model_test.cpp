@@ -38,6 +38,13 @@ double logOdds(const WorldModel& model, double x_m, double y_m) {
   return map.value(map.geometry().cellX(x_m), map.geometry().cellY(y_m));
 }
 
+// What the robot is told, with its start (the odometry frame's origin) at `start`.
+RobotKnowledge knowledgeAt(const Scenario& s, const Pose2& start) {
+  RobotKnowledge k = robotKnowledge(s);
+  k.start = start;
+  return k;
+}
+
 class WorldModelUpdates : public ::testing::Test {
  protected:
   // A start in open floor near the store's entrance, facing +x.
@@ -47,21 +54,24 @@ class WorldModelUpdates : public ::testing::Test {
 
 TEST_F(WorldModelUpdates, SweepsAtRestAreAddedOnce) {
   const Scenario s = mappingScenario("0.1", "0.1");
-  WorldModel model(robotKnowledge(s), start_, 1);
+  const RobotKnowledge k = knowledgeAt(s, start_);
+  WorldModel model(k, 1);
   for (int k = 0; k < 5; ++k) model.update({}, &scan_);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), s.mapping.logodds.occ);
 }
 
 TEST_F(WorldModelUpdates, ZeroThresholdsAddEverySweep) {
   const Scenario s = mappingScenario("0", "0");
-  WorldModel model(robotKnowledge(s), start_, 1);
+  const RobotKnowledge k = knowledgeAt(s, start_);
+  WorldModel model(k, 1);
   for (int k = 0; k < 3; ++k) model.update({}, &scan_);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), 3.0 * s.mapping.logodds.occ);
 }
 
 TEST_F(WorldModelUpdates, MovingPastTheDistanceAddsTheSweep) {
   const Scenario s = mappingScenario("0.1", "0.1");
-  WorldModel model(robotKnowledge(s), start_, 1);
+  const RobotKnowledge k = knowledgeAt(s, start_);
+  WorldModel model(k, 1);
   model.update({}, &scan_);  // hit at x = 1.0
   // 0.06 m ahead: below the threshold, so the sweep (hit at 1.06) is not added.
   model.update({0.06, 0.0, 0.0}, &scan_);
@@ -73,7 +83,8 @@ TEST_F(WorldModelUpdates, MovingPastTheDistanceAddsTheSweep) {
 
 TEST_F(WorldModelUpdates, TurningPastTheAngleAddsTheSweep) {
   const Scenario s = mappingScenario("0.1", "0.1");
-  WorldModel model(robotKnowledge(s), start_, 1);
+  const RobotKnowledge k = knowledgeAt(s, start_);
+  WorldModel model(k, 1);
   model.update({}, &scan_);
   const double hit_x = std::cos(0.3), hit_y = -1.0 + std::sin(0.3);
   model.update({0.0, 0.0, 0.05}, &scan_);  // below 0.1 rad: not added
@@ -83,7 +94,8 @@ TEST_F(WorldModelUpdates, TurningPastTheAngleAddsTheSweep) {
 
 TEST_F(WorldModelUpdates, NoSweepNoUpdate) {
   const Scenario s = mappingScenario("0", "0");
-  WorldModel model(robotKnowledge(s), start_, 1);
+  const RobotKnowledge k = knowledgeAt(s, start_);
+  WorldModel model(k, 1);
   model.update({}, nullptr);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), 0.0);
 }

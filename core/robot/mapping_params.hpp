@@ -2,11 +2,14 @@
 // exploration.*): which methods run and their constants (core/mapping implements them).
 #pragma once
 
+#include <string>
+
+#include "core/robot/component_params.hpp"
+
 namespace ab {
 
 enum class MapSource { Lidar, GroundTruth };
 enum class MapRule { Seed, LogOdds };
-enum class LocalizationMethod { Odometry, Mcl };
 enum class LocalizationMap { Known, Built };  // MCL's likelihood field: true map or built map
 enum class ExplorationKind { NearestFrontier, InformationGain, RrtWander };
 
@@ -51,7 +54,10 @@ struct MappingParams {
 // Monte Carlo localisation in the manner of ROS amcl: odometry motion model (alpha1..alpha4),
 // likelihood-field beam model, low-variance resampling when N_eff falls.
 struct LocalizationParams {
-  LocalizationMethod method = LocalizationMethod::Odometry;
+  // The registered localiser ("odometry", "mcl", a plugin's) and its own parameters
+  // (localization.params); the settings below are mcl's.
+  std::string method = "odometry";
+  ComponentParams params;
   LocalizationMap map = LocalizationMap::Known;
   int particles = 500;
   // Motion noise: per filter step a heading error of variance alpha1 turn^2 + alpha2 trans^2 and

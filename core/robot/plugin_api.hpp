@@ -36,6 +36,10 @@ class PluginRegistrar {
     entry.origin = origin_;
     components_.planners.add(std::move(entry));
   }
+  void addLocalizer(LocalizerTable::Entry entry) {
+    entry.origin = origin_;
+    components_.localizers.add(std::move(entry));
+  }
   void addProgram(ProgramTable::Entry entry) {
     entry.origin = origin_;
     components_.programs.add(std::move(entry));

@@ -26,8 +26,8 @@ Table mappingFields(MappingParams& m, LocalizationParams& l, ExplorationParams& 
       realField("mapping.logodds.max", m.logodds.max, positive()),
       realField("mapping.logodds.threshold", m.logodds.threshold, anyValue()),
 
-      enumField("localization.method", l.method,
-                {{"odometry", LocalizationMethod::Odometry}, {"mcl", LocalizationMethod::Mcl}}),
+      textField("localization.method", l.method),  // a registered name, checked after parsing
+      componentParamsField("localization.params", l.params),
       enumField("localization.map", l.map,
                 {{"known", LocalizationMap::Known}, {"built", LocalizationMap::Built}}),
       intField("localization.particles", l.particles, closed(1, 1000000)),

@@ -119,6 +119,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
           "control.params", s.control.params);
   resolve(s.components->planners, "planner", "planner.name", s.planner.name, "planner.params",
           s.planner.params);
+  resolve(s.components->localizers, "localizer", "localization.method", s.localization.method,
+          "localization.params", s.localization.params);
 }
 
 }  // namespace ab

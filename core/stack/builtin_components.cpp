@@ -4,6 +4,7 @@
 #include "core/planning/builtin_planners.hpp"
 #include "core/stack/bearing_controller.hpp"
 #include "core/stack/builtin_program.hpp"
+#include "core/stack/localizers.hpp"
 #include "core/stack/pursuit_controller.hpp"
 
 namespace ab {
@@ -28,6 +29,13 @@ Components componentsWithBuiltins() {
                        return std::make_unique<PursuitController>(k.control, k.odometry);
                      }});
   addBuiltinPlanners(c.planners);
+  c.localizers.add({"odometry", "the given start pose composed with the wheel odometry", {},
+                    [](const LocalizerContext& k) { return std::make_unique<OdometryLocalizer>(k); }});
+  c.localizers.add({"mcl",
+                    "Monte Carlo localisation on the lidar, against the store plan it is given or "
+                    "the map it builds (localization.map, localization.*)",
+                    {},
+                    [](const LocalizerContext& k) { return std::make_unique<MclLocalizer>(k); }});
   return c;
 }
 

@@ -22,7 +22,7 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
       follower_(knowledge.control, knowledge.robot.odometry, components),
       grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, knowledge.mission.strategy),
              random.seed("ik")),
-      model_(knowledge, knowledge.start, random.seed("particle_filter")) {
+      model_(knowledge, random.seed("particle_filter"), components) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception);
   if (knowledge.mission.strategy == MissionKind::Autonomous)

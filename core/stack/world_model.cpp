@@ -2,48 +2,53 @@
 #include "core/stack/world_model.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/mapping/true_map.hpp"
-#include "core/stack/block_perception.hpp"
 
 namespace ab {
+namespace {
 
-WorldModel::WorldModel(const RobotKnowledge& knowledge, const Pose2& given_start,
-                       std::uint64_t seed)
-    : given_start_(given_start),
-      refresh_every_(knowledge.localization.map_refresh_updates),
+std::unique_ptr<Localizer> makeLocalizer(const RobotKnowledge& knowledge, std::uint64_t seed,
+                                         const Components& components) {
+  const LocalizationParams& l = knowledge.localization;
+  const LocalizerTable::Entry* entry = components.localizers.find(l.method);
+  if (!entry) throw std::logic_error("unknown localizer " + l.method);
+  std::unique_ptr<Localizer> made;
+  try {
+    made = entry->make({knowledge, l.params, seed});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("localizer '" + entry->name + "': " + e.what());
+  }
+  if (!made) throw std::runtime_error("localizer '" + entry->name + "' made nothing");
+  return made;
+}
+
+}  // namespace
+
+WorldModel::WorldModel(const RobotKnowledge& knowledge, std::uint64_t seed,
+                       const Components& components)
+    : given_start_(knowledge.start),
+      localizer_name_(knowledge.localization.method),
+      localizer_(makeLocalizer(knowledge, seed, components)),
       update_min_d_m_(knowledge.mapping.update_min_d_m),
       update_min_a_rad_(knowledge.mapping.update_min_a_rad) {
   const bool lidar = knowledge.robot.lidar.present;
-  const GridGeometry geometry = floorGeometry(knowledge.store, knowledge.mapping.resolution_m);
-  if (lidar && knowledge.mapping.enabled) map_.emplace(geometry, knowledge.mapping);
-  if (lidar && knowledge.localization.method == LocalizationMethod::Mcl) {
-    mcl_.emplace(knowledge.localization, given_start, seed);
-    if (knowledge.localization.map == LocalizationMap::Known) {
-      // The store plan the robot is given (walls, shelves, tables), its boxes' exact faces.
-      mcl_->setMap(knowledge.store, geometry);
-    } else {
-      if (!map_) map_.emplace(geometry, knowledge.mapping);
-      mcl_on_built_map_ = true;
-    }
-  }
+  if (lidar && (knowledge.mapping.enabled || localizer_->usesBuiltMap()))
+    map_.emplace(floorGeometry(knowledge.store, knowledge.mapping.resolution_m), knowledge.mapping);
 }
 
 void WorldModel::update(const Pose2& odometry_pose, const LidarScan* scan) {
-  odometry_ = odometry_pose;
-  if (mcl_) {
-    // The built map's likelihood field is rebuilt every refresh_every_ sweeps added to the map
-    // (the filter itself scores nothing until the first rebuild).
-    if (mcl_on_built_map_ && scan && map_ && sweeps_since_refresh_ >= refresh_every_) {
-      mcl_->setMap(map_->cellMap());
-      sweeps_since_refresh_ = 0;
-    }
-    mcl_->update(odometry_pose, scan);
+  try {
+    localizer_->update({odometry_pose, scan, map_ ? &*map_ : nullptr});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("localizer '" + localizer_name_ + "': " + e.what());
   }
   if (map_ && scan && sweepIsNews()) {
     last_mapped_ = pose();
-    map_->integrate(*scan, *last_mapped_);
-    ++sweeps_since_refresh_;
+    map_->grid.integrate(*scan, *last_mapped_);
+    ++map_->sweeps;
   }
 }
 
@@ -53,7 +58,5 @@ bool WorldModel::sweepIsNews() const {
   return std::hypot(moved.x_m, moved.y_m) >= update_min_d_m_ ||
          std::abs(moved.yaw_rad) >= update_min_a_rad_;
 }
-
-Pose2 WorldModel::pose() const { return mcl_ ? mcl_->estimate() : given_start_.compose(odometry_); }
 
 }  // namespace ab
