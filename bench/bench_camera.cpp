@@ -66,7 +66,7 @@ void BM_Render(benchmark::State& state) {
   setCounters(state, drawn);
 }
 
-void detectBench(benchmark::State& state, ab::DetectorKind kind, bool render) {
+void detectBench(benchmark::State& state, const char* kind, bool render) {
   Rig& r = rig();
   ab::PerceptionParams p;
   p.detector = kind;
@@ -99,10 +99,10 @@ void detectBench(benchmark::State& state, ab::DetectorKind kind, bool render) {
   }
 }
 
-void BM_DetectSeed(benchmark::State& s) { detectBench(s, ab::DetectorKind::Seed, false); }
-void BM_DetectHsv(benchmark::State& s) { detectBench(s, ab::DetectorKind::Hsv, false); }
-void BM_RenderDetectSeed(benchmark::State& s) { detectBench(s, ab::DetectorKind::Seed, true); }
-void BM_RenderDetectHsv(benchmark::State& s) { detectBench(s, ab::DetectorKind::Hsv, true); }
+void BM_DetectSeed(benchmark::State& s) { detectBench(s, "rgb_box", false); }
+void BM_DetectHsv(benchmark::State& s) { detectBench(s, "hsv", false); }
+void BM_RenderDetectSeed(benchmark::State& s) { detectBench(s, "rgb_box", true); }
+void BM_RenderDetectHsv(benchmark::State& s) { detectBench(s, "hsv", true); }
 
 }  // namespace
 

@@ -68,7 +68,11 @@ TEST(SeedDetector, FourConnectedBlobsOfMoreThanFivePixels) {
   EXPECT_EQ(blobs[0].pixels, 6);
   EXPECT_DOUBLE_EQ(blobs[0].u_px, 3.5);
   EXPECT_DOUBLE_EQ(blobs[0].v_px, 2.0);
-  EXPECT_EQ(blobs[0].box, cv::Rect(2, 1, 3, 2));
+  const PixelBox& box = blobs[0].box;  // columns 2..4, rows 1..2
+  EXPECT_EQ(box.x, 2);
+  EXPECT_EQ(box.y, 1);
+  EXPECT_EQ(box.width, 3);
+  EXPECT_EQ(box.height, 2);
 }
 
 // A 6 x 6 patch of one colour times a shading factor, as the renderer's lit faces are.
@@ -84,7 +88,7 @@ CameraImage patch(double r, double g, double b, double factor) {
 
 TEST(Detectors, RejectNearYellowDistractorsAtEveryShade) {
   PerceptionParams seed, hsv;
-  hsv.detector = DetectorKind::Hsv;
+  hsv.detector = "hsv";
   // Honey jars, amber bottles and oranges of scenarios/grocery.yaml, lit 0.5 .. 1 and at +10 %
   // exposure.
   const double colours[][3] = {
@@ -99,7 +103,7 @@ TEST(Detectors, RejectNearYellowDistractorsAtEveryShade) {
 
 TEST(Detectors, HsvFindsDarkenedBlocksTheSeedMisses) {
   PerceptionParams seed, hsv;
-  hsv.detector = DetectorKind::Hsv;
+  hsv.detector = "hsv";
   const CameraImage dark = patch(1, 1, 0, 0.7);  // exposure gain 0.7: (179, 179, 0)
   EXPECT_TRUE(detectBlobs(dark, seed).empty());
   const std::vector<Blob> found = detectBlobs(dark, hsv);
@@ -110,7 +114,7 @@ TEST(Detectors, HsvFindsDarkenedBlocksTheSeedMisses) {
 
 TEST(Detectors, HsvKeepsOneBlobUnderPixelNoise) {
   PerceptionParams hsv;
-  hsv.detector = DetectorKind::Hsv;
+  hsv.detector = "hsv";
   Rng rng(7, Stream::Camera);
   int single = 0;
   for (int trial = 0; trial < 50; ++trial) {

@@ -25,7 +25,7 @@ struct VisionRun {
 
 // Replays the camera at 5 Hz along `truth`, localising with `belief` (same time stamps).
 VisionRun replay(const Scenario& s, const std::vector<StampedPose2>& truth,
-                 const std::vector<StampedPose2>& belief, DetectorKind detector) {
+                 const std::vector<StampedPose2>& belief, const char* detector) {
   CameraRenderer renderer(s.robot.camera.width_px, s.robot.camera.height_px);
   renderer.loadScene(s.world, s.world.blocks);
   HeadCamera camera(renderer, s.robot.camera, s.robot.noise_enabled);
@@ -83,11 +83,11 @@ TEST(VisionAisle, SeedRouteDetectsAndLocalisesBlocks) {
   const Scenario s = loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml").configs.at(0);
   const EpisodeOutput ep = runEpisode(s, 0, 0, true);
   ASSERT_FALSE(ep.trace.truth.empty());
-  for (const DetectorKind kind : {DetectorKind::Seed, DetectorKind::Hsv}) {
+  for (const char* kind : {"rgb_box", "hsv"}) {
     const VisionRun with_truth = replay(s, ep.trace.truth, ep.trace.truth, kind);
     const VisionRun with_odom = replay(s, ep.trace.truth, ep.trace.odometry, kind);
-    print(kind == DetectorKind::Seed ? "seed, true pose" : "hsv, true pose", with_truth);
-    print(kind == DetectorKind::Seed ? "seed, odometry pose" : "hsv, odometry pose", with_odom);
+    print(std::string(kind) == "rgb_box" ? "seed, true pose" : "hsv, true pose", with_truth);
+    print(std::string(kind) == "rgb_box" ? "seed, odometry pose" : "hsv, odometry pose", with_odom);
     EXPECT_GE(with_truth.totals.tp, 50);
     EXPECT_GE(with_truth.totals.precision(), 0.98);
     EXPECT_GE(with_truth.totals.recall(), 0.95);

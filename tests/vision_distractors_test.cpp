@@ -48,7 +48,7 @@ Frames capture(const Scenario& s, const World& world, const Pose2& base) {
   return {clean.capture(base, 0.0, joints, rng), noisy.capture(base, 0.0, joints, rng)};
 }
 
-int blobCount(const CameraImage& img, DetectorKind kind, const PerceptionParams& base) {
+int blobCount(const CameraImage& img, const char* kind, const PerceptionParams& base) {
   PerceptionParams p = base;
   p.detector = kind;
   return static_cast<int>(detectBlobs(img, p).size());
@@ -75,16 +75,16 @@ TEST_F(VisionDistractors, HoneyJarsAreDrawnButNoDetectorFindsThem) {
     const Frames none = capture(s, without(s.world, "honey_jar"), base);
     EXPECT_GE(differingPixels(with.clean, none.clean), 150) << where << ": jars not in view";
     for (const CameraImage* img : {&with.clean, &with.noisy}) {
-      EXPECT_EQ(blobCount(*img, DetectorKind::Seed, s.perception), 0) << where;
-      EXPECT_EQ(blobCount(*img, DetectorKind::Hsv, s.perception), 0) << where;
+      EXPECT_EQ(blobCount(*img, "rgb_box", s.perception), 0) << where;
+      EXPECT_EQ(blobCount(*img, "hsv", s.perception), 0) << where;
     }
     // Control: the same jars in the targets' yellow are found by both detectors.
     World yellow = s.world;
     for (Item& it : yellow.items)
       if (it.kind == "honey_jar") it.color_rgb = {1.0, 1.0, 0.0};
     const Frames painted = capture(s, yellow, base);
-    EXPECT_GE(blobCount(painted.noisy, DetectorKind::Seed, s.perception), 3) << where;
-    EXPECT_GE(blobCount(painted.noisy, DetectorKind::Hsv, s.perception), 3) << where;
+    EXPECT_GE(blobCount(painted.noisy, "rgb_box", s.perception), 3) << where;
+    EXPECT_GE(blobCount(painted.noisy, "hsv", s.perception), 3) << where;
   }
 }
 
@@ -106,8 +106,8 @@ TEST_F(VisionDistractors, GreenCubesAreNotTargets) {
   const Frames with = capture(s, s.world, base);
   const Frames none = capture(s, without(s.world, "green_cube"), base);
   EXPECT_GE(differingPixels(with.clean, none.clean), 20) << "the green cube is not in view";
-  EXPECT_EQ(blobCount(with.noisy, DetectorKind::Seed, s.perception), 0);
-  EXPECT_EQ(blobCount(with.noisy, DetectorKind::Hsv, s.perception), 0);
+  EXPECT_EQ(blobCount(with.noisy, "rgb_box", s.perception), 0);
+  EXPECT_EQ(blobCount(with.noisy, "hsv", s.perception), 0);
 }
 
 }  // namespace

@@ -3,6 +3,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <memory>
+#include <stdexcept>
+#include <string>
+
 namespace ab {
 namespace {
 
@@ -44,17 +48,37 @@ std::vector<Blob> maskBlobs(const cv::Mat& mask, int min_px) {
     b.u_px = roi.x + centroids.at<double>(i, 0) + 0.5;
     b.v_px = roi.y + centroids.at<double>(i, 1) + 0.5;
     b.pixels = area;
-    b.box = cv::Rect(roi.x + stats.at<int>(i, cv::CC_STAT_LEFT),
-                     roi.y + stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
-                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    b.box = {roi.x + stats.at<int>(i, cv::CC_STAT_LEFT), roi.y + stats.at<int>(i, cv::CC_STAT_TOP),
+             stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
     blobs.push_back(b);
   }
   return blobs;
 }
 
+void addBuiltinDetectors(DetectorTable& table) {
+  table.add({"rgb_box", "the reference project's RGB box: R, G in [210, 255] and B in [0, 30]", {},
+             [](const BlockDetectorContext& c) {
+               return std::make_unique<MaskDetector>(&seedMask, c.perception.min_blob_px);
+             }});
+  table.add({"hsv",
+             "hue 54..66 degrees, saturation >= 200/255, value >= 90/255, then a 3x3 closing: "
+             "robust to exposure, rejects near-yellow distractors",
+             {},
+             [](const BlockDetectorContext& c) {
+               return std::make_unique<MaskDetector>(&hsvMask, c.perception.min_blob_px);
+             }});
+}
+
 std::vector<Blob> detectBlobs(const CameraImage& image, const PerceptionParams& params) {
-  const cv::Mat mask = params.detector == DetectorKind::Hsv ? hsvMask(image) : seedMask(image);
-  return maskBlobs(mask, params.min_blob_px);
+  static const DetectorTable builtins = [] {  // a constant table, made once
+    DetectorTable t;
+    addBuiltinDetectors(t);
+    return t;
+  }();
+  const DetectorTable::Entry* entry = builtins.find(params.detector);
+  if (!entry) throw std::invalid_argument("not a built-in detector: " + params.detector);
+  const CameraParams camera;  // the built-in detectors read the frame alone
+  return entry->make({params, camera, params.params})->detect(image);
 }
 
 }  // namespace ab

@@ -1,21 +1,16 @@
-// Yellow-blob detectors on head-camera frames (OpenCV): the seed's RGB box and an HSV detector.
-// Both return blobs as 4-connected components of a colour mask, in image coordinates.
+// Yellow-blob detectors on head-camera frames (OpenCV): the reference project's RGB box
+// ("rgb_box") and an HSV detector ("hsv"), registered as BlockDetector components. Both return
+// blobs as 4-connected components of a colour mask, in image coordinates.
 #pragma once
 
 #include <opencv2/core.hpp>
 #include <vector>
 
 #include "core/io/camera_image.hpp"
+#include "core/robot/components.hpp"
 #include "core/robot/perception_params.hpp"
 
 namespace ab {
-
-struct Blob {
-  double u_px = 0.0;  // centroid, image coordinates (pixel centres at +0.5)
-  double v_px = 0.0;
-  int pixels = 0;
-  cv::Rect box;  // bounding box in pixel indices
-};
 
 // The seed's mask: 255 where R,G in [210,255] and B in [0,30] (cv::inRange), else 0.
 cv::Mat seedMask(const CameraImage& image);
@@ -29,7 +24,25 @@ cv::Mat hsvMask(const CameraImage& image);
 // connectedComponentsWithStats scans rows top to bottom).
 std::vector<Blob> maskBlobs(const cv::Mat& mask, int min_px);
 
-// The detector chosen by params.detector, with params.min_blob_px.
+// A colour mask's components of at least perception.min_blob_px pixels.
+class MaskDetector final : public BlockDetector {
+ public:
+  using Mask = cv::Mat (*)(const CameraImage&);
+  MaskDetector(Mask mask, int min_px) : mask_(mask), min_px_(min_px) {}
+  std::vector<Blob> detect(const CameraImage& frame) override {
+    return maskBlobs(mask_(frame), min_px_);
+  }
+
+ private:
+  Mask mask_;
+  int min_px_;
+};
+
+// rgb_box and hsv, for the built-in registry (core/stack/builtin_components.cpp).
+void addBuiltinDetectors(DetectorTable& table);
+
+// The built-in detector params.detector, made for this one frame (tools and tests); throws
+// std::invalid_argument for another name.
 std::vector<Blob> detectBlobs(const CameraImage& image, const PerceptionParams& params);
 
 }  // namespace ab

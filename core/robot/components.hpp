@@ -1,5 +1,5 @@
 // The component registries: each kind of replaceable part of the robot's software (the whole
-// program, the built-in stack's controller, planner and localiser) is a table from a name to a factory and the parameter schema the part declares.
+// program, the built-in stack's controller, planner, localiser and block detector) is a table from a name to a factory and the parameter schema the part declares.
 // The built-in parts are registered the same way a plugin registers its own (no dispatch by
 // enum): a scenario names a part by string (`control.controller: my_pid`) and gives it its
 // parameters (`control.params: {kp: 2.0}`). A Components object is built once, before any
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/robot/component_params.hpp"
+#include "core/robot/block_detector.hpp"
 #include "core/robot/controller.hpp"
 #include "core/robot/localizer.hpp"
 #include "core/robot/planner.hpp"
@@ -66,12 +67,14 @@ using ControllerTable = ComponentTable<Controller, ControllerContext>;
 using ProgramTable = ComponentTable<RobotProgram, ProgramContext>;
 using PlannerTable = ComponentTable<Planner, PlannerContext>;
 using LocalizerTable = ComponentTable<Localizer, LocalizerContext>;
+using DetectorTable = ComponentTable<BlockDetector, BlockDetectorContext>;
 
 struct Components {
   ProgramTable programs;        // program.name, program.params: the whole robot software
   ControllerTable controllers;  // control.controller, control.params (the built-in stack's)
   PlannerTable planners;        // planner.name, planner.params (the built-in stack's)
   LocalizerTable localizers;    // localization.method, localization.params (the stack's)
+  DetectorTable detectors;      // perception.detector, perception.params (the stack's)
 };
 
 // What each table is called and which scenario keys name a part of it and give its parameters.
@@ -88,6 +91,7 @@ void forEachTable(const Components& c, Fn&& f) {
   f(TableKeys{"controller", "control.controller", "control.params"}, c.controllers);
   f(TableKeys{"planner", "planner.name", "planner.params"}, c.planners);
   f(TableKeys{"localizer", "localization.method", "localization.params"}, c.localizers);
+  f(TableKeys{"block detector", "perception.detector", "perception.params"}, c.detectors);
 }
 
 // The built-in components only (bearing, pure_pursuit, ...): made once, never changed.

@@ -2,14 +2,19 @@
 // sightings become a map of block positions.
 #pragma once
 
+#include <string>
+
+#include "core/robot/component_params.hpp"
+
 namespace ab {
 
-// seed: the seed's RGB box R,G in [210,255], B in [0,30]. hsv: hue/saturation/value thresholds
-// with a morphological closing; robust to exposure changes and rejects near-yellow distractors.
-enum class DetectorKind { Seed, Hsv };
-
 struct PerceptionParams {
-  DetectorKind detector = DetectorKind::Seed;
+  // The registered detector (core/robot/block_detector.hpp) and its own parameters
+  // (perception.params). rgb_box: the reference project's RGB box R,G in [210,255], B in
+  // [0,30]. hsv: hue/saturation/value thresholds with a morphological closing; robust to
+  // exposure changes and rejects near-yellow distractors.
+  std::string detector = "rgb_box";
+  ComponentParams params;
   int min_blob_px = 6;          // the seed: "more than 5 pixels"
   double fuse_radius_m = 0.15;  // sightings closer than this to a mapped block update it
   double block_size_m = 0.07;   // edge of the target cubes: centre = board top + size / 2

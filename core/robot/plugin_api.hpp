@@ -40,6 +40,10 @@ class PluginRegistrar {
     entry.origin = origin_;
     components_.localizers.add(std::move(entry));
   }
+  void addDetector(DetectorTable::Entry entry) {
+    entry.origin = origin_;
+    components_.detectors.add(std::move(entry));
+  }
   void addProgram(ProgramTable::Entry entry) {
     entry.origin = origin_;
     components_.programs.add(std::move(entry));

@@ -121,6 +121,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
           s.planner.params);
   resolve(s.components->localizers, "localizer", "localization.method", s.localization.method,
           "localization.params", s.localization.params);
+  resolve(s.components->detectors, "block detector", "perception.detector", s.perception.detector,
+          "perception.params", s.perception.params);
 }
 
 }  // namespace ab

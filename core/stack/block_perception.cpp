@@ -1,11 +1,34 @@
 // The robot's vision loop; see block_perception.hpp.
 #include "core/stack/block_perception.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace ab {
 
+namespace {
+
+std::unique_ptr<BlockDetector> makeDetector(const Components& components,
+                                            const PerceptionParams& params,
+                                            const CameraParams& camera) {
+  const DetectorTable::Entry* entry = components.detectors.find(params.detector);
+  if (!entry) throw std::logic_error("unknown block detector " + params.detector);
+  std::unique_ptr<BlockDetector> made;
+  try {
+    made = entry->make({params, camera, params.params});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("block detector '" + entry->name + "': " + e.what());
+  }
+  if (!made) throw std::runtime_error("block detector '" + entry->name + "' made nothing");
+  return made;
+}
+
+}  // namespace
+
 BlockPerception::BlockPerception(const StorePlan& plan, const CameraParams& camera,
-                                 const PerceptionParams& params)
+                                 const PerceptionParams& params, const Components& components)
     : params_(params),
+      detector_(makeDetector(components, params, camera)),
       head_(headJoints(camera)),
       localizer_(plan, camera, params),
       map_(params.fuse_radius_m) {}
@@ -18,7 +41,11 @@ void BlockPerception::observe(const CameraImage& frame, const Pose2& believed_ba
   head.pan_rad = frame.head_pan_rad;
   head.tilt_rad = frame.head_tilt_rad;
   last_pan_rad_ = head.pan_rad;
-  blobs_ = detectBlobs(frame, params_);
+  try {
+    blobs_ = detector_->detect(frame);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("block detector '" + params_.detector + "': " + e.what());
+  }
   sightings_.clear();
   for (const Blob& b : blobs_)
     if (const auto s = localizer_.locate(believed_base, head, b.u_px, b.v_px)) {

@@ -1,7 +1,9 @@
-// The robot's vision loop: yellow blobs in each head-camera frame, back-projected from the pose
+// The robot's vision loop: the registered detector's blobs in each head-camera frame,
+// back-projected from the pose
 // the robot believes it has onto the shelf boards of its store plan, fused into a block map.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/camera/head_kinematics.hpp"
@@ -9,15 +11,18 @@
 #include "core/perception/blob_detector.hpp"
 #include "core/perception/block_localizer.hpp"
 #include "core/perception/block_map.hpp"
+#include "core/robot/components.hpp"
 #include "core/robot/robot_knowledge.hpp"
 
 namespace ab {
 
 class BlockPerception {
  public:
-  // `plan`: the store plan the robot is given, whose shelf boards blobs are projected onto.
+  // `plan`: the store plan the robot is given, whose shelf boards blobs are projected onto;
+  // `components` gives the detector (perception.detector, checked at load).
   BlockPerception(const StorePlan& plan, const CameraParams& camera,
-                  const PerceptionParams& params);
+                  const PerceptionParams& params,
+                  const Components& components = builtinComponents());
 
   // Detects blobs in `frame` and maps each from `believed_base` (world frame) and the head
   // joints the frame was taken with.
@@ -34,6 +39,7 @@ class BlockPerception {
 
  private:
   PerceptionParams params_;
+  std::unique_ptr<BlockDetector> detector_;
   HeadJoints head_;
   BlockLocalizer localizer_;
   BlockMap map_;

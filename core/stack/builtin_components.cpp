@@ -1,6 +1,7 @@
 // The built-in components, registered through the same tables a plugin uses; see
 // core/robot/components.hpp.
 #include "core/robot/components.hpp"
+#include "core/perception/blob_detector.hpp"
 #include "core/planning/builtin_planners.hpp"
 #include "core/stack/bearing_controller.hpp"
 #include "core/stack/builtin_program.hpp"
@@ -29,6 +30,7 @@ Components componentsWithBuiltins() {
                        return std::make_unique<PursuitController>(k.control, k.odometry);
                      }});
   addBuiltinPlanners(c.planners);
+  addBuiltinDetectors(c.detectors);
   c.localizers.add({"odometry", "the given start pose composed with the wheel odometry", {},
                     [](const LocalizerContext& k) { return std::make_unique<OdometryLocalizer>(k); }});
   c.localizers.add({"mcl",

@@ -24,7 +24,7 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
              random.seed("ik")),
       model_(knowledge, random.seed("particle_filter"), components) {
   if (knowledge.robot.camera.enabled)
-    perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception);
+    perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception, components);
   if (knowledge.mission.strategy == MissionKind::Autonomous)
     mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"),
                      random.seed("explorer"), keep_plans, components);
