@@ -8,7 +8,7 @@ alpha: 0.05
 metrics:
   # Every episode must end by itself (no watchdog timeout, no error).
   status_ok: {rate_min: 1}
-  # The seed's route has 9 waypoints; every configuration reaches them all.
+  # The reference project's route has 9 waypoints; every configuration reaches them all.
   waypoints_reached: {median_min: 9, max_decrease_pct: 5}
   drift_final_m: {mean_max: 0.25, max_increase_pct: 25}
   ate_rmse_m: {mean_max: 0.1, max_increase_pct: 25}

@@ -1,5 +1,5 @@
-# The autonomous pick mission in the seed's grocery store: the built-in store's own mission
-# (grocery.yaml, taken whole through `base:`, describes it) over 50 seeds.
+# The autonomous pick mission in the reference project's grocery store: the built-in store's own
+# mission (grocery.yaml, taken whole through `base:`, describes it) over 50 seeds.
 base: grocery.yaml
 name: grocery-autonomous
 seed: 1

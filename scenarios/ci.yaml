@@ -1,5 +1,5 @@
-# The CI scenario: the seed's grocery store (grocery.yaml, taken whole through `base:`) driven
-# along the seed's own route with its bearing controller, with and without its
+# The CI scenario: the reference project's grocery store (grocery.yaml, taken whole through `base:`)
+# driven along the reference project's own route with its bearing controller, with and without its
 # velocity-matching fix, the head camera and the lidar map on, so CI sees every part that writes
 # a column in seconds (the autonomous mission takes minutes).
 base: grocery.yaml
@@ -9,15 +9,16 @@ seed: 1
 # `check`'s relative bounds against results/baseline.csv could never fail.
 episodes: 12
 
-# The wheel lag at which the seed's literal route is driven without touching a shelf (left
-# 0.6 s, right 0.1 s): with the store's default 0.9 s the bearing controller hits the shelves
+# The wheel lag at which the reference project's literal route is driven without touching a shelf
+# (left 0.6 s, right 0.1 s): with the store's default 0.9 s the bearing controller hits the shelves
 # about 18 times an episode on it, and CI would measure the collisions' chaos, not the stack.
 robot:
   wheels:
     tau_left_s: 0.6
     tau_right_s: 0.1
 
-# The seed's stack: turn-then-drive bearing controller, preset grasps, the 900 s watchdog.
+# The reference project's stack: turn-then-drive bearing controller, preset grasps, the 900 s
+# watchdog.
 sim:
   max_time_s: 900
 control:
@@ -32,9 +33,9 @@ exploration:
   budget_s: 600
   inflation_radius_m: 0.35
 
-# The seed's hand-tuned route, in the odometry frame (origin = start pose, x forward), with its
-# per-waypoint action: -1 turn only, 1 grab the high block, 0 grab the low block. The ninth
-# waypoint has no action in the seed's list, so it is a plain turn (-1).
+# The reference project's hand-tuned route, in the odometry frame (origin = start pose, x forward),
+# with its per-waypoint action: -1 turn only, 1 grab the high block, 0 grab the low block. The ninth
+# waypoint has no action in the reference project's list, so it is a plain turn (-1).
 mission:
   strategy: waypoints
   waypoints:
@@ -48,6 +49,6 @@ mission:
     - [2.52, 1.06, 0]
     - [0, 1.10]
 
-# Config 0 runs without, config 1 with the seed's wheel-speed matching.
+# Config 0 runs without, config 1 with the reference project's wheel-speed matching.
 matrix:
   control.velocity_matching: [false, true]

@@ -1,6 +1,6 @@
-# The seed's grocery store, object for object as the seed project's Webots world file has it: the
-# built-in default scenario, compiled into the tool; `aislebench run` alone uses it.
-# World frame: x along the aisles, y across, z up; metres, radians, seconds.
+# The reference project's grocery store, object for object as the reference project's Webots world
+# file has it: the built-in default scenario, compiled into the tool; `aislebench run` alone uses
+# it. World frame: x along the aisles, y across, z up; metres, radians, seconds.
 name: grocery
 seed: 1
 episodes: 8
@@ -40,10 +40,10 @@ world:
   # The table near the west wall: 5 m along y, 0.5 m along x, 1 m high.
   tables:
     - {name: table, center_m: [-13.74, 0], size_m: [0.5, 5], yaw_rad: 0, height_m: 1}
-  # The 10 yellow target blocks of the seed's world file: 0.07 m cubes, base and emissive colour
-  # (1, 1, 0), centres as in the file (z 0.575 = lower board, 1.075 = upper board). The file's
-  # eleventh yellow block lies on the floor outside the south wall at (11.547, -8.506, 0.035):
-  # it cannot be reached and is left out.
+  # The 10 yellow target blocks of the reference project's world file: 0.07 m cubes, base and
+  # emissive colour (1, 1, 0), centres as in the file (z 0.575 = lower board, 1.075 = upper board).
+  # The file's eleventh yellow block lies on the floor outside the south wall at (11.547, -8.506,
+  # 0.035): it cannot be reached and is left out.
   blocks:
     - {center_m: [2.620, 3.589, 0.575], size_m: 0.07}
     - {center_m: [3.505, 3.589, 1.075], size_m: 0.07}
@@ -55,9 +55,9 @@ world:
     - {center_m: [0.777, 0.370, 0.575], size_m: 0.07}
     - {center_m: [-2.665, 0.200, 1.075], size_m: 0.07}
     - {center_m: [-3.261, 3.630, 1.075], size_m: 0.07}
-  # Every other object of the seed's world file, at its pose, as axis-aligned bounding boxes;
-  # colours are linear RGB in 0..1. Where the file gives no size the object is a Webots PROTO and
-  # its documented shape is used (R2022b, z up): BeerBottle 0.06 x 0.232 m standing on its
+  # Every other object of the reference project's world file, at its pose, as axis-aligned bounding
+  # boxes; colours are linear RGB in 0..1. Where the file gives no size the object is a Webots PROTO
+  # and its documented shape is used (R2022b, z up): BeerBottle 0.06 x 0.232 m standing on its
   # origin, Orange a sphere of radius 0.05 centred on its origin (5 cm above the board), Can
   # 0.062 x 0.122 m centred, BiscuitBox 0.08 x 0.24 x 0.04 m stood on end (0.24 m tall, its
   # centre 0.12 m above the board). Colours the file does not give (textured PROTOs) are the
@@ -66,9 +66,9 @@ world:
   # (0.1, 0.25, 0), the file's own colour for its plain beer bottles; orange (1, 0.5, 0.05);
   # a red cereal box (0.8, 0.25, 0.1); red jam (0.55, 0.05, 0.12).
   # The honey jars are the HoneyJar PROTO's colour (0.839, 0.573, 0.106): yellow-orange, hue 38
-  # degrees, green 146/255, outside the seed's yellow test (G < 210) and the HSV detector's hue
-  # band (54..66 degrees), so a detector that accepts them is wrong. Two 0.07 m cubes on the
-  # boards are green (0, 1, 0): distractors of a target's size and shape.
+  # degrees, green 146/255, outside the reference project's yellow test (G < 210) and the HSV
+  # detector's hue band (54..66 degrees), so a detector that accepts them is wrong. Two 0.07 m cubes
+  # on the boards are green (0, 1, 0): distractors of a target's size and shape.
   items:
     # beer_bottle x32
     - {kind: beer_bottle, center_m: [-3, -0.3, 0.656], size_m: [0.06, 0.06, 0.232], color_rgb: [0.1, 0.25, 0]}
@@ -230,14 +230,14 @@ robot:
     enabled: true  # master switch for every injected noise source
   base:
     wheel_radius_m: 0.0985     # TIAGo base (Webots TiagoBase)
-    track_m: 0.4044            # nominal wheel separation, the seed's AXLE_LENGTH
+    track_m: 0.4044            # nominal wheel separation, the reference project's AXLE_LENGTH
     wheel_diameter_ratio: 1.0  # true D_R / D_L (UMBmark E_d); 1 = both wheels equal
     track_scale: 1.0           # true track / nominal (UMBmark E_b)
     max_wheel_speed_rad_s: 10.1523
     max_wheel_accel_rad_s2: 5.0762
-  # The seed's worst problem: "one [wheel] would take nearly six times as long as the other to
-  # reach said speed ... even as both started from 0". Here the left wheel is the slow one: from
-  # rest, with both wheels commanded 2 rad/s (the controllers' turn speed), the encoders show
+  # The reference project's worst problem: "one [wheel] would take nearly six times as long as the
+  # other to reach said speed ... even as both started from 0". Here the left wheel is the slow one:
+  # from rest, with both wheels commanded 2 rad/s (the controllers' turn speed), the encoders show
   # the right wheel within 5 % after 0.48 s and the left after 2.56 s, 5.3 times as long
   # (tests/sim_wheel_lag_default_test). Both motors are also held to the TIAGo's 5.0762 rad/s^2,
   # which alone takes 0.94 s to the 5 rad/s drive speed: there the ratio is 2.8. Making it 6 at
@@ -260,23 +260,25 @@ robot:
     # Hokuyo URG-04LX-UG01: 667 rays over 240 degrees, 0.02 .. 5.6 m, 10 Hz.
     lidar: {enabled: true, rays: 667, range_min_m: 0.02, range_max_m: 5.6, rate_hz: 10,
             noise_std_m: 0.01, body_mask: false, mask_first: 83, mask_last: 583}
-    # The seed world's head camera: 240 x 135 pixels (the rest: core/scenario/camera_params.hpp).
+    # The reference project's head camera: 240 x 135 pixels (the rest:
+    # core/scenario/camera_params.hpp).
     camera: {enabled: true}
 
 sim:
   physics_step_s: 0.016  # Box2D step
-  control_step_s: 0.032  # the seed's control step (Webots basicTimeStep)
+  control_step_s: 0.032  # the reference project's control step (Webots basicTimeStep)
   max_time_s: 1800       # watchdog per episode
 
 odometry:
-  source: encoders  # the seed's final version; `commands` is its first, drifting one
+  source: encoders  # the reference project's final version; `commands` is its first, drifting one
   heading: encoders
 
 # The main job: the autonomous pick mission (core/stack/autonomous_mission.hpp). The robot is
 # given the store plan (walls, shelves, table) but not the blocks. It explores with frontier
 # goals on its lidar map while the head camera maps yellow blocks, plans with OMPL to a
 # pre-grasp pose beside each mapped block's shelf, grasps it by IK after a close look, drops it
-# in the basket and goes on. scenarios/seed-waypoints.yaml is the seed's own hand-tuned route.
+# in the basket and goes on. scenarios/reference-waypoints.yaml is the reference project's own
+# hand-tuned route.
 mission:
   strategy: autonomous
 mapping:
@@ -284,10 +286,10 @@ mapping:
 arm:
   strategy: ik
 control:
-  # The seed's bearing controller turns on the spot at every bend of a planned path; pure
-  # pursuit follows the smoothed path.
+  # The reference project's bearing controller turns on the spot at every bend of a planned path;
+  # pure pursuit follows the smoothed path.
   controller: pure_pursuit
-  velocity_matching: false # the seed's wheel-speed matching fix (bearing controller only)
+  velocity_matching: false # the reference project's wheel-speed matching fix (bearing only)
   # At a pre-grasp pose: creep onto the point within 2 cm, then turn to the pose's heading.
   stop_position_tolerance_m: 0.02
   # The defaults keep the base off the shelves under the wheel lag: from rest it turns on the

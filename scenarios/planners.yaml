@@ -37,4 +37,4 @@ planner:
 matrix:
   planner.name: [rrt, rrtconnect, rrtstar, informedrrtstar, rrtsharp, bitstar, abitstar,
                  lazyprmstar, fmt]
-  planner.smoother: [none, shortcut, bspline, seed]
+  planner.smoother: [none, shortcut, bspline, goal_progress]

@@ -21,12 +21,13 @@ robot:
   start: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}
   noise:
     enabled: true
-  # The injected systematic errors UMBmark should recover (E_d = 1.002, E_b = 1.01, as in Borenstein & Feng's simulated check);
-  # odometry keeps the nominal values, so the squares do not close.
+  # The injected systematic errors UMBmark should recover (E_d = 1.002, E_b = 1.01, as in Borenstein
+  # & Feng's simulated check); odometry keeps the nominal values, so the squares do not close.
   base:
     wheel_diameter_ratio: 1.002
     track_scale: 1.01
-  # Equal, short wheel lags: UMBmark measures kinematic errors, not the seed's lag problem.
+  # Equal, short wheel lags: UMBmark measures kinematic errors, not the reference project's lag
+  # problem.
   wheels:
     tau_left_s: 0.05
     tau_right_s: 0.05
@@ -41,7 +42,7 @@ odometry:
   heading: encoders
 
 # UMBmark wants squares driven as exactly as the odometry allows: turn on the spot whenever the
-# bearing error passes the seed's 0.05 rad tolerance, so the legs stay straight.
+# bearing error passes the reference project's 0.05 rad tolerance, so the legs stay straight.
 control:
   bearing_retry_rad: 0.05
 

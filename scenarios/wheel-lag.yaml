@@ -1,9 +1,10 @@
-# The seed's wheel-lag study: one straight 8 m drive down the aisle between the shelf islands
-# at y = 0 and y = 3.95, with equal wheels and with the left wheel's lag six times the right's
-# (the seed: "one [wheel] would take nearly six times as long as the other to reach said
-# speed"), for the seed's bearing controller with and without its velocity-matching fix and for
-# the pure-pursuit controller with per-wheel PI speed loops. Compare the configs'
-# cross_track_rmse_m and sim_time_s. (velocity_matching only changes the bearing controller.)
+# The reference project's wheel-lag study: one straight 8 m drive down the aisle between the shelf
+# islands at y = 0 and y = 3.95, with equal wheels and with the left wheel's lag six times the
+# right's (the reference project: "one [wheel] would take nearly six times as long as the other to
+# reach said speed"), for the reference project's bearing controller with and without its
+# velocity-matching fix and for the pure-pursuit controller with per-wheel PI speed loops. Compare
+# the configs' cross_track_rmse_m and sim_time_s. (velocity_matching only changes the bearing
+# controller.)
 base: grocery.yaml
 name: wheel-lag
 episodes: 8

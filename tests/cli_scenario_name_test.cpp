@@ -36,6 +36,13 @@ TEST(CliScenarioName, PathsStemsAndListedNamesResolve) {
   EXPECT_EQ(loadScenario(resolveScenario(builtin, kDir)).configs.front().name, builtin);
 }
 
+TEST(CliScenarioName, TheOldNameOfARenamedScenarioResolvesToItsFile) {
+  const fs::path renamed = fs::path(kDir) / "reference-waypoints.yaml";
+  EXPECT_EQ(fs::path(resolveScenario("seed-waypoints", kDir)), renamed);
+  EXPECT_EQ(fs::path(resolveScenario(kDir + "/seed-waypoints.yaml", kDir)), renamed);
+  EXPECT_EQ(fs::path(resolveScenario("reference-waypoints", kDir)), renamed);
+}
+
 TEST(CliScenarioName, AnUnknownNameIsBadInputThatPointsToTheList) {
   try {
     resolveScenario("no-such-scenario", kDir);

@@ -1,4 +1,4 @@
-// End-to-end on the real simulator: the seed's route (scenarios/seed-waypoints.yaml) under its
+// End-to-end on the real simulator: the seed's route (scenarios/reference-waypoints.yaml) under its
 // sixfold wheel lag and sway comes to rest at every grab waypoint on its pose within the stop
 // tolerances, and with tight stops its grab poses take all six blocks.
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 namespace ab {
 namespace {
 
-const std::string kFile = std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml";
+const std::string kFile = std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml";
 
 double metric(const EpisodeOutput& out, std::string_view name) {
   return out.row.metrics.at(static_cast<std::size_t>(metricIndex(name)));

@@ -43,7 +43,7 @@ class PluginLoading : public testing::Test {
   std::string out(const std::string& name) const { return (dir_ / name).string(); }
   // Two episodes of the waypoint route with the wheel-speed matching fix on.
   const std::string route_ = std::string(AB_SOURCE_DIR) +
-                             "/scenarios/seed-waypoints.yaml -n 2 -j 2 "
+                             "/scenarios/reference-waypoints.yaml -n 2 -j 2 "
                              "--set control.velocity_matching=true";
   std::filesystem::path dir_;
 };

@@ -51,7 +51,7 @@ class ReportCli : public ::testing::Test {
 const std::string kShort = " --set sim.max_time_s=6";
 
 TEST_F(ReportCli, ReportReplaysEpisodesFromTheRunsManifest) {
-  fs::copy_file(std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml", path("s.yaml"));
+  fs::copy_file(std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml", path("s.yaml"));
   fs::copy_file(std::string(AB_SOURCE_DIR) + "/scenarios/grocery.yaml", path("grocery.yaml"));
   std::string out;
   ASSERT_EQ(tool("run s.yaml -n 3 -j 1 -o run.csv", out), 0) << out;
@@ -85,7 +85,7 @@ TEST_F(ReportCli, ReportReplaysEpisodesFromTheRunsManifest) {
 }
 
 TEST_F(ReportCli, ReplayWritesAVideoAndAFrame) {
-  const std::string scenario = std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml";
+  const std::string scenario = std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml";
   std::string out;
   ASSERT_EQ(tool("replay " + scenario + " --episode 1" + kShort + " -o ep.webm", out), 0) << out;
   const std::string video = read("ep.webm");

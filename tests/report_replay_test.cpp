@@ -15,7 +15,7 @@ namespace {
 Scenario shortSeedRun() {
   LoadOptions options;
   options.overrides = {parseOverride("sim.max_time_s=12"), parseOverride("mapping.enabled=true")};
-  return loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml", options)
+  return loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml", options)
       .configs.front();
 }
 

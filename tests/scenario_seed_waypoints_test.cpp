@@ -1,4 +1,4 @@
-// Tests for scenarios/seed-waypoints.yaml and the waypoint heading it uses: the file loads with
+// Tests for scenarios/reference-waypoints.yaml and the waypoint heading it uses: the file loads with
 // the seed's route, controller, presets and noise; its grab waypoints put the preset grasp point
 // on a block of the store; a waypoint's optional 4th element is its stop heading.
 #include <gtest/gtest.h>
@@ -11,13 +11,13 @@
 namespace ab {
 namespace {
 
-const std::string kFile = std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml";
+const std::string kFile = std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml";
 
 TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   const ScenarioSet set = loadScenario(kFile);
   ASSERT_EQ(set.configs.size(), 1u);
   const Scenario& s = set.configs.front();
-  EXPECT_EQ(s.name, "seed-waypoints");
+  EXPECT_EQ(s.name, "reference-waypoints");
   EXPECT_EQ(s.episodes, 50);
   EXPECT_EQ(s.world.blocks.size(), 10u);  // the seed's store
   EXPECT_EQ(s.mission.strategy, MissionKind::Waypoints);

@@ -1,6 +1,6 @@
 // `aislebench arm fk|ik`: the analytic TIAGo arm at the command line, for tuning presets by hand
-// as the seed's team did. fk prints arm_7_link and the grasp point in base_link; ik prints a
-// joint solution for a grasp-point target, or "unreachable" with exit code 1.
+// as the reference project's team did. fk prints arm_7_link and the grasp point in base_link; ik
+// prints a joint solution for a grasp-point target, or "unreachable" with exit code 1.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -108,7 +108,7 @@ Command addArmCommand(CLI::App& app, const Context&) {
               if (d.norm() < 1e-9) bad("--approach", "the direction must not be zero");
               target.approach = d.normalized();
             }
-            // First guess: the seed's arm_out preset (the arm stretched forward).
+            // First guess: the reference project's arm_out preset (the arm stretched forward).
             const ArmParams presets;
             for (int i = 0; i < 7; ++i) q[i + 1] = presets.arm_out[i];
             const IkResult r = solveIk(model, target, q, args->seed);

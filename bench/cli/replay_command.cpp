@@ -8,8 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/replay_frame.hpp"
+#include "bench/cli/scenario_name.hpp"
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
@@ -55,7 +57,7 @@ int replayCommand(const ReplayArgs& args) {
     throw InputError("--at", 0, "", "a .png output needs --at T (the simulated time to show)");
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
-  const ScenarioSet set = loadScenario(args.scenario, load);
+  const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
   if (args.config >= static_cast<int>(set.configs.size()))
     throw InputError("--config", 0, "",
                      "config " + std::to_string(args.config) + " is beyond the scenario's " +
@@ -96,7 +98,8 @@ Command addReplayCommand(CLI::App& app, const Context&) {
   CLI::App* sub = app.add_subcommand(
       "replay", "Re-simulate one episode and write its top-down replay as a video (or one frame)");
   sub->add_option("scenario", args->scenario,
-                  "Scenario YAML file (default: the built-in grocery store)");
+                  "Scenario YAML file, or a name 'aislebench list scenarios' prints (default: the "
+                  "built-in grocery store)");
   sub->add_option("--episode", args->episode, "Episode K (0-based, as in the CSV)")
       ->required()
       ->check(CLI::NonNegativeNumber);

@@ -62,16 +62,31 @@ void printRunSummary(std::ostream& out, const ScenarioSet& set, const std::vecto
     if (!label.empty()) label += ")";
     out << "  config " << c << label << ": " << mine.size() << " episodes, " << ok << " ok, "
         << timeout << " timeout, " << error << " error\n";
+    // Each line only for what the run measured: a planner study drives nowhere and collects
+    // nothing, a UMBmark run has no blocks.
     const std::vector<double> got = column(mine, "blocks_collected"), all = column(mine, of);
-    out << "    blocks collected: median " << fixed(median(got), 1) << ", mean "
-        << fixed(mean(got), 2) << " of " << fixed(median(all), 0) << " ("
-        << (has_reachable ? "reachable" : "in the store") << ")\n";
-    out << "    collisions per episode: mean " << fixed(mean(column(mine, "collisions")), 2)
-        << "; odometry drift at the end: mean " << fixed(mean(column(mine, "drift_final_m")), 3)
-        << " m, per 100 m " << fixed(mean(column(mine, "drift_per_100m_m")), 3) << " m\n";
+    if (!got.empty()) {
+      out << "    blocks collected: median " << fixed(median(got), 1) << ", mean "
+          << fixed(mean(got), 2) << " of " << fixed(median(all), 0) << " ("
+          << (has_reachable ? "reachable" : "in the store") << ")\n";
+    }
+    const std::vector<double> drift = column(mine, "drift_final_m");
+    if (!drift.empty()) {
+      out << "    collisions per episode: mean " << fixed(mean(column(mine, "collisions")), 2)
+          << "; odometry drift at the end: mean " << fixed(mean(drift), 3) << " m, per 100 m "
+          << fixed(mean(column(mine, "drift_per_100m_m")), 3) << " m\n";
+    }
+    const std::vector<double> plans = column(mine, "plans");
+    if (!plans.empty() && got.empty()) {
+      out << "    plans per episode: mean " << fixed(mean(plans), 1) << "; path length / shortest: "
+          << "median " << fixed(median(column(mine, "path_ratio")), 3) << "; failed plans: mean "
+          << fixed(mean(column(mine, "plan_failures")), 2) << "\n";
+    }
   }
-  out << "  wall time " << fixed(wall_s, 1) << " s for " << rows.size() << " episodes ("
-      << fixed(wall_s > 0.0 ? sim_s / wall_s : NAN, 0) << " simulated s per wall s)\n";
+  out << "  wall time " << fixed(wall_s, 1) << " s for " << rows.size() << " episodes";
+  if (sim_s > 0.0 && wall_s > 0.0)
+    out << " (" << fixed(sim_s / wall_s, 0) << " simulated s per wall s)";
+  out << "\n";
   out << "  results: " << files.csv << "; manifest: " << files.manifest << "\n";
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
+#include "core/scenario/value_aliases.hpp"
 
 namespace ab::cli {
 namespace {
@@ -38,13 +39,17 @@ std::vector<fs::path> shippedFiles(const std::string& dir) {
 
 std::string resolveScenario(const std::string& argument, const std::string& shipped_dir) {
   if (argument.empty() || fs::exists(argument)) return argument;
+  // A shipped scenario's old path or name (seed-waypoints) is the renamed file.
+  if (const std::string renamed = renamedScenarioPath(argument); renamed != argument)
+    return renamed;
   const std::vector<fs::path> files = shippedFiles(shipped_dir);
   // A path-like argument (with a directory or an extension) names a file that is missing.
   const bool path_like =
       argument.find('/') != std::string::npos || fs::path(argument).has_extension();
   if (!path_like) {
+    const std::string stem = canonicalValue(kScenarioNameKey, argument);
     for (const fs::path& f : files)
-      if (f.stem() == argument) return f.string();
+      if (f.stem() == stem) return f.string();
     std::vector<std::string> matches;
     for (const fs::path& f : files)
       if (nameOf(f.string()) == argument) matches.push_back(f.string());

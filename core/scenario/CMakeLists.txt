@@ -16,7 +16,7 @@ add_custom_command(
 file(GLOB field_tables CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields_*.cpp)
 ab_module(scenario
   SOURCES yaml_reader.cpp ${field_tables}
-          walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
+          value_aliases.cpp walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
           webots_parser.cpp webots_extent.cpp webots_objects.cpp webots_import.cpp webots_yaml.cpp
           ${grocery_cpp}
   DEPS ab_robot ab_stack ab_rng ab_geom yaml-cpp)

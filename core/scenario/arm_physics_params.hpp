@@ -11,13 +11,15 @@ namespace ab {
 struct ArmPhysicsParams {
   // The grasp rule (core/sim/arm_sim.hpp): the block centre may be this far from the grasp
   // point along the finger plates' width, and the block must overlap the finger plates' length
-  // by at least min_finger_contact_m (a fingertip pinch counts, as in the seed's grasps).
+  // by at least min_finger_contact_m (a fingertip pinch counts, as in the reference project's
+  // grasps).
   double grasp_tolerance_m = 0.02;
   double min_finger_contact_m = 0.01;
   double board_thickness_m = 0.02;   // shelf boards, top, back and side panels (slabs)
   double accel_time_s = 0.5;         // each joint reaches its URDF velocity limit in this time
   double collision_step_rad = 0.01;  // max joint change between two collision checks
-  // The basket on the robot, in base_link: under the seed's basket preset's grasp point.
+  // The basket on the robot, in base_link: under the reference project's basket preset's grasp
+  // point.
   std::array<double, 2> basket_center_m{0.32, -0.08};
   double basket_half_size_m = 0.12;  // square footprint
   double basket_bottom_z_m = 0.30;

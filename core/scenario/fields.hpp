@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/value_aliases.hpp"
 #include "core/scenario/yaml_reader.hpp"
 
 namespace ab {
@@ -103,7 +104,10 @@ Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> 
     for (const std::string& name : reserved) {
       if (name == s) r.fail(n, key, "'" + s + "' is not implemented yet; allowed: " + allowed);
     }
-    r.fail(n, key, "unknown value '" + s + "'; allowed: " + allowed);
+    const std::string old = aliasesOf(key);
+    r.fail(n, key,
+           "unknown value '" + s + "'; allowed: " + allowed +
+               (old.empty() ? std::string() : " (old spellings: " + old + ")"));
   };
   f.text = [&ref, names] {
     for (const auto& [name, value] : names) {

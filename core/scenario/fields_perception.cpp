@@ -6,7 +6,7 @@ namespace ab {
 Table perceptionFields(PerceptionParams& p) {
   return {
       enumField("perception.detector", p.detector,
-                {{"seed", DetectorKind::Seed}, {"hsv", DetectorKind::Hsv}}),
+                {{"rgb_box", DetectorKind::Seed}, {"hsv", DetectorKind::Hsv}}),
       intField("perception.min_blob_px", p.min_blob_px, closed(1, 1000000)),
       realField("perception.fuse_radius_m", p.fuse_radius_m, positive()),
       realField("perception.block_size_m", p.block_size_m, positive()),

@@ -9,6 +9,7 @@
 #include "core/scenario/digest.hpp"
 #include "core/scenario/fields.hpp"
 #include "core/scenario/validate.hpp"
+#include "core/scenario/value_aliases.hpp"
 #include "core/scenario/walk.hpp"
 
 namespace ab {
@@ -226,7 +227,8 @@ Scenario loadConfig(const std::string& text, const std::string& source, const Lo
       if (!origin && croot["matrix"].is(n)) origin = o;
     }
     setPath(root, matrix[i].key, value, state, origin ? &*origin : nullptr);
-    s.swept.emplace_back(matrix[i].key, valueText(value));
+    // The CSV column shows the primary name, so an old spelling gives the same bytes.
+    s.swept.emplace_back(matrix[i].key, canonicalValue(matrix[i].key, valueText(value)));
   }
   walkMap(root, "", scenarioFields(s), Reader(state));
   s.randomize.params = state.draws;
@@ -285,7 +287,8 @@ ScenarioSet loadScenarioText(const std::string& yaml_text, const std::string& so
 ScenarioSet loadScenario(const std::string& path, const LoadOptions& options) {
   if (path.empty())
     return loadScenarioText(std::string(builtinGroceryYaml()), "<built-in grocery>", options);
-  return loadScenarioText(readFile(path), path, options);
+  const std::string file = renamedScenarioPath(path);  // an old shipped name still loads
+  return loadScenarioText(readFile(file), file, options);
 }
 
 }  // namespace ab

@@ -58,7 +58,7 @@ struct LidarParams {
   double noise_std_m = 0.01;
   double mount_x_m = 0.202;
   double mount_y_m = 0.0;
-  bool body_mask = false;  // the seed's mask: keep rays mask_first..mask_last only
+  bool body_mask = false;  // the reference project's mask: keep rays mask_first..mask_last only
   int mask_first = 83;
   int mask_last = 583;
 };

@@ -65,7 +65,7 @@ void validateScenario(const Scenario& s, const ParseState& state) {
   }
 
   // The autonomous mission sees blocks with the camera, explores on the lidar map and grasps
-  // where it sees them (the seed's presets only fit the seed's stops).
+  // where it sees them (the reference project's presets only fit the reference project's stops).
   if (s.mission.strategy == MissionKind::Autonomous) {
     const char* need = " (the autonomous mission needs it)";
     if (!s.robot.camera.enabled)

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/robot/input_error.hpp"
+#include "core/scenario/value_aliases.hpp"
 
 namespace ab {
 
@@ -132,7 +133,8 @@ bool Reader::boolean(const YAML::Node& node, const std::string& key) const {
 }
 
 std::string Reader::text(const YAML::Node& node, const std::string& key) const {
-  return scalarOf(*this, node, key, "a text");
+  // Every text value passes the alias table here, so old spellings work in every source.
+  return canonicalValue(key, scalarOf(*this, node, key, "a text"));
 }
 
 std::vector<double> Reader::reals(const YAML::Node& node, const std::string& key,
