@@ -6,7 +6,8 @@ set(cli_drawing ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_canvas.cpp
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_map.cpp
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_plans.cpp
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_top_view.cpp
-                ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_name.cpp)
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_name.cpp
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/planner_check.cpp)
 list(REMOVE_ITEM cli_sources ${cli_drawing})
 add_library(ab_cli STATIC ${cli_drawing})
 target_link_libraries(ab_cli PUBLIC aislebench_core OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)

@@ -1,12 +1,14 @@
 // What a newcomer sees from the built tool (AB_TOOL) for common mistakes and first commands:
 // readable ranges, `list` and the bare tool listing what there is, scenario names from
-// `list scenarios`, render's --config. Each message is checked with its exit code.
+// `list scenarios` (old names too), render's --config, every component name and key value
+// checked at load, the run summary of a planner study. Each message is checked with its exit code.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "tests/tool_runner.hpp"
@@ -93,6 +95,85 @@ TEST(CliMessages, RenderConfigOutsideTheMatrixNamesTheRange) {
   EXPECT_EQ(negative.code, 2) << negative.out;
   EXPECT_NE(negative.out.find("must be ≥ 0, got -1"), std::string::npos) << negative.out;
   std::filesystem::remove_all(dir);
+}
+
+// A planner name no planner has is bad input at load (exit 2, no CSV), from --set or a file, for
+// every command that simulates; not error rows while episodes run.
+TEST(CliMessages, AnUnknownPlannerIsBadInputAtLoad) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "ab_cli_messages_planner";
+  std::filesystem::create_directories(dir);
+  const std::string csv = (dir / "out.csv").string();
+  const Result set = tool("run -n 1 --set planner.name=rrtconect -o " + csv);
+  EXPECT_EQ(set.code, 2) << set.out;
+  EXPECT_NE(
+      set.out.find("aislebench: --set: planner.name: unknown planner 'rrtconect'; known: rrt, "
+                   "rrtconnect"),
+      std::string::npos)
+      << set.out;
+  EXPECT_EQ(set.out.find(": : "), std::string::npos) << set.out;
+  EXPECT_FALSE(std::filesystem::exists(csv));
+  const std::string yaml = (dir / "bad_planner.yaml").string();
+  std::ofstream(yaml) << "base: builtin\nplanner: {name: nosuch}\n";
+  const Result file = tool("run " + yaml + " -n 1 -o " + csv);
+  EXPECT_EQ(file.code, 2) << file.out;
+  EXPECT_NE(file.out.find(yaml + ": planner.name: unknown planner 'nosuch'"), std::string::npos)
+      << file.out;
+  for (const std::string& command :
+       {"render " + yaml + " --episode 0 -o " + (dir / "pics").string(),
+        "replay " + yaml + " --episode 0 --at 1 -o " + (dir / "ep.png").string()}) {
+    const Result r = tool(command);
+    EXPECT_EQ(r.code, 2) << command << "\n" << r.out;
+    EXPECT_NE(r.out.find("unknown planner 'nosuch'"), std::string::npos) << command << "\n"
+                                                                         << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Every key that names a component or a method rejects a wrong value at load, naming the key
+// and the values it takes; the old spellings of the reference project's methods are taken.
+TEST(CliMessages, EveryNamedValueIsCheckedAtLoad) {
+  for (const char* key :
+       {"control.controller", "mission.strategy", "exploration.strategy", "localization.method",
+        "localization.map", "mapping.rule", "mapping.source", "planner.smoother",
+        "perception.detector", "arm.strategy", "odometry.source", "odometry.heading"}) {
+    const Result r = tool(std::string("run -n 1 --set ") + key + "=nosuch -o /dev/null");
+    EXPECT_EQ(r.code, 2) << key << "\n" << r.out;
+    EXPECT_NE(r.out.find(std::string("--set: ") + key + ": unknown"), std::string::npos)
+        << key << "\n"
+        << r.out;
+    EXPECT_NE(r.out.find("'nosuch'"), std::string::npos) << key << "\n" << r.out;
+  }
+  // The old spellings pass the value checks; the bad episode count then stops the run cheaply.
+  for (const char* old :
+       {"mapping.rule=seed", "planner.smoother=seed", "perception.detector=seed"}) {
+    const Result r = tool(std::string("run --set ") + old + " --set episodes=0");
+    EXPECT_EQ(r.code, 2) << old << "\n" << r.out;
+    EXPECT_EQ(r.out.find("unknown"), std::string::npos) << old << "\n" << r.out;
+    EXPECT_NE(r.out.find("episodes"), std::string::npos) << old << "\n" << r.out;
+  }
+  // The renamed scenario under its old name loads (its one configuration is named).
+  const Result renamed = tool("render seed-waypoints --config 1 --episode 0 -o /dev/null");
+  EXPECT_EQ(renamed.code, 2) << renamed.out;
+  EXPECT_EQ(renamed.out.find("no shipped scenario"), std::string::npos) << renamed.out;
+  EXPECT_NE(renamed.out.find("config 1 is beyond the scenario's 1 configuration"),
+            std::string::npos)
+      << renamed.out;
+}
+
+// A planner study drives nowhere and collects nothing: its summary says what it measured.
+TEST(CliMessages, ThePlannerStudySummaryShowsPlansNotBlocks) {
+  const std::string csv =
+      (std::filesystem::temp_directory_path() / "ab_cli_messages_planners.csv").string();
+  const Result r = tool("run planners -n 1 -j 2 --set mission.queries.count=1 -o " + csv);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("plans per episode: mean 1.0; path length / shortest: median "),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("blocks collected"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("odometry drift"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("simulated s per wall s"), std::string::npos) << r.out;
+  for (const char* suffix : {"", ".json", ".timing.json"}) std::filesystem::remove(csv + suffix);
 }
 
 }  // namespace

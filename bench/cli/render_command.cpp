@@ -13,6 +13,7 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/planner_check.hpp"
 #include "bench/cli/render_canvas.hpp"
 #include "bench/cli/render_map.hpp"
 #include "bench/cli/render_plans.hpp"
@@ -144,6 +145,7 @@ int renderCommand(const RenderArgs& args) {
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
+  checkPlannerNames(set, load);
   if (args.config >= static_cast<int>(set.configs.size()))
     throw InputError("--config", 0, "",
                      "config " + std::to_string(args.config) + " is beyond the scenario's " +

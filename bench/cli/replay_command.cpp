@@ -10,6 +10,7 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/planner_check.hpp"
 #include "bench/cli/replay_frame.hpp"
 #include "bench/cli/scenario_name.hpp"
 #include "core/robot/input_error.hpp"
@@ -58,6 +59,7 @@ int replayCommand(const ReplayArgs& args) {
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
+  checkPlannerNames(set, load);
   if (args.config >= static_cast<int>(set.configs.size()))
     throw InputError("--config", 0, "",
                      "config " + std::to_string(args.config) + " is beyond the scenario's " +

@@ -15,6 +15,7 @@
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
+#include "bench/cli/planner_check.hpp"
 #include "bench/cli/run_summary.hpp"
 #include "bench/cli/scenario_name.hpp"
 #include "core/batch/batch_runner.hpp"
@@ -116,6 +117,7 @@ int runCommand(const RunArgs& args, const Context& context) {
     (void)readTextFile(scenario);
   }
   const ScenarioSet set = loadScenario(scenario, load);
+  checkPlannerNames(set, load);
 
   BatchOptions options;
   options.jobs = *args.jobs_opt ? args.jobs : 0;
