@@ -176,4 +176,19 @@ TEST(CliMessages, ThePlannerStudySummaryShowsPlansNotBlocks) {
   for (const char* suffix : {"", ".json", ".timing.json"}) std::filesystem::remove(csv + suffix);
 }
 
+// A usage mistake points to the help of the command it was made in; a missing positional is
+// named as the synopsis spells it.
+TEST(CliMessages, AUsageErrorPointsToItsCommandsHelp) {
+  const Result run = tool("run --bogus");
+  EXPECT_EQ(run.code, 2) << run.out;
+  EXPECT_NE(run.out.find("Run 'aislebench run --help' for usage."), std::string::npos) << run.out;
+  const Result merge = tool("merge -o /dev/null");
+  EXPECT_EQ(merge.code, 2) << merge.out;
+  EXPECT_NE(merge.out.find("SHARD.csv is required"), std::string::npos) << merge.out;
+  EXPECT_NE(merge.out.find("'aislebench merge --help'"), std::string::npos) << merge.out;
+  const Result none = tool("nosuch");
+  EXPECT_EQ(none.code, 2) << none.out;
+  EXPECT_NE(none.out.find("Run 'aislebench --help' for usage."), std::string::npos) << none.out;
+}
+
 }  // namespace

@@ -44,7 +44,11 @@ int main(int argc, char** argv) {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-      std::cerr << "aislebench: " << e.what() << "\nRun 'aislebench --help' for usage.\n";
+      // The command the mistake was made in, so its own help is the one pointed to.
+      std::string help = "aislebench --help";
+      for (const Command& command : commands)
+        if (command.app->parsed()) help = "aislebench " + command.app->get_name() + " --help";
+      std::cerr << "aislebench: " << e.what() << "\nRun '" << help << "' for usage.\n";
       return kExitBadInput;
     }
     for (const Command& command : commands)

@@ -14,7 +14,7 @@ Command addMergeCommand(CLI::App& app, const Context& context) {
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
       "merge", "Merge the CSVs of a sharded run (--shard K/N) into the unsharded run's CSV");
-  sub->add_option("shards", args->inputs,
+  sub->add_option("SHARD.csv", args->inputs,
                   "Shard CSV files (their .json manifests are checked "
                   "when present)")
       ->required();
