@@ -1,4 +1,4 @@
-// What a plugin costs: the reference project's waypoint episode (scenarios/seed-waypoints.yaml,
+// What a plugin costs: the reference project's waypoint episode (scenarios/reference-waypoints.yaml,
 // velocity matching on) driven by the built-in bearing controller and by the same controller
 // rebuilt as a plugin (tests/plugins/bearing_plugin.cpp, loaded with dlopen as `run --plugin`
 // does). Each iteration runs one episode with each, alternating, so both see the same machine;
@@ -28,7 +28,7 @@ const Variants& variants() {
   static const Variants v = [] {
     Variants made;
     ab::loadPlugin(AB_BEARING_PLUGIN, made.components);
-    const std::string file = std::string(AB_SOURCE_DIR) + "/scenarios/seed-waypoints.yaml";
+    const std::string file = std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml";
     ab::LoadOptions options;
     options.components = &made.components;
     options.overrides = {{"control.velocity_matching", "true"}};

@@ -64,7 +64,7 @@ class LocalizerComponent : public ::testing::Test {
     LoadOptions options;
     options.components = &components_;
     const ScenarioSet set = loadScenarioText(
-        "base: " AB_SOURCE_DIR "/scenarios/seed-waypoints.yaml\nsim: {max_time_s: 40}\n"
+        "base: " AB_SOURCE_DIR "/scenarios/reference-waypoints.yaml\nsim: {max_time_s: 40}\n"
         "localization:\n" + localization,
         "t.yaml", options);
     return runEpisode(set.configs.at(0), 0, 0, false).row;

@@ -75,7 +75,7 @@ class RobotProgramTest : public ::testing::Test {
   ScenarioSet load(const std::string& extra) {
     LoadOptions options;
     options.components = &components_;
-    return loadScenarioText("base: " AB_SOURCE_DIR "/scenarios/seed-waypoints.yaml\n"
+    return loadScenarioText("base: " AB_SOURCE_DIR "/scenarios/reference-waypoints.yaml\n"
                             "episodes: 2\nsim: {max_time_s: 60}\n" + extra,
                             "t.yaml", options);
   }

@@ -44,7 +44,7 @@ class PluginLoading : public testing::Test {
   std::string out(const std::string& name) const { return (dir_ / name).string(); }
   // Two episodes of the waypoint route with the wheel-speed matching fix on.
   const std::string route_ = std::string(AB_SOURCE_DIR) +
-                             "/scenarios/seed-waypoints.yaml -n 2 -j 2 "
+                             "/scenarios/reference-waypoints.yaml -n 2 -j 2 "
                              "--set control.velocity_matching=true";
   std::filesystem::path dir_;
 };
@@ -79,7 +79,7 @@ TEST_F(PluginLoading, ItsOwnParameterChangesTheRun) {
 // and the report's re-simulation load them from there or from the manifest.
 TEST_F(PluginLoading, AScenarioListsItsPluginsRelativeToItself) {
   const std::filesystem::path rel = std::filesystem::relative(plugin("bearing"), dir_);
-  std::ofstream(dir_ / "mine.yaml") << "base: " AB_SOURCE_DIR "/scenarios/seed-waypoints.yaml\n"
+  std::ofstream(dir_ / "mine.yaml") << "base: " AB_SOURCE_DIR "/scenarios/reference-waypoints.yaml\n"
                                     << "plugins: [" << rel.string() << "]\n"
                                     << "control: {controller: plugin_bearing}\n";
   const Result mine = tool("run " + out("mine.yaml") + " -n 2 -j 2 -o " + out("mine.csv"));

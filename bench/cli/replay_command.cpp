@@ -8,9 +8,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/replay_frame.hpp"
 #include "core/batch/plugin_registry.hpp"
+#include "bench/cli/scenario_name.hpp"
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
@@ -60,7 +62,7 @@ int replayCommand(const ReplayArgs& args) {
   PluginRegistry registry;
   for (const std::string& path : args.plugins) registry.load(path);
   registry.bind(load);
-  const ScenarioSet set = loadScenario(args.scenario, load);
+  const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
   if (args.config >= static_cast<int>(set.configs.size()))
     throw InputError("--config", 0, "",
                      "config " + std::to_string(args.config) + " is beyond the scenario's " +
@@ -101,7 +103,8 @@ Command addReplayCommand(CLI::App& app, const Context&) {
   CLI::App* sub = app.add_subcommand(
       "replay", "Re-simulate one episode and write its top-down replay as a video (or one frame)");
   sub->add_option("scenario", args->scenario,
-                  "Scenario YAML file (default: the built-in grocery store)");
+                  "Scenario YAML file, or a name 'aislebench list scenarios' prints (default: the "
+                  "built-in grocery store)");
   sub->add_option("--episode", args->episode, "Episode K (0-based, as in the CSV)")
       ->required()
       ->check(CLI::NonNegativeNumber);
