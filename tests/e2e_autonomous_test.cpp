@@ -34,6 +34,8 @@ TEST(E2eAutonomous, OneEpisodeCollectsBlocksWithScoredPlans) {
   // that keep the mission working (the 50-seed figures are in the issue notes).
   EXPECT_GE(num("blocks_collected"), 8.0);
   EXPECT_EQ(num("blocks_total"), 10.0);
+  // The two blocks 0.3 and 0.4 m deep: the forearm meets the board they stand on.
+  EXPECT_EQ(num("blocks_reachable"), 8.0);
   EXPECT_GE(num("blocks_mapped"), 9.0);
   EXPECT_GE(num("map_coverage"), 0.95);
   EXPECT_GE(num("map_accuracy"), 0.97);

@@ -35,5 +35,6 @@ Command addArmCommand(CLI::App& app, const Context& context);
 Command addImportCommand(CLI::App& app, const Context& context);
 Command addRenderCommand(CLI::App& app, const Context& context);
 Command addSummarizeCommand(CLI::App& app, const Context& context);
+Command addReachCommand(CLI::App& app, const Context& context);
 
 }  // namespace ab::cli

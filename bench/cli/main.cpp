@@ -34,12 +34,12 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version",
                          "aislebench " + build.tool_version + " (" + build.git_commit + ")");
     const std::vector<Command> commands = {
-        addRunCommand(app, context),      addMergeCommand(app, context),
-        addListCommand(app, context),     addCompareCommand(app, context),
-        addCheckCommand(app, context),    addReportCommand(app, context),
-        addReplayCommand(app, context),   addArmCommand(app, context),
-        addImportCommand(app, context),   addRenderCommand(app, context),
-        addSummarizeCommand(app, context)};
+        addRunCommand(app, context),       addMergeCommand(app, context),
+        addListCommand(app, context),      addCompareCommand(app, context),
+        addCheckCommand(app, context),     addReportCommand(app, context),
+        addReplayCommand(app, context),    addArmCommand(app, context),
+        addImportCommand(app, context),    addRenderCommand(app, context),
+        addSummarizeCommand(app, context), addReachCommand(app, context)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 #include "core/batch/episode_scoring.hpp"
 #include "core/batch/episode_world.hpp"
 #include "core/batch/mission_scoring.hpp"
+#include "core/batch/reach_analysis.hpp"
 #include "core/batch/robot_knowledge_builder.hpp"
 #include "core/score/metrics.hpp"
 #include "core/stack/plan_queries.hpp"
@@ -252,8 +253,12 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     fill(row, scoreEpisode(in).values);
     if (scenario.mission.strategy != MissionKind::Square) {
       const World& store = loop.world().store();
+      const ReachOptions reach = reachOptions(scenario);
+      const int reachable = resources->reachable(reachKey(store, reach), [&] {
+        return countReachable(analyseReach(store, tiagoSteelArm(), reach));
+      });
       fill(row, graspScores(loop.world().armTruth(), static_cast<int>(store.blocks.size()),
-                            loop.lastBlock_s()));
+                            reachable, loop.lastBlock_s()));
       if (const BlockPerception* p = loop.stack().perception())
         fill(row, visionScores(loop.detections(), store.blocks, p->map()));
       std::vector<Pose2> truth;  // a waypoint mission is one run

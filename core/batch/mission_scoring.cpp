@@ -10,12 +10,14 @@
 
 namespace ab {
 
-MetricValues graspScores(const ArmSim& arm, int blocks_total, double last_block_s) {
+MetricValues graspScores(const ArmSim& arm, int blocks_total, int blocks_reachable,
+                         double last_block_s) {
   int failures = 0;
   for (const GraspOutcome& g : arm.graspOutcomes()) failures += !g.success;
   return {
       {"blocks_collected", arm.blocksInBasket()},
       {"blocks_total", blocks_total},
+      {"blocks_reachable", blocks_reachable},
       {"grasp_attempts", static_cast<double>(arm.graspOutcomes().size())},
       {"grasp_failures", failures},
       {"time_to_last_block_s",

@@ -7,20 +7,22 @@
 #include <utility>
 #include <vector>
 
-#include "core/sim/arm_sim.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/perception/block_map.hpp"
 #include "core/score/detection_score.hpp"
 #include "core/score/path_quality.hpp"
+#include "core/sim/arm_sim.hpp"
 
 namespace ab {
 
 using MetricValues = std::vector<std::pair<std::string_view, double>>;
 
-// blocks_collected, blocks_total, grasp_attempts, grasp_failures, time_to_last_block_s
-// (`last_block_s` < 0: no block reached the basket).
-MetricValues graspScores(const ArmSim& arm, int blocks_total, double last_block_s);
+// blocks_collected, blocks_total, blocks_reachable (core/batch/reach_analysis.hpp),
+// grasp_attempts, grasp_failures, time_to_last_block_s (`last_block_s` < 0: no block reached
+// the basket).
+MetricValues graspScores(const ArmSim& arm, int blocks_total, int blocks_reachable,
+                         double last_block_s);
 
 // detections_*, block_loc_err_mean_m, blocks_mapped, block_map_false_entries.
 MetricValues visionScores(const DetectionTotals& detections, std::span<const Block> blocks,

@@ -1,8 +1,11 @@
-// What a worker thread keeps between its episodes: things too costly to make per episode that
-// hold no results, such as the camera renderer's OSMesa context. One per worker, never shared.
+// What a worker thread keeps between its episodes: things too costly to make per episode, such
+// as the camera renderer's OSMesa context, and the last reach analysis (a pure function of the
+// store and the robot, so reusing it changes no result). One per worker, never shared.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <string>
 
 #include "core/camera/camera_renderer.hpp"
 
@@ -18,8 +21,20 @@ class WorkerResources {
     return *renderer_;
   }
 
+  // blocks_reachable for the store and robot `key` describes (reachKey()): computed by
+  // `compute` unless the previous episode of this worker had the same key.
+  int reachable(const std::string& key, const std::function<int()>& compute) {
+    if (key != reach_key_) {
+      reach_count_ = compute();
+      reach_key_ = key;
+    }
+    return reach_count_;
+  }
+
  private:
   std::unique_ptr<CameraRenderer> renderer_;
+  std::string reach_key_;
+  int reach_count_ = 0;
 };
 
 }  // namespace ab

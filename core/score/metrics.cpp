@@ -12,8 +12,13 @@ constexpr std::array kMetrics = {
     MetricInfo{"blocks_collected", "count", Better::Higher, 0,
                "target blocks lying in the basket when the episode ended (ground truth)"},
     MetricInfo{"blocks_total", "count", Better::Neither, 0,
-               "target blocks of the episode that the robot can reach (on a shelf inside the "
-               "walls)"},
+               "target blocks of the episode's store (on a shelf inside the walls)"},
+    MetricInfo{"blocks_reachable", "count", Better::Neither, 0,
+               "target blocks the arm can grasp from some free base pose beside their shelf: an "
+               "IK solution within the URDF's joint limits (torso lift included) for a "
+               "horizontal grasp into the shelf, the arm clear of boards, panels, tables and "
+               "walls at the grasp and along the straight approach (aislebench reach says why "
+               "each other block is not)"},
     MetricInfo{"grasp_attempts", "count", Better::Neither, 0,
                "times the gripper closed after reaching for a block"},
     MetricInfo{"grasp_failures", "count", Better::Lower, 0,
@@ -70,8 +75,7 @@ constexpr std::array kMetrics = {
                "camera frames x blocks: detections within 3 px of a block's visible-pixel "
                "centroid, matched one to one (nearest first); blocks with fewer than 6 visible "
                "pixels in the depth-tested render are neither hits nor misses"},
-    MetricInfo{"detections_fp", "count", Better::Lower, 0,
-               "detections matching no visible block"},
+    MetricInfo{"detections_fp", "count", Better::Lower, 0, "detections matching no visible block"},
     MetricInfo{"detections_fn", "count", Better::Lower, 0,
                "visible blocks (at least 6 unoccluded pixels) that no detection matched"},
     MetricInfo{"block_loc_err_mean_m", "m", Better::Lower, 6,
