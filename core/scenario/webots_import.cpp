@@ -15,7 +15,9 @@
 #include <optional>
 
 #include "core/robot/input_error.hpp"
+#include "core/scenario/webots_classify.hpp"
 #include "core/scenario/webots_extent.hpp"
+#include "core/scenario/webots_fields.hpp"
 #include "core/scenario/webots_objects.hpp"
 #include "core/scenario/webots_parser.hpp"
 
@@ -27,25 +29,6 @@ using Eigen::Vector3d;
 
 // A tree of DEF/USE copies can grow exponentially; real worlds stay far below this.
 constexpr std::size_t kMaxVisits = 2'000'000;
-// Slack for "stands on a board", "stands on the floor" and "inside the unit's footprint".
-constexpr double kBoardTolerance_m = 0.02;
-constexpr double kFootprintTolerance_m = 0.01;
-// A yellow Solid larger than this is not a pickable block (a yellow wall or crate).
-constexpr double kMaxTargetSize_m = 0.2;
-
-// Axis permutations written with rounded numbers (Webots' converter writes the y-up to z-up
-// turn as -0.577 -0.577 -0.577 -2.094) are made exact, so converted walls keep their sizes.
-constexpr double kSnap = 2e-3;
-Eigen::Matrix3d snapped(const Eigen::Matrix3d& r) {
-  Eigen::Matrix3d s = r;
-  for (int i = 0; i < 9; ++i) {
-    const double v = std::round(r(i));
-    if (std::abs(r(i) - v) > kSnap) return r;
-    s(i) = v;
-  }
-  return s;
-}
-
 double wrapPi(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
@@ -91,100 +74,21 @@ std::optional<double> boardTop(const std::string& entry, const std::vector<doubl
   return below + outer + 0.5 * inner;
 }
 
-// One store object found in the world: its world extent, colour and name.
-struct FoundObject {
-  Extent extent;
-  Vec3 color{};
-  std::string name;
-};
-
-class Importer {
+class Importer : WbtFieldReader {
  public:
-  Importer(const WbtDocument& doc, const std::string& source) : doc_(doc), source_(source) {}
+  Importer(const WbtDocument& doc, const std::string& source) : WbtFieldReader(source), doc_(doc) {}
 
   WebotsImport run() {
     out_.header = doc_.header;
     out_.nodes = doc_.node_count;
     out_.externprotos = doc_.externprotos.size();
     for (const WbtNode* n : doc_.roots) visit(*n, Affine3d::Identity());
-    classify();
-    settleFloorAndStart();
+    classifyObjects(objects_, out_);
+    settleFloorAndStart(out_, floors_, source_, robot_line_);
     return std::move(out_);
   }
 
  private:
-  [[noreturn]] void fail(const WbtNode& n, const std::string& field,
-                         const std::string& what) const {
-    const WbtValue* v = n.field(field);
-    throw InputError(source_, v ? v->line : n.line, n.type + "." + field, what);
-  }
-
-  // `count` numbers, or `fallback` when the field is absent.
-  std::vector<double> numbers(const WbtNode& n, const std::string& field, std::size_t count,
-                              std::vector<double> fallback) const {
-    const WbtValue* v = n.field(field);
-    if (!v) return fallback;
-    if (v->numbers.size() != count)
-      fail(n, field,
-           "expected " + std::to_string(count) + " numbers, got " +
-               std::to_string(v->numbers.size()));
-    for (const double x : v->numbers)
-      if (!std::isfinite(x)) fail(n, field, "not a finite number");
-    return v->numbers;
-  }
-
-  std::vector<double> positiveList(const WbtNode& n, const std::string& field,
-                                   std::vector<double> fallback) const {
-    const WbtValue* v = n.field(field);
-    if (!v) return fallback;
-    for (const double x : v->numbers)
-      if (!std::isfinite(x) || x <= 0.0) fail(n, field, "every entry must be a positive number");
-    return v->numbers;
-  }
-
-  Vector3d positive3(const WbtNode& n, const std::string& field, Vector3d fallback) const {
-    const std::vector<double> v = numbers(n, field, 3, {fallback[0], fallback[1], fallback[2]});
-    if (v[0] <= 0.0 || v[1] <= 0.0 || v[2] <= 0.0) fail(n, field, "sizes must be positive");
-    return {v[0], v[1], v[2]};
-  }
-
-  double positive(const WbtNode& n, const std::string& field, double fallback) const {
-    const double v = numbers(n, field, 1, {fallback})[0];
-    if (v <= 0.0) fail(n, field, "must be positive");
-    return v;
-  }
-
-  std::optional<Vec3> color(const WbtNode& n, const std::string& field) const {
-    if (!n.field(field)) return std::nullopt;
-    const std::vector<double> c = numbers(n, field, 3, {1, 1, 1});
-    return Vec3{std::clamp(c[0], 0.0, 1.0), std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0)};
-  }
-
-  std::string text(const WbtNode& n, const std::string& field, std::string fallback) const {
-    const WbtValue* v = n.field(field);
-    return v && !v->strings.empty() ? v->strings.front() : fallback;
-  }
-
-  const WbtNode* child(const WbtNode& n, const std::string& field) const {
-    const WbtValue* v = n.field(field);
-    return v && !v->nodes.empty() ? v->nodes.front() : nullptr;
-  }
-
-  // translation, rotation (axis x y z, angle) and, for Transform, scale, relative to the parent.
-  Affine3d local(const WbtNode& n) const {
-    const std::vector<double> t = numbers(n, "translation", 3, {0, 0, 0});
-    const std::vector<double> r = numbers(n, "rotation", 4, {0, 0, 1, 0});
-    Affine3d pose = Affine3d::Identity();
-    pose.translate(Vector3d(t[0], t[1], t[2]));
-    const Vector3d axis(r[0], r[1], r[2]);
-    if (axis.norm() > 0.0)
-      pose.rotate(snapped(Eigen::AngleAxisd(r[3], axis.normalized()).toRotationMatrix()));
-    else if (r[3] != 0.0)
-      fail(n, "rotation", "the rotation axis has length zero");
-    if (n.type == "Transform" && n.field("scale")) pose.scale(positive3(n, "scale", {1, 1, 1}));
-    return pose;
-  }
-
   static bool isRobot(const std::string& type) {
     return type == "Robot" || type.starts_with("Tiago") || type.starts_with("TIAGo");
   }
@@ -254,17 +158,6 @@ class Importer {
     finite(n, e);
     BoxObstacle box = obstacle(text(n, "name", default_name), e);
     (wall ? out_.world.walls : out_.world.tables).push_back(std::move(box));
-  }
-
-  // A box on the floor from an extent: its exact footprint when it has one, else world axes.
-  static BoxObstacle obstacle(const std::string& name, const Extent& e) {
-    const Vector3d c = e.center(), s = e.size();
-    BoxObstacle b{name, {c.x(), c.y()}, {s.x(), s.y()}, 0.0, e.hi().z()};
-    if (const std::optional<Footprint>& f = e.footprint()) {
-      b.size_m = {f->size_x_m, f->size_y_m};
-      b.yaw_rad = f->yaw_rad;
-    }
-    return b;
   }
 
   void floor(const WbtNode& n, const Affine3d& pose) {
@@ -418,11 +311,7 @@ class Importer {
     objects_.push_back(std::move(o));
   }
 
-  void classify();
-  void settleFloorAndStart();
-
   const WbtDocument& doc_;
-  const std::string& source_;
   struct Output : WebotsImport {
     Extent world_floor;
   } out_;
@@ -431,48 +320,6 @@ class Importer {
   int floors_ = 0;
   int robot_line_ = 0;
 };
-
-// A point strictly inside a box's footprint (grown by `margin`).
-bool inFootprint(const Vec2& p, const Vec2& center, const Vec2& size, double yaw_rad,
-                 double margin) {
-  const double dx = p[0] - center[0], dy = p[1] - center[1];
-  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
-  return std::abs(c * dx + s * dy) < 0.5 * size[0] + margin &&
-         std::abs(-s * dx + c * dy) < 0.5 * size[1] + margin;
-}
-
-// Why a target cannot be collected, or "" when it stands on a reachable board inside the store.
-std::string unreachableReason(const Block& b, const World& w) {
-  const Vec2 p{b.center_m[0], b.center_m[1]};
-  if (!w.walls.empty()) {
-    // Inside the walls: within the walls' bounding box and in none of them.
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    double lo_x = kInf, lo_y = kInf, hi_x = -kInf, hi_y = -kInf;
-    for (const BoxObstacle& wall : w.walls) {
-      const double c = std::abs(std::cos(wall.yaw_rad)), s = std::abs(std::sin(wall.yaw_rad));
-      const double hx = 0.5 * (c * wall.size_m[0] + s * wall.size_m[1]);
-      const double hy = 0.5 * (s * wall.size_m[0] + c * wall.size_m[1]);
-      lo_x = std::min(lo_x, wall.center_m[0] - hx);
-      hi_x = std::max(hi_x, wall.center_m[0] + hx);
-      lo_y = std::min(lo_y, wall.center_m[1] - hy);
-      hi_y = std::max(hi_y, wall.center_m[1] + hy);
-    }
-    bool inside = p[0] > lo_x && p[0] < hi_x && p[1] > lo_y && p[1] < hi_y;
-    for (const BoxObstacle& wall : w.walls)
-      inside = inside && !inFootprint(p, wall.center_m, wall.size_m, wall.yaw_rad, 0.0);
-    if (!inside) return "outside the walls";
-  }
-  const double bottom_m = b.center_m[2] - 0.5 * b.size_m;
-  for (const ShelfUnit& u : w.shelves) {
-    if (!inFootprint(p, u.center_m, u.size_m, u.yaw_rad, kFootprintTolerance_m)) continue;
-    for (const double h : u.board_heights_m)
-      if (std::abs(bottom_m - h) <= kBoardTolerance_m) {
-        if (h <= kMaxReachableBoard_m) return "";
-        return "on a board at " + std::to_string(h) + " m, above the arm's reach";
-      }
-  }
-  return "not on a shelf board";
-}
 
 // A Cabinet (Cabinet.proto): its back at local x = 0, the open front facing local +x, its
 // width (columns) along local y centred on the origin, its height along local z. Turned by any
@@ -518,74 +365,6 @@ void Importer::cabinet(const WbtNode& n, const Affine3d& pose) {
   check.addBox(pose, Vector3d(0.5 * depth, 0.0, 0.5 * height), Vector3d(depth, width, height));
   finite(n, check);
   out_.world.shelves.push_back(std::move(unit));
-}
-
-// The robot must stand on the floor. Without a Floor node the floor spans everything imported
-// (1 m around it); without a robot the episode starts at the floor's centre.
-void Importer::settleFloorAndStart() {
-  World& w = out_.world;
-  if (floors_ == 0) {
-    Extent all;
-    const auto add2 = [&all](double x, double y, double hx, double hy) {
-      all.addBox(Affine3d::Identity(), Vector3d(x, y, 0.0), Vector3d(2 * hx, 2 * hy, 0.0));
-    };
-    // A rectangle of `size` turned by `yaw`: its world-axis half extents.
-    const auto addTurned = [&add2](const Vec2& c, const Vec2& size, double yaw) {
-      const double co = std::abs(std::cos(yaw)), si = std::abs(std::sin(yaw));
-      add2(c[0], c[1], 0.5 * (co * size[0] + si * size[1]), 0.5 * (si * size[0] + co * size[1]));
-    };
-    for (const auto* list : {&w.walls, &w.tables})
-      for (const BoxObstacle& b : *list) addTurned(b.center_m, b.size_m, b.yaw_rad);
-    for (const ShelfUnit& u : w.shelves) addTurned(u.center_m, u.size_m, u.yaw_rad);
-    for (const Block& b : w.blocks)
-      add2(b.center_m[0], b.center_m[1], 0.5 * b.size_m, 0.5 * b.size_m);
-    for (const Item& i : w.items)
-      add2(i.center_m[0], i.center_m[1], 0.5 * i.size_m[0], 0.5 * i.size_m[1]);
-    if (out_.has_robot) add2(out_.robot_start.x_m, out_.robot_start.y_m, 0.0, 0.0);
-    if (!all.empty()) {
-      constexpr double kMargin_m = 1.0;
-      const Vector3d lo = all.lo(), hi = all.hi();
-      w.floor_center_m = {0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y())};
-      w.floor_size_m = {hi.x() - lo.x() + 2 * kMargin_m, hi.y() - lo.y() + 2 * kMargin_m};
-      if (!(std::isfinite(w.floor_size_m[0]) && std::isfinite(w.floor_size_m[1])))
-        throw InputError(source_, 0, "", "the world's objects span more than a double can hold");
-    }
-  }
-  if (!out_.has_robot) {
-    out_.robot_start = {w.floor_center_m[0], w.floor_center_m[1], 0.0};
-    return;
-  }
-  const Pose2& p = out_.robot_start;
-  if (std::abs(p.x_m - w.floor_center_m[0]) > 0.5 * w.floor_size_m[0] ||
-      std::abs(p.y_m - w.floor_center_m[1]) > 0.5 * w.floor_size_m[1])
-    throw InputError(source_, robot_line_, out_.robot_type, "the robot stands outside the floor");
-}
-
-void Importer::classify() {
-  for (const FoundObject& o : objects_) {
-    const Vector3d c = o.extent.center(), s = o.extent.size();
-    const Vec3 center{c.x(), c.y(), c.z()};
-    const double largest = s.maxCoeff();
-    if (isTargetYellow(o.color) && largest <= kMaxTargetSize_m) {
-      const Block block{center, largest};
-      const std::string why = unreachableReason(block, out_.world);
-      if (why.empty())
-        out_.world.blocks.push_back(block);
-      else
-        out_.unreachable.push_back({block, why});
-      continue;
-    }
-    bool in_shelf = false;
-    for (const ShelfUnit& u : out_.world.shelves)
-      in_shelf = in_shelf || inFootprint({c.x(), c.y()}, u.center_m, u.size_m, u.yaw_rad, 0.0);
-    if (!in_shelf && o.extent.lo().z() <= kBoardTolerance_m) {
-      // Standing on the floor: an obstacle the base must drive around.
-      out_.world.tables.push_back(obstacle(o.name, o.extent));
-    } else {
-      // On a board or off the floor: a distractor for the camera, world-axis box.
-      out_.world.items.push_back({baseName(o.name), center, {s.x(), s.y(), s.z()}, o.color});
-    }
-  }
 }
 
 }  // namespace
