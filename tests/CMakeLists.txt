@@ -21,7 +21,7 @@ endforeach()
 
 # The tests that run the built tool (AB_TOOL) need it built first.
 foreach(name e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_webots_mission_test
-             compare_e2e_test cli_messages_test report_cli_test)
+             compare_e2e_test cli_messages_test cli_reach_test report_cli_test)
   add_dependencies(${name} aislebench)
 endforeach()
 

@@ -49,7 +49,7 @@ TEST(CliMessages, TheBareToolAndHelpListEveryCommand) {
   EXPECT_EQ(bare.code, 2) << bare.out;
   EXPECT_EQ(help.code, 0) << help.out;
   for (const char* command : {"run", "merge", "list", "compare", "check", "report", "replay", "arm",
-                              "import-webots", "render", "summarize"})
+                              "import-webots", "render", "summarize", "reach"})
     for (const Result* r : {&bare, &help}) {
       const std::string line = std::string("\n  ") + command + " ";
       const std::size_t at = r->out.find(line);
