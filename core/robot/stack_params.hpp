@@ -22,6 +22,25 @@ struct OdometryParams {
   double right_gain = 1.0;
 };
 
+// The autonomous mission's lidar safety layer (core/stack/safety_layer.hpp). Driving forward
+// towards a lidar return in the footprint's path (within sector_half_angle_rad of straight
+// ahead), the commanded speed is capped at (gap - margin_m) / reaction_s; inside margin_m the
+// base stops, after stop_s reverses at backoff_speed_rad_s until backoff_m are driven (or
+// backoff_timeout_s), comes to rest and the mission plans again from there; the
+// stops_per_leg-th stop before a leg reaches its goal abandons the leg (its block counts a
+// failed attempt). reaction_s covers the sweep interval and the lagging wheel's run-on.
+struct SafetyParams {
+  bool enabled = true;
+  double margin_m = 0.06;
+  double reaction_s = 1.5;
+  double sector_half_angle_rad = 1.0;
+  double stop_s = 0.5;
+  double backoff_m = 0.15;
+  double backoff_speed_rad_s = 1.0;
+  double backoff_timeout_s = 4.0;
+  int stops_per_leg = 2;
+};
+
 struct ControlParams {
   // The registered controller (core/robot/components.hpp) and its own parameters
   // (control.params), resolved against its schema when the scenario is loaded.
@@ -57,6 +76,7 @@ struct ControlParams {
   double creep_gain = 1.0;
   double creep_speed_rad_s = 1.0;
   double stop_min_speed_rad_s = 0.02;
+  SafetyParams safety;
 };
 
 enum class MissionKind { Waypoints, Square, Autonomous, PlanQueries };

@@ -258,6 +258,18 @@ bool AutonomousMission::driveToRepose(const MissionView& view, std::vector<std::
   return true;
 }
 
+void AutonomousMission::replan(const MissionView& view, std::vector<std::string>& events) {
+  if (phase_ != Phase::Drive) return;
+  phase_ = Phase::Decide;
+  if (++safety_stops_ < knowledge_.control.safety.stops_per_leg) {
+    events.push_back("leg planned again after a safety stop");
+    return;
+  }
+  safety_stops_ = 0;
+  events.push_back("leg abandoned after repeated safety stops");
+  if (target_ >= 0) targets_.markFailed(target_, view.perception->map());
+}
+
 // After a grasp the arm is over the basket: tuck it before the base drives on.
 void AutonomousMission::stow(const MissionView& view) {
   phase_ = Phase::Stow;
@@ -287,6 +299,7 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       out.wheels = follower_.step(view.pose, view.measured, knowledge_.control_step_s, &event);
       if (!event.empty()) events.push_back(std::move(event));
       if (follower_.done()) {
+        safety_stops_ = 0;
         if (target_ < 0) {
           phase_ = Phase::Decide;
         } else {

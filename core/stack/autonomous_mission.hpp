@@ -57,6 +57,10 @@ class AutonomousMission {
   // One control step while no grasp runs; mission events are appended to `events`.
   MissionOutput step(const MissionView& view, std::vector<std::string>& events);
 
+  // The safety layer backed the base off an obstacle: a leg under way is planned again from
+  // here; after control.safety.stops_per_leg stops before a leg ends, its block counts a failed
+  // attempt and the mission decides anew.
+  void replan(const MissionView& view, std::vector<std::string>& events);
   bool finished() const { return phase_ == Phase::Finished; }
   BasePlanner& planner() { return planner_; }
   const std::vector<Eigen::Vector2d>& explorationGoals() const { return goals_; }
@@ -101,6 +105,7 @@ class AutonomousMission {
   std::vector<std::uint8_t> reachable_;  // plan free space reachable from the start
   std::size_t reachable_cells_ = 0;
   bool exploring_ = true;
+  int safety_stops_ = 0;  // since a leg last ended at its goal
   int recoveries_ = 0;
   double start_s_ = -1.0;
   Phase phase_ = Phase::Decide;

@@ -30,7 +30,9 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
       follower_(knowledge.control, knowledge.robot.odometry, components),
       grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, knowledge.mission.strategy),
              stackSeed(episode_seed, 0)),
-      model_(knowledge, knowledge.start, stackSeed(episode_seed, 1)) {
+      model_(knowledge, knowledge.start, stackSeed(episode_seed, 1)),
+      safety_(knowledge.control.safety, knowledge.robot.footprint_radius_m,
+              knowledge.robot.odometry.wheel_radius_m) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception);
   if (knowledge.mission.strategy == MissionKind::Autonomous)
@@ -93,8 +95,11 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     view.arm = sensors.arm();
     view.grasp_closings = grasp_.attempts();
     view.last_grasp_believed = grasp_.lastGraspBelieved();
+    if (safety_.takeReplan()) mission_->replan(view, events);
     MissionOutput out = mission_->step(view, events);
-    applied_ = out.wheels;
+    std::string stop;
+    applied_ = safety_.filter(out.wheels, scan, view.measured, knowledge_.control_step_s, &stop);
+    if (!stop.empty()) events.push_back(std::move(stop));
     cmd.head = out.head;
     cmd.arm = out.arm;
     if (out.grasp) grasp_.begin(*out.grasp, encoders_.t_s);

@@ -17,6 +17,7 @@
 #include "core/stack/block_perception.hpp"
 #include "core/stack/odometry.hpp"
 #include "core/stack/route_follower.hpp"
+#include "core/stack/safety_layer.hpp"
 #include "core/stack/world_model.hpp"
 
 namespace ab {
@@ -66,6 +67,7 @@ class RobotStack {
   WorldModel model_;
   std::optional<BlockPerception> perception_;
   std::optional<AutonomousMission> mission_;
+  SafetyLayer safety_;  // between the autonomous mission and the wheels
   std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
   EncoderReading encoders_;
