@@ -30,6 +30,13 @@ LidarScan scanWithPoint(double x, double y) {
   return s;
 }
 
+// The shipped defaults with the layer on (it is off by default).
+SafetyParams switchedOn() {
+  SafetyParams p;
+  p.enabled = true;
+  return p;
+}
+
 TEST(SafetyLayer, FrontGap) {
   const LidarScan ahead = scanWithPoint(1.0, 0.0);
   EXPECT_NEAR(frontGap_m(ahead, kRadius, 1.0), 1.0 - kRadius, 1e-9);
@@ -42,7 +49,7 @@ TEST(SafetyLayer, FrontGap) {
 }
 
 TEST(SafetyLayer, StopsBacksOffAndAsksForAReplan) {
-  SafetyParams p;
+  SafetyParams p = switchedOn();
   SafetyLayer layer(p, kRadius, 0.0985);
   const LidarScan near = scanWithPoint(kRadius + 0.03, 0.0);  // 3 cm ahead of the bumper
   const WheelCommand forward{3.0, 3.0};
@@ -79,7 +86,7 @@ TEST(SafetyLayer, StopsBacksOffAndAsksForAReplan) {
 }
 
 TEST(SafetyLayer, ReplanOnceAfterTheBackOff) {
-  SafetyParams p;
+  SafetyParams p = switchedOn();
   p.stop_s = 0.0;
   SafetyLayer layer(p, kRadius, 0.0985);
   const LidarScan near = scanWithPoint(kRadius + 0.03, 0.0);
@@ -96,7 +103,7 @@ TEST(SafetyLayer, ReplanOnceAfterTheBackOff) {
 }
 
 TEST(SafetyLayer, SlowsDownTowardsAnObstacle) {
-  SafetyParams p;
+  SafetyParams p = switchedOn();
   SafetyLayer layer(p, kRadius, 0.0985);
   const LidarScan ahead = scanWithPoint(kRadius + 0.3, 0.0);
   // (0.3 - 0.06) m / 1.5 s = 0.16 m/s at most; the wheels keep their ratio (the curve).
@@ -111,7 +118,7 @@ TEST(SafetyLayer, SlowsDownTowardsAnObstacle) {
 }
 
 TEST(SafetyLayer, LeavesOtherMotionsAlone) {
-  SafetyLayer layer(SafetyParams{}, kRadius, 0.0985);
+  SafetyLayer layer(switchedOn(), kRadius, 0.0985);
   const LidarScan near = scanWithPoint(kRadius + 0.03, 0.0);
   // Turning on the spot and reversing are passed through.
   WheelCommand c = layer.filter({-2.0, 2.0}, &near, {-2.0, 2.0}, 0.032, nullptr);

@@ -29,8 +29,12 @@ struct OdometryParams {
 // backoff_timeout_s), comes to rest and the mission plans again from there; the
 // stops_per_leg-th stop before a leg reaches its goal abandons the leg (its block counts a
 // failed attempt). reaction_s covers the sweep interval and the lagging wheel's run-on.
+// Off by default: at the shipped sensor rates the mission collides less without it (0.00 vs
+// 2.50 per episode over the default run's 8 episodes: in one, its stops and back-offs lead the
+// drifted base into shelf corners from the side, which the forward sector does not see); with
+// the camera at 1 Hz and the lidar at 5 Hz it brings collisions from 1.28 to 0.00 per episode.
 struct SafetyParams {
-  bool enabled = true;
+  bool enabled = false;
   double margin_m = 0.06;
   double reaction_s = 1.5;
   double sector_half_angle_rad = 1.0;
