@@ -132,18 +132,9 @@ class EpisodeLoop {
                                                    const RobotKnowledge& knowledge,
                                                    const RandomStreams& random, bool keep_trace) {
     const Components& components = *scenario.components;
-    const ProgramTable::Entry* entry = components.programs.find(scenario.program.name);
-    if (!entry) throw std::logic_error("unknown robot program " + scenario.program.name);
-    const ProgramContext context{knowledge, scenario.program.params, components, random,
-                                 keep_trace};
-    std::unique_ptr<RobotProgram> made;
-    try {
-      made = entry->make(context);
-    } catch (const std::exception& e) {
-      throw std::runtime_error("robot program '" + entry->name + "': " + e.what());
-    }
-    if (!made) throw std::runtime_error("robot program '" + entry->name + "' made nothing");
-    return made;
+    return components.programs.make(
+        "robot program", scenario.program.name,
+        {knowledge, scenario.program.params, components, random, keep_trace});
   }
 
   // Runs a call into the program; what it throws names the program in the episode's error.

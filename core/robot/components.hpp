@@ -37,6 +37,23 @@ class ComponentTable {
  public:
   using Entry = ComponentEntry<Made, Context>;
 
+  // Makes the part `name` (registered: the scenario was checked at load) from `context`. What
+  // its factory throws, or a factory that makes nothing, is a std::runtime_error naming it:
+  // "<kind> '<name>': <what>", which becomes the episode's error row.
+  std::unique_ptr<Made> make(const std::string& kind, const std::string& name,
+                             const Context& context) const {
+    const Entry* entry = find(name);
+    if (!entry) throw std::logic_error("unknown " + kind + " '" + name + "'");
+    std::unique_ptr<Made> made;
+    try {
+      made = entry->make(context);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(kind + " '" + name + "': " + e.what());
+    }
+    if (!made) throw std::runtime_error(kind + " '" + name + "' made nothing");
+    return made;
+  }
+
   // Throws std::invalid_argument when the name is taken (by a built-in or another plugin).
   void add(Entry entry) {
     if (const Entry* old = find(entry.name))

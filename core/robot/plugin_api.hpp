@@ -28,28 +28,19 @@ class PluginRegistrar {
   PluginRegistrar(Components& components, std::string origin)
       : components_(components), origin_(std::move(origin)) {}
 
-  void addController(ControllerTable::Entry entry) {
-    entry.origin = origin_;
-    components_.controllers.add(std::move(entry));
-  }
-  void addPlanner(PlannerTable::Entry entry) {
-    entry.origin = origin_;
-    components_.planners.add(std::move(entry));
-  }
-  void addLocalizer(LocalizerTable::Entry entry) {
-    entry.origin = origin_;
-    components_.localizers.add(std::move(entry));
-  }
-  void addDetector(DetectorTable::Entry entry) {
-    entry.origin = origin_;
-    components_.detectors.add(std::move(entry));
-  }
-  void addProgram(ProgramTable::Entry entry) {
-    entry.origin = origin_;
-    components_.programs.add(std::move(entry));
-  }
+  void addProgram(ProgramTable::Entry e) { add(components_.programs, std::move(e)); }
+  void addController(ControllerTable::Entry e) { add(components_.controllers, std::move(e)); }
+  void addPlanner(PlannerTable::Entry e) { add(components_.planners, std::move(e)); }
+  void addLocalizer(LocalizerTable::Entry e) { add(components_.localizers, std::move(e)); }
+  void addDetector(DetectorTable::Entry e) { add(components_.detectors, std::move(e)); }
 
  private:
+  template <class Table>
+  void add(Table& table, typename Table::Entry entry) {
+    entry.origin = origin_;
+    table.add(std::move(entry));
+  }
+
   Components& components_;
   std::string origin_;
 };

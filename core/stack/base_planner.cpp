@@ -16,20 +16,6 @@ BinaryGrid planGrid(const RobotKnowledge& k) {
   return rasterizeWorld(plan, floorGeometry(plan, k.mapping.resolution_m));
 }
 
-std::unique_ptr<Planner> makePlanner(const Components& components, const BinaryGrid& cspace,
-                                     const PlannerParams& params) {
-  const PlannerTable::Entry* entry = components.planners.find(params.name);
-  if (!entry) throw std::logic_error("unknown planner " + params.name);
-  std::unique_ptr<Planner> made;
-  try {
-    made = entry->make({cspace, params, params.params});
-  } catch (const std::exception& e) {
-    throw std::runtime_error("planner '" + entry->name + "': " + e.what());
-  }
-  if (!made) throw std::runtime_error("planner '" + entry->name + "' made nothing");
-  return made;
-}
-
 }  // namespace
 
 BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans,
@@ -37,7 +23,8 @@ BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bo
     : params_(knowledge.planner),
       raw_(planGrid(knowledge)),
       graph_(inflateGrid(raw_, knowledge.robot.footprint_radius_m + knowledge.planner.margin_m)),
-      planner_(makePlanner(components, graph_.cspace(), params_)),
+      planner_(components.planners.make("planner", params_.name,
+                                        {graph_.cspace(), params_, params_.params})),
       rng_(seed, Stream::Stack),
       keep_plans_(keep_plans),
       collect_graph_(keep_plans && knowledge.planner.name != "bitstar" &&

@@ -6,29 +6,11 @@
 
 namespace ab {
 
-namespace {
-
-std::unique_ptr<BlockDetector> makeDetector(const Components& components,
-                                            const PerceptionParams& params,
-                                            const CameraParams& camera) {
-  const DetectorTable::Entry* entry = components.detectors.find(params.detector);
-  if (!entry) throw std::logic_error("unknown block detector " + params.detector);
-  std::unique_ptr<BlockDetector> made;
-  try {
-    made = entry->make({params, camera, params.params});
-  } catch (const std::exception& e) {
-    throw std::runtime_error("block detector '" + entry->name + "': " + e.what());
-  }
-  if (!made) throw std::runtime_error("block detector '" + entry->name + "' made nothing");
-  return made;
-}
-
-}  // namespace
-
 BlockPerception::BlockPerception(const StorePlan& plan, const CameraParams& camera,
                                  const PerceptionParams& params, const Components& components)
     : params_(params),
-      detector_(makeDetector(components, params, camera)),
+      detector_(components.detectors.make("block detector", params.detector,
+                                          {params, camera, params.params})),
       head_(headJoints(camera)),
       localizer_(plan, camera, params),
       map_(params.fuse_radius_m) {}

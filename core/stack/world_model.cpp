@@ -8,30 +8,12 @@
 #include "core/mapping/true_map.hpp"
 
 namespace ab {
-namespace {
-
-std::unique_ptr<Localizer> makeLocalizer(const RobotKnowledge& knowledge, std::uint64_t seed,
-                                         const Components& components) {
-  const LocalizationParams& l = knowledge.localization;
-  const LocalizerTable::Entry* entry = components.localizers.find(l.method);
-  if (!entry) throw std::logic_error("unknown localizer " + l.method);
-  std::unique_ptr<Localizer> made;
-  try {
-    made = entry->make({knowledge, l.params, seed});
-  } catch (const std::exception& e) {
-    throw std::runtime_error("localizer '" + entry->name + "': " + e.what());
-  }
-  if (!made) throw std::runtime_error("localizer '" + entry->name + "' made nothing");
-  return made;
-}
-
-}  // namespace
-
 WorldModel::WorldModel(const RobotKnowledge& knowledge, std::uint64_t seed,
                        const Components& components)
     : given_start_(knowledge.start),
       localizer_name_(knowledge.localization.method),
-      localizer_(makeLocalizer(knowledge, seed, components)),
+      localizer_(components.localizers.make("localizer", knowledge.localization.method,
+                                            {knowledge, knowledge.localization.params, seed})),
       update_min_d_m_(knowledge.mapping.update_min_d_m),
       update_min_a_rad_(knowledge.mapping.update_min_a_rad) {
   const bool lidar = knowledge.robot.lidar.present;
