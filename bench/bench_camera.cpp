@@ -1,8 +1,8 @@
-// Head-camera speed on one core at the seed's 240 x 135: OSMesa render, seed and HSV detection,
-// and render + detect together (target >= 2000 frames per second), along the north aisle. The
-// render + detect runs also report each step's CPU time per frame and the render's share, and
-// every run with a render the parts of the scene drawn (of the loaded total) after culling.
-// Run on one core: taskset -c 0 bench/bench_camera
+// Head-camera speed on one core at the reference project's 240 x 135: OSMesa render, seed and HSV
+// detection, and render + detect together (target >= 2000 frames per second), along the north
+// aisle. The render + detect runs also report each step's CPU time per frame and the render's
+// share, and every run with a render the parts of the scene drawn (of the loaded total) after
+// culling. Run on one core: taskset -c 0 bench/bench_camera
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -22,7 +22,7 @@ struct Rig {
   ab::Rng rng{1, ab::Stream::Camera};
   ab::HeadJoints joints{0.35, 0.0, -0.35};
   Rig() { renderer.loadScene(s.world, s.world.blocks); }
-  // Walks the seed's north aisle (y = 2.4 .. 3.0, x = -4 .. 8) frame by frame.
+  // Walks the reference project's north aisle (y = 2.4 .. 3.0, x = -4 .. 8) frame by frame.
   ab::Pose2 pose(std::int64_t i) const {
     const double t = static_cast<double>(i % 600) / 600.0;
     return {-4.0 + 12.0 * t, 2.4 + 0.6 * t, 0.1 * (t - 0.5)};

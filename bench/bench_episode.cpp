@@ -86,8 +86,9 @@ BENCHMARK(BM_AutonomousEpisode)
     ->Threads(2);
 
 // Argument: 0 as shipped; 1 camera at 1 Hz (shipped 2); 2 lidar at 5 Hz (shipped 10); 3 physics
-// step 32 ms, the seed's Webots basicTimeStep (shipped 16 ms); 4 all three. Four episodes price
-// the speed; what a variant costs in blocks and collisions takes the 50-episode batch
+// step 32 ms, the reference project's Webots basicTimeStep (shipped 16 ms); 4 all three. Four
+// episodes price the speed; what a variant costs in blocks and collisions takes the 50-episode
+// batch
 // (`aislebench run scenarios/autonomous.yaml --set ...`).
 void BM_AutonomousFidelity(benchmark::State& state) {
   runEpisodes(state, autonomousVariant(static_cast<int>(state.range(0))));

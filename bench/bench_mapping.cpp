@@ -1,8 +1,8 @@
 // Mapping, localisation and exploration on the built-in store: the cost of one map update per
 // sweep (both rules; one sweep repeated, and a route's sweeps), one MCL run, one frontier
 // extraction and one exploration goal; and, run once each, the figures as counters (map
-// scores along the seed's route, MCL vs odometry on a drifting robot, coverage of frontier
-// exploration), driving ab::SimWorld as episodes do.
+// scores along the reference project's route, MCL vs odometry on a drifting robot, coverage of
+// frontier exploration), driving ab::SimWorld as episodes do.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -128,7 +128,7 @@ class Drive {
   std::vector<std::pair<LidarScan, Pose2>> sweeps_;
 };
 
-// The seed's waypoints (odometry frame) mapped into the world through the start pose.
+// The reference project's waypoints (odometry frame) mapped into the world through the start pose.
 std::vector<RoutePoint> seedRouteWorld(const Scenario& s) {
   std::vector<RoutePoint> route;
   for (const Waypoint& w : s.mission.waypoints) {
@@ -148,7 +148,7 @@ void BM_MapUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_MapUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// The sweeps of the first 30 s of the seed route, one after the other into a fresh map: unlike
+// The sweeps of the first 30 s of the reference route, one after the other into a fresh map: unlike
 // BM_MapUpdate's one sweep over and over, each beam's cell pattern is new to the CPU's branch
 // predictor, as in an episode.
 void BM_MapUpdateRoute(benchmark::State& state) {
@@ -185,7 +185,7 @@ void BM_MclUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_MclUpdate)->Arg(100)->Arg(500)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
-// The map after the first 20 s of the seed route: frontiers all around the first aisle.
+// The map after the first 20 s of the reference route: frontiers all around the first aisle.
 CellMap partialStoreMap() {
   Drive d(store(), 1, false);
   d.follow(seedRouteWorld(store()), 20.0);
@@ -247,7 +247,7 @@ void report(benchmark::State& state, const Drive& d) {
   state.counters["collisions"] = d.collisions();
 }
 
-// The seed route with encoder odometry at default noise; arg: 0 seed rule, 1 log-odds.
+// The reference route with encoder odometry at default noise; arg: 0 seed rule, 1 log-odds.
 void BM_StoreRouteMap(benchmark::State& state) {
   Scenario s = store();
   s.mapping.rule = state.range(0) == 0 ? MapRule::Seed : MapRule::LogOdds;
@@ -260,7 +260,7 @@ void BM_StoreRouteMap(benchmark::State& state) {
 }
 BENCHMARK(BM_StoreRouteMap)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
-// The seed route with a 1 % wheel-diameter error: odometry alone vs MCL on the known map.
+// The reference route with a 1 % wheel-diameter error: odometry alone vs MCL on the known map.
 void BM_StoreRouteDrift(benchmark::State& state) {
   Scenario s = store();
   s.robot.base.wheel_diameter_ratio = 1.01;
@@ -284,8 +284,8 @@ void BM_StoreExploration(benchmark::State& state) {
   Scenario s = store();
   s.exploration.strategy = static_cast<ExplorationKind>(state.range(0));
   s.exploration.inflation_radius_m = 0.45;  // footprint 0.272 m + room for the lagging wheel's arcs
-  // 1800 s: the seed's bearing controller with the default wheel lag covers about 5 m per goal
-  // in a minute, and the store needs some 25 goals.
+  // 1800 s: the reference project's bearing controller with the default wheel lag covers about 5 m
+  // per goal in a minute, and the store needs some 25 goals.
   s.exploration.budget_s = 1800.0;
   const bool mcl = state.range(1) == 1;
   for (auto _ : state) {

@@ -39,9 +39,9 @@ const Store& store() {
   return s;
 }
 
-// Start/goal candidates in the world frame: the robot's start (-5, 0), the seed's waypoints
-// (odometry frame, x forward from the start: world = (-5 + x, y)) and one point in each other
-// aisle and at the store's ends.
+// Start/goal candidates in the world frame: the robot's start (-5, 0), the reference project's
+// waypoints (odometry frame, x forward from the start: world = (-5 + x, y)) and one point in each
+// other aisle and at the store's ends.
 std::vector<Vector2d> storePoints() {
   std::vector<Vector2d> pts = {{-5.0, 0.0}};
   const double odo[][2] = {{0, 2.4},     {1.16, 2.63}, {6.724, 3.05}, {7.342, 3.07}, {7.34, 1.8},

@@ -17,7 +17,7 @@ JointVector randomJoints(const ArmModel& m, Rng& rng) {
 
 JointVector armOut(double torso_m) {
   JointVector q;
-  q << torso_m, 1.3, -0.2, 0, -0.2, 0, 0, 0;  // the seed's arm_out preset
+  q << torso_m, 1.3, -0.2, 0, -0.2, 0, 0, 0;  // the reference project's arm_out preset
   return q;
 }
 

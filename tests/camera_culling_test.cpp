@@ -18,7 +18,7 @@ namespace {
 using Box = Eigen::AlignedBox3d;
 using V3 = Eigen::Vector3d;
 
-// The seed's camera (240 x 135, hfov 2 rad): f = 120 / tan(1) = 77.06 px.
+// The reference project's camera (240 x 135, hfov 2 rad): f = 120 / tan(1) = 77.06 px.
 PinholeIntrinsics seedIntrinsics() { return PinholeIntrinsics::fromParams(CameraParams{}); }
 
 // A camera at `at` looking along world +x, level: optical x (right) = -y, y (down) = -z.

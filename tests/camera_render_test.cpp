@@ -23,7 +23,7 @@ class CameraRenderTest : public ::testing::Test {
 };
 
 // The robot in the north aisle (y = 2.4) at x = 1, looking along +x with the head tilted down:
-// the seed's block 0 at (2.620, 3.589, 0.575) stands ahead-left on the lower board.
+// the reference project's block 0 at (2.620, 3.589, 0.575) stands ahead-left on the lower board.
 const Pose2 kAislePose{1.0, 2.4, 0.0};
 const HeadJoints kJoints{0.35, 0.0, -0.35};
 

@@ -16,8 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The seed's store as a Webots world in the older convention's converted form: walls turned
-// with the y-up to z-up rotation and sized (length, height, thickness), Cabinets, the Table
+// The reference project's store as a Webots world in the older convention's converted form: walls
+// turned with the y-up to z-up rotation and sized (length, height, thickness), Cabinets, the Table
 // PROTO, the yellow targets and green cubes as Solids with bounding boxes, HoneyJar PROTOs and
 // mesh cereal boxes with bounding boxes on the boards, the TIAGo at its start.
 std::string storeWorld() {

@@ -1,6 +1,7 @@
 // End-to-end episode tests on the real simulator: odometry with all noise off drifts < 1 mm per
 // 100 m; UMBmark recovers injected kinematic errors; sixfold wheel lag bends the seed
-// controller's path, the pursuit controller tracks, and what the seed's matching fix changes.
+// controller's path, the pursuit controller tracks, and what the reference project's matching fix
+// changes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,7 +27,7 @@ EpisodeOutput runWith(const std::string& file, const std::vector<Override>& sets
 }
 
 const std::string kUmbmark = std::string(AB_SOURCE_DIR) + "/scenarios/umbmark.yaml";
-// The seed's route through the store (ci.yaml, one configuration, camera and map off).
+// The reference project's route through the store (ci.yaml, one configuration, camera and map off).
 const std::string kRoute = std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml";
 const std::vector<Override> kRouteOnly = {
     {"matrix", "{}"}, {"robot.sensors.camera.enabled", "false"}, {"mapping.enabled", "false"}};
@@ -49,8 +50,8 @@ TEST(EpisodeDrift, NoiseOffSquaresDriftUnderOneMillimetrePer100m) {
 }
 
 TEST(EpisodeDrift, NoiseOffStoreRouteDriftsUnderOneMillimetrePer100m) {
-  // The seed's route (about 20 m, with the store's unequal wheel lag bending the path): wheel lag
-  // alone, with exact encoders, must not make odometry drift.
+  // The reference project's route (about 20 m, with the store's unequal wheel lag bending the
+  // path): wheel lag alone, with exact encoders, must not make odometry drift.
   const EpisodeOutput out = runWith(kRoute, route({{"robot.noise.enabled", "false"}}));
   ASSERT_GT(metric(out, "distance_m"), 15.0);
   EXPECT_EQ(metric(out, "waypoints_reached"), 9.0);
@@ -98,12 +99,13 @@ TEST(EpisodeControl, SixfoldWheelLagBendsTheSeedControllerAndThePursuitControlle
   const LagRun plain = lagRun("bearing", false, 0.6);  // 6 × tau_right_s
   const LagRun matched = lagRun("bearing", true, 0.6);
   const LagRun pursuit = lagRun("pure_pursuit", false, 0.6);
-  // The lag visibly bends the seed controller's path off the straight line ...
+  // The lag visibly bends the reference controller's path off the straight line ...
   EXPECT_GT(plain.cross_track_m, 3.0 * equal.cross_track_m);
   // ... the PI wheel loops of the pursuit controller take the lag out ...
   EXPECT_LT(pursuit.cross_track_m, 1.5 * equal.cross_track_m);
-  // ... and the seed's matching fix stops the re-turning on the spot the bending causes, but
-  // within its 0.5 rad/s tolerance the faster wheel still leads, so it does not straighten it.
+  // ... and the reference project's matching fix stops the re-turning on the spot the bending
+  // causes, but within its 0.5 rad/s tolerance the faster wheel still leads, so it does not
+  // straighten it.
   EXPECT_LT(matched.time_s, 0.6 * plain.time_s);
   EXPECT_GT(matched.cross_track_m, 0.5 * plain.cross_track_m);
 }

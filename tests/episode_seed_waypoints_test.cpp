@@ -1,6 +1,7 @@
-// End-to-end on the real simulator: the seed's route (scenarios/reference-waypoints.yaml) under its
-// sixfold wheel lag and sway comes to rest at every grab waypoint on its pose within the stop
-// tolerances, and with tight stops its grab poses take all six blocks.
+// End-to-end on the real simulator: the reference project's route
+// (scenarios/reference-waypoints.yaml) under its sixfold wheel lag and sway comes to rest at every
+// grab waypoint on its pose within the stop tolerances, and with tight stops its grab poses take
+// all six blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>

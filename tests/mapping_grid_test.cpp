@@ -1,5 +1,5 @@
-// Occupancy grid updates (log-odds tracing, the seed's threshold), the true map's cell rule on
-// rotated boxes, and the reachable free space: on hand-made grids with known cells.
+// Occupancy grid updates (log-odds tracing, the reference project's threshold), the true map's cell
+// rule on rotated boxes, and the reachable free space: on hand-made grids with known cells.
 #include <gtest/gtest.h>
 
 #include <cmath>

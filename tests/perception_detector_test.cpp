@@ -1,5 +1,5 @@
-// The blob detectors on hand-made images: the seed's thresholds and components against a mask
-// checked by hand, rejection of near-yellow distractors, and the HSV detector under exposure
+// The blob detectors on hand-made images: the reference project's thresholds and components against
+// a mask checked by hand, rejection of near-yellow distractors, and the HSV detector under exposure
 // change and pixel noise.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Loading scenarios: the built-in store matches the seed's world, every shipped file loads, and
-// keys the file leaves out keep the structs' defaults.
+// Loading scenarios: the built-in store matches the reference project's world, every shipped file
+// loads, and keys the file leaves out keep the structs' defaults.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -119,7 +119,8 @@ TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   EXPECT_TRUE(ci.configs[0].mapping.enabled);
   EXPECT_EQ(ci.configs[0].world.blocks.size(), 10u);
   EXPECT_EQ(ci.configs[0].name, "grocery-ci");
-  // The store's world driven along the seed's route with the seed's stack.
+  // The store's world driven along the reference project's route with the reference project's
+  // stack.
   const Scenario& c = ci.configs[0];
   EXPECT_EQ(c.mission.strategy, MissionKind::Waypoints);
   ASSERT_EQ(c.mission.waypoints.size(), 9u);

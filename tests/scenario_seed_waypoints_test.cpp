@@ -1,6 +1,7 @@
-// Tests for scenarios/reference-waypoints.yaml and the waypoint heading it uses: the file loads with
-// the seed's route, controller, presets and noise; its grab waypoints put the preset grasp point
-// on a block of the store; a waypoint's optional 4th element is its stop heading.
+// Tests for scenarios/reference-waypoints.yaml and the waypoint heading it uses: the file loads
+// with the reference project's route, controller, presets and noise; its grab waypoints put the
+// preset grasp point on a block of the store; a waypoint's optional 4th element is its stop
+// heading.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,7 +20,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   const Scenario& s = set.configs.front();
   EXPECT_EQ(s.name, "reference-waypoints");
   EXPECT_EQ(s.episodes, 50);
-  EXPECT_EQ(s.world.blocks.size(), 10u);  // the seed's store
+  EXPECT_EQ(s.world.blocks.size(), 10u);  // the reference project's store
   EXPECT_EQ(s.mission.strategy, MissionKind::Waypoints);
   ASSERT_EQ(s.mission.waypoints.size(), 9u);
   // The reference project's actions; its ninth waypoint has none, a plain turn.
@@ -29,7 +30,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
     EXPECT_EQ(w.action, actions[i]) << i;
     EXPECT_EQ(w.heading_rad.has_value(), w.action >= 0) << i;  // every grab stop has a heading
   }
-  // The turn-only waypoints are the seed's numbers.
+  // The turn-only waypoints are the reference project's numbers.
   EXPECT_EQ(s.mission.waypoints[0].y_m, 2.4);
   EXPECT_EQ(s.mission.waypoints[4].x_m, 7.34);
   EXPECT_EQ(s.mission.waypoints[8].y_m, 1.10);
@@ -46,10 +47,10 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   EXPECT_EQ(s.arm_physics.min_finger_contact_m, nominal.min_finger_contact_m);
 }
 
-// Each grab waypoint, taken from the seed's odometry frame to the world (start pose, distances
-// scaled by true / believed wheel radius), puts the base at the middle of its block's grasp
-// window: the preset's grasp point (base_link, `aislebench arm fk` of grab_high / grab_low; the
-// torso only moves it up and down) less the window's centre offset (along, left; measured by
+// Each grab waypoint, taken from the reference project's odometry frame to the world (start pose,
+// distances scaled by true / believed wheel radius), puts the base at the middle of its block's
+// grasp window: the preset's grasp point (base_link, `aislebench arm fk` of grab_high / grab_low;
+// the torso only moves it up and down) less the window's centre offset (along, left; measured by
 // running the grasp on a 2 mm grid of base poses, see the scenario file) lands within 1 mm of a
 // block centre on that preset's board.
 TEST(SeedWaypoints, GrabWaypointsStandInTheMiddleOfAGraspWindow) {

@@ -1,6 +1,6 @@
-// The Webots importer on hand-written .wbt worlds: one modelled on the seed's store compared
-// with the built-in grocery scenario, and small worlds for
-// DEF/USE, hidden fields, nested transforms, Cabinet boards, reachability and syntax errors.
+// The Webots importer on hand-written .wbt worlds: one modelled on the reference project's store
+// compared with the built-in grocery scenario, and small worlds for DEF/USE, hidden fields, nested
+// transforms, Cabinet boards, reachability and syntax errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +16,8 @@
 namespace ab {
 namespace {
 
-// A yellow 7 cm block as the seed's world writes it (PBR base and emissive colour 1 1 0).
+// A yellow 7 cm block as the reference project's world writes it (PBR base and emissive colour 1 1
+// 0).
 std::string block(double x, double y, double z, const std::string& rgb = "1 1 0") {
   return "Solid {\n  translation " + std::to_string(x) + " " + std::to_string(y) + " " +
          std::to_string(z) +
@@ -27,8 +28,8 @@ std::string block(double x, double y, double z, const std::string& rgb = "1 1 0"
          "  hidden linearVelocity_0 0 0 0\n}\n";
 }
 
-// One of the seed's cabinets: back at (x, y), front facing yaw; 15 m + two 0.17 m columns,
-// three 0.5 m rows, boards at the bottom of rows 2 and 3.
+// One of the reference project's cabinets: back at (x, y), front facing yaw; 15 m + two 0.17 m
+// columns, three 0.5 m rows, boards at the bottom of rows 2 and 3.
 std::string cabinet(const std::string& name, double y, double yaw) {
   return "Cabinet {\n  translation 4 " + std::to_string(y) + " 0\n  rotation 0 0 1 " +
          std::to_string(yaw) + "\n  name \"" + name +
@@ -53,7 +54,8 @@ std::string seedStoreWorld() {
       "Floor {\n  size 30 16.1\n  tileSize 1 1\n}\n"
       "Wall {\n  translation -15 0 0\n  size 0.5 16.1 7\n}\n"
       "Wall {\n  translation 14.5 0 0\n  name \"wall(1)\"\n  size 0.5 16.1 7\n}\n"
-      // The long walls as the seed wrote them: rotated quarter turns of a wall 29 m along y.
+      // The long walls as the reference world wrote them: rotated quarter turns of a wall 29 m
+      // along y.
       "Wall {\n  translation -0.25 7.57 0\n  rotation 0 0 1 " +
       std::to_string(half_pi) +
       "\n  name \"wall(2)\"\n  size 0.5 29 7\n}\n"
@@ -72,7 +74,8 @@ std::string seedStoreWorld() {
       {-0.865, 0.361, 0.575},  {-2.773, 0.310, 0.575}, {0.777, 0.370, 0.575},
       {-2.665, 0.200, 1.075},  {-3.261, 3.630, 1.075}, {5.680, 7.160, 1.075},
       {11.547, -8.506, 0.035}};  // the last one: on the floor outside the south wall
-  // The seventh and twelfth cubes are green in the seed's file: distractors, not targets.
+  // The seventh and twelfth cubes are green in the reference project's file: distractors, not
+  // targets.
   for (int i = 0; i < 13; ++i)
     w += block(blocks[i][0], blocks[i][1], blocks[i][2], i == 6 || i == 11 ? "0 1 0" : "1 1 0");
   // Distractors: a PROTO the importer does not model, and an amber box that is not yellow.

@@ -126,9 +126,9 @@ TEST(WebotsWorlds, ObjectProtosHaveTheirDocumentedShapesAndColours) {
   EXPECT_EQ(it[1].kind, "jam jar");
   EXPECT_NEAR(it[2].size_m[0], 0.1, kTol);  // the size field
   EXPECT_NEAR(it[2].center_m[2], 0.54 + 0.15, kTol);
-  // The biscuit box stood on end by a quarter turn about x (as the seed's store has them, its
-  // origin 0.12 m above the board): its own y (0.24) is up, its own z (0.04, from the origin)
-  // along -y.
+  // The biscuit box stood on end by a quarter turn about x (as the reference project's store has
+  // them, its origin 0.12 m above the board): its own y (0.24) is up, its own z (0.04, from the
+  // origin) along -y.
   EXPECT_NEAR(it[3].size_m[2], 0.24, kTol);
   EXPECT_NEAR(it[3].size_m[1], 0.04, kTol);
   EXPECT_NEAR(it[3].center_m[1], 2 - 0.02, kTol);

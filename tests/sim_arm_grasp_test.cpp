@@ -1,5 +1,6 @@
-// The grasp state machine driving the simulated arm: the seed's state sequence for one grasp
-// with its timing (preset strategy), and a full IK grasp from a shelf with a pre-grasp approach.
+// The grasp state machine driving the simulated arm: the reference project's state sequence for one
+// grasp with its timing (preset strategy), and a full IK grasp from a shelf with a pre-grasp
+// approach.
 #include <gtest/gtest.h>
 
 #include <cstdio>

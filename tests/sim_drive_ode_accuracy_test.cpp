@@ -51,7 +51,7 @@ std::vector<StepInputs> hardInputs() {
   return seq;
 }
 
-// The seed's wheels (left lag 0.6 s, right 0.1 s) and the default sway.
+// The reference project's wheels (left lag 0.6 s, right 0.1 s) and the default sway.
 RobotParams seedRobot() {
   RobotParams r;
   r.wheels.tau_left_s = 0.6;

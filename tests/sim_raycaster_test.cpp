@@ -1,5 +1,5 @@
 // The fast static ray caster against Box2D's own b2World::RayCast on thousands of random rays
-// and full lidar fans in the seed's store: ranges must agree within 1e-6 m.
+// and full lidar fans in the reference project's store: ranges must agree within 1e-6 m.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// The built-in store's wheels reproduce the seed's lag by default: from rest, with equal
-// commands of 2 rad/s (the controllers' turn speed), one wheel takes 5-7 times as long as the
+// The built-in store's wheels reproduce the reference project's lag by default: from rest, with
+// equal commands of 2 rad/s (the controllers' turn speed), one wheel takes 5-7 times as long as the
 // other to reach the commanded speed ("nearly six times as long ... even as both started from
 // 0"), measured as the robot would measure it: from the simulated wheel encoders at the control
 // step. At the 5 rad/s drive speed both wheels are held to the motors' 5.0762 rad/s^2 for most

@@ -94,7 +94,7 @@ TEST(SimWheels, StraightDriveRollsExactlyAsFarAsTheWheelsTurn) {
 
 TEST(SimWheels, StraightDriveWithSwayStaysOnTheLine) {
   // The decaying fore-aft sway after the start creeps the base a few microns against its
-  // wheels (the seed's "changes the trajectory without impacting the wheel speed").
+  // wheels (the reference project's "changes the trajectory without impacting the wheel speed").
   checkStraightDrive(true, 1e-4);
 }
 

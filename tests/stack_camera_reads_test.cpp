@@ -40,7 +40,7 @@ class ScriptedPort : public SensorPort {
 
 TEST(StackCameraReads, NoFrameIsReadWhileTheArmWorks) {
   LoadOptions options;
-  // The store with the seed's waypoint stack (preset grasps), camera on, no lidar map.
+  // The store with the reference project's waypoint stack (preset grasps), camera on, no lidar map.
   options.overrides = {{"robot.sensors.camera.enabled", "true"},
                        {"robot.sensors.lidar.enabled", "false"},
                        {"mapping.enabled", "false"},

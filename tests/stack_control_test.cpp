@@ -1,5 +1,6 @@
-// Tests for core/stack controllers and route following: the seed's bearing logic and velocity
-// matching, and both controllers driving an ideal unicycle (exact kinematics) along a route.
+// Tests for core/stack controllers and route following: the reference project's bearing logic and
+// velocity matching, and both controllers driving an ideal unicycle (exact kinematics) along a
+// route.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +29,7 @@ TEST(BearingController, TurnsTowardsTheTargetThenDrives) {
   cmd = ctl.step(in);
   EXPECT_EQ(cmd.left_rad_s, c.drive_speed_rad_s);
   EXPECT_EQ(cmd.right_rad_s, c.drive_speed_rad_s);
-  // Behind, just across ±π: the seed's angle_check picks the nearer way round.
+  // Behind, just across ±π: the reference project's angle_check picks the nearer way round.
   in.pose.yaw_rad = 3.1;
   in.target = {-1.0, -0.1};  // bearing ≈ -3.04, nearer by turning left
   cmd = ctl.step(in);

@@ -1,6 +1,6 @@
 // Tests for the route follower's stops with a heading: on a differential base whose wheels
-// follow their commands through unequal first-order lags (the seed's 6x), the robot comes to
-// rest turned to the heading (and, with a position tolerance, on the point) for both
+// follow their commands through unequal first-order lags (the reference project's 6x), the robot
+// comes to rest turned to the heading (and, with a position tolerance, on the point) for both
 // controllers; stops without a heading keep the old behaviour.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace ab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDt = 0.032;  // the seed's control step
+constexpr double kDt = 0.032;  // the reference project's control step
 
 // A differential base with exact kinematics: each wheel follows its command through a
 // first-order lag and the TIAGo acceleration limit, integrated in 1 ms steps. The follower gets
@@ -132,13 +132,14 @@ TEST(RouteHeading, WithoutAHeadingTheStopEndsAtRest) {
   ASSERT_TRUE(met.stopped);
   EXPECT_DOUBLE_EQ(met.t_s, plain.t_s);
   EXPECT_DOUBLE_EQ(met.at_stop.yaw_rad, plain.at_stop.yaw_rad);
-  // With the seed's 6x lag the arrival alone leaves the robot well off its line of travel;
-  // that is what the heading turn is for.
+  // With the reference project's 6x lag the arrival alone leaves the robot well off its line of
+  // travel; that is what the heading turn is for.
   EXPECT_GT(std::abs(plain.at_stop.yaw_rad), 5.0 * c.stop_heading_tolerance_rad);
 }
 
 // A point behind the robot after an overshoot is reached by backing up, not by turning round.
-// Both wheels lag 0.6 s: the seed's controller coasts well past the point, straight on.
+// Both wheels lag 0.6 s: the reference project's controller coasts well past the point, straight
+// on.
 TEST(RouteHeading, BacksOntoAPointItOvershot) {
   ControlParams c = controlFor(std::string("bearing"));
   c.stop_position_tolerance_m = 0.005;

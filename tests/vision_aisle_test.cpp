@@ -1,5 +1,6 @@
-// The "must show" for vision: on the built-in store, along the seed's aisle route
-// (its true path from a real episode), the head camera and the seed detector reach precision
+// The "must show" for vision: on the built-in store, along the reference project's aisle
+// route (its true path from a real episode), the head camera and the reference detector reach
+// precision
 // >= 0.98 and recall >= 0.95 over visible blocks, and blocks are localised to < 5 cm with the
 // true pose. The same with the odometry pose shows what drift does to the map.
 #include <gtest/gtest.h>
@@ -79,7 +80,7 @@ void print(const char* what, const VisionRun& r) {
 
 TEST(VisionAisle, SeedRouteDetectsAndLocalisesBlocks) {
   applyLlvmpipeSettings();
-  // The seed's route through the store (the CI scenario's first configuration).
+  // The reference project's route through the store (the CI scenario's first configuration).
   const Scenario s = loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml").configs.at(0);
   const EpisodeOutput ep = runEpisode(s, 0, 0, true);
   ASSERT_FALSE(ep.trace.truth.empty());

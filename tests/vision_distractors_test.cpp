@@ -1,8 +1,8 @@
 // The built-in store's near-yellow distractors through the real head camera (OSMesa render with
 // the store's exposure and pixel noise): the ten honey jars (yellow-orange, the HoneyJar PROTO's
-// colour) and the two green cubes are in view and drawn, yet neither the seed's RGB rule nor the
-// HSV detector finds a blob on them. The same view with the jars painted target yellow does
-// give blobs, so the view and the detectors can fail this test.
+// colour) and the two green cubes are in view and drawn, yet neither the reference project's RGB
+// rule nor the HSV detector finds a blob on them. The same view with the jars painted target yellow
+// does give blobs, so the view and the detectors can fail this test.
 #include <gtest/gtest.h>
 
 #include <cmath>

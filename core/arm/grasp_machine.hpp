@@ -1,8 +1,8 @@
-// The robot's grasp state machine (the seed's states): Move → Stop (both measured wheel speeds
-// zero) → Arm Out → Arm Up/Down (preset) or Pre-grasp → Approach (IK) → Grab → [Retreat] →
-// Arm to Basket → Drop → Move. (Retreat, ik only: back out along the approach, lifted, and on
-// through arm_out, so the swing to the basket starts clear of the shelf.) It reads only encoder and
-// arm readings and commands the arm.
+// The robot's grasp state machine (the reference project's states): Move → Stop (both measured
+// wheel speeds zero) → Arm Out → Arm Up/Down (preset) or Pre-grasp → Approach (IK) → Grab →
+// [Retreat] → Arm to Basket → Drop → Move. (Retreat, ik only: back out along the approach, lifted,
+// and on through arm_out, so the swing to the basket starts clear of the shelf.) It reads only
+// encoder and arm readings and commands the arm.
 #pragma once
 
 #include <cstdint>

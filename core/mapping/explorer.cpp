@@ -129,7 +129,8 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
     return out;
   }
   if (params_.strategy == ExplorationKind::RrtWander) {
-    // The seed's aimless RRT: extend from the reachable set towards a uniform random sample.
+    // The reference project's aimless RRT: extend from the reachable set towards a uniform random
+    // sample.
     const double x = rng_.uniform(g.origin_x_m, g.origin_x_m + g.width * g.resolution_m);
     const double y = rng_.uniform(g.origin_y_m, g.origin_y_m + g.height * g.resolution_m);
     double nearest = std::numeric_limits<double>::infinity();

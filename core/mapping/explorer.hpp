@@ -1,8 +1,8 @@
 // Exploration's goal choice (exploration.strategy): the nearest frontier by path distance, the
-// frontier with the best information gain per metre, or the seed's goalless RRT wander (random
-// goals in reachable free space). Stopping on coverage or time is the episode's business (it
-// alone knows the true free space and the clock); the explorer says done when no frontier it can
-// reach is left.
+// frontier with the best information gain per metre, or the reference project's goalless RRT wander
+// (random goals in reachable free space). Stopping on coverage or time is the episode's business
+// (it alone knows the true free space and the clock); the explorer says done when no frontier it
+// can reach is left.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
-// The occupancy grid the robot builds from lidar sweeps and its pose belief, with the seed's
-// hit-counting rule or log-odds with ray-traced free space (mapping.rule).
+// The occupancy grid the robot builds from lidar sweeps and its pose belief, with the reference
+// project's hit-counting rule or log-odds with ray-traced free space (mapping.rule).
 #pragma once
 
 #include <cstdint>

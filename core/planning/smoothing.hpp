@@ -1,5 +1,5 @@
 // Path smoothing, selectable (planner.smoother): none, OMPL's shortcutting, OMPL's B-spline and
-// the seed project's idea. Every smoother keeps the path valid in the configuration space.
+// the reference project's idea. Every smoother keeps the path valid in the configuration space.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,8 +13,8 @@
 
 namespace ab {
 
-// The seed's smoothing as we read its report ("checks if it is moving Tiago closer to the goal
-// or not. If it is, it plots that point"): walk the path and drop every vertex that is not
+// The reference project's smoothing as we read its report ("checks if it is moving Tiago closer to
+// the goal or not. If it is, it plots that point"): walk the path and drop every vertex that is not
 // closer to the goal than the last kept one, provided the segment that replaces it is free.
 // Start and goal are always kept.
 std::vector<Eigen::Vector2d> seedSmooth(

@@ -14,8 +14,8 @@ using ArmPreset = std::array<double, 7>;
 
 struct ArmParams {
   ArmStrategy strategy = ArmStrategy::Preset;
-  double torso_m = 0.35;         // the seed kept the torso fully lifted
-  double finger_open_m = 0.045;  // the seed's open gripper (per finger)
+  double torso_m = 0.35;         // the reference project kept the torso fully lifted
+  double finger_open_m = 0.045;  // the reference project's open gripper (per finger)
   // The reference project's presets, from its controller code.
   ArmPreset arm_out{1.3, -0.2, 0.0, -0.2, 0.0, 0.0, 0.0};
   ArmPreset grab_high{2.68, 0.3, -1.0, -0.32, -2.07, 1.2, 2.07};

@@ -5,8 +5,8 @@
 namespace ab {
 
 struct CameraParams {
-  bool enabled = false;  // off: no frames are rendered (the seed's waypoint runs)
-  int width_px = 240;    // the seed world's camera
+  bool enabled = false;  // off: no frames are rendered (the reference project's waypoint runs)
+  int width_px = 240;    // the reference world's camera
   int height_px = 135;
   double hfov_rad = 2.0;
   // Frames per simulated second (the stack reads none while the arm works). A frame costs
@@ -19,7 +19,7 @@ struct CameraParams {
   // 20 degrees down, so its ±41 degree vertical view holds both shelf boards (blocks at 0.575 and
   // 1.075 m) from about 1 m to the far end of an aisle.
   double head_tilt_rad = -0.35;
-  double torso_lift_m = 0.35;  // the seed lifted the torso fully
+  double torso_lift_m = 0.35;  // the reference project lifted the torso fully
 };
 
 }  // namespace ab

@@ -34,7 +34,8 @@ struct LogOddsParams {
 
 struct MappingParams {
   // Build the occupancy grid from lidar while driving and score it (map_* columns). Missions
-  // that plan on the built map need it; the seed's waypoint run does not, so it is off there.
+  // that plan on the built map need it; the reference project's waypoint run does not, so it is off
+  // there.
   bool enabled = false;
   MapSource source = MapSource::Lidar;
   MapRule rule = MapRule::LogOdds;
@@ -67,8 +68,8 @@ struct LocalizationParams {
   // is far smaller. Much more noise than the odometry's real error is not harmless: along an
   // aisle longer than the lidar's range nothing fixes the position along the aisle, and there
   // the belief random-walks with every resampling by an amount set by this noise (with amcl's
-  // values it wandered up to 0.5 m on the seed's route while odometry stayed within 6 mm). Raise
-  // them for odometry that errs more, e.g. odometry.source: commands.
+  // values it wandered up to 0.5 m on the reference project's route while odometry stayed within 6
+  // mm). Raise them for odometry that errs more, e.g. odometry.source: commands.
   double alpha1 = 0.005;   // heading from turning: std 7 % of the turn
   double alpha2 = 0.001;   // heading from driving: std 0.032 * step length (rad per m)
   double alpha3 = 0.0001;  // distance from driving: std 1 % of the step

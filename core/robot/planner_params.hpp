@@ -19,7 +19,7 @@ struct PlannerParams {
   int max_iterations = 20000;          // planner loop iterations (termination-condition checks)
   int max_collision_checks = 2000000;  // state + motion checks
   double margin_m = 0.05;              // inflation beyond the footprint radius
-  double goal_bias = 0.05;             // the seed's RRT goal bias (rrt, rrt* family, rrtsharp)
+  double goal_bias = 0.05;  // the reference project's RRT goal bias (rrt, rrt* family, rrtsharp)
   double range_m = 0.0;                // tree extension length; 0 = OMPL's default (1/5 extent)
   double rewire_factor = 1.1;          // rrt* family, rrtsharp, bit* (OMPL's default)
   int fmt_samples = 1000;              // fmt: samples drawn up front

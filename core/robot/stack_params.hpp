@@ -10,13 +10,15 @@
 
 namespace ab {
 
-enum class OdometrySource { Encoders, Commands };  // commands = the seed's first, drifting version
+// commands = the reference project's first, drifting version
+enum class OdometrySource { Encoders, Commands };
 enum class HeadingSource { Encoders, Compass };
 
 struct OdometryParams {
   OdometrySource source = OdometrySource::Encoders;
   HeadingSource heading = HeadingSource::Encoders;
-  double wheel_radius_m = 0.0985;  // believed; the seed's MAX_SPEED_MS / MAX_SPEED = 0.0904
+  // Believed; the reference project's MAX_SPEED_MS / MAX_SPEED = 0.0904.
+  double wheel_radius_m = 0.0985;
   double track_m = 0.4044;         // believed AXLE_LENGTH
   double left_gain = 1.0;          // per-wheel distance corrections (UMBmark c_L, c_R)
   double right_gain = 1.0;
@@ -50,12 +52,12 @@ struct ControlParams {
   // (control.params), resolved against its schema when the scenario is loaded.
   std::string controller = "bearing";
   ComponentParams params;
-  bool velocity_matching = false;         // the seed's wheel-speed matching fix
-  double matching_tolerance_rad_s = 0.5;  // the seed's TOLERANCE
-  double matching_offset_rad_s = 0.1;     // the seed's "+ 0.1"
+  bool velocity_matching = false;         // the reference project's wheel-speed matching fix
+  double matching_tolerance_rad_s = 0.5;  // the reference project's TOLERANCE
+  double matching_offset_rad_s = 0.1;     // the reference project's "+ 0.1"
   double drive_speed_rad_s = 5.0;         // wheel speed when driving straight
   double turn_speed_rad_s = 2.0;          // wheel speed magnitude when turning on the spot
-  double bearing_tolerance_rad = 0.05;    // the seed's turn-then-drive threshold
+  double bearing_tolerance_rad = 0.05;    // the reference project's turn-then-drive threshold
   double bearing_retry_rad = 0.3;         // while driving, turn on the spot again above this
   double goal_tolerance_m = 0.05;         // a waypoint counts as reached within this
   double lookahead_m = 0.4;               // pure pursuit
@@ -103,8 +105,8 @@ struct SquareParams {
 // The autonomous mission (core/stack/autonomous_mission.hpp): explore, map blocks, collect them.
 struct AutonomyParams {
   // Pre-grasp pose: the base faces along the shelf front with the shelf on its left (where the
-  // arm reaches, as at the seed's grab stops), its centre front_clearance_m from the front and
-  // the block block_ahead_m ahead of it.
+  // arm reaches, as at the reference project's grab stops), its centre front_clearance_m from the
+  // front and the block block_ahead_m ahead of it.
   double front_clearance_m = 0.45;
   double block_ahead_m = 0.5;
   // A leg to a pre-grasp pose ends along the shelf front: it is planned to an approach point

@@ -24,8 +24,8 @@ struct ImageDetection {
 };
 
 // A block counts as visible — a miss if undetected — when at least this many of its pixels show:
-// the seed's smallest accepted blob ("more than 5 pixels"). Fewer pixels: a detection of it is
-// neither a hit nor a false alarm.
+// the reference project's smallest accepted blob ("more than 5 pixels"). Fewer pixels: a detection
+// of it is neither a hit nor a false alarm.
 inline constexpr int kMinVisiblePx = 6;
 // A detection matches a block when its centroid lies within this distance of the block's visible
 // pixel centroid (about half a block's image size at 1 m, far less than the gap between blocks).

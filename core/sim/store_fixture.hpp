@@ -8,7 +8,7 @@
 
 namespace ab {
 
-// Walls, the 8 shelf units and the table of the seed's store; no blocks or items.
+// Walls, the 8 shelf units and the table of the reference project's store; no blocks or items.
 inline World seedStoreGeometry() {
   World w;
   auto box = [](const std::string& name, double cx, double cy, double sx, double sy) {

@@ -1,4 +1,4 @@
-// The seed's turn-then-drive bearing controller; see bearing_controller.hpp.
+// The reference project's turn-then-drive bearing controller; see bearing_controller.hpp.
 #include "core/stack/bearing_controller.hpp"
 
 #include <algorithm>
@@ -8,12 +8,13 @@ namespace ab {
 
 WheelCommand BearingController::step(const ControlInput& in) {
   const double bearing_rad = std::atan2(in.target.y_m - in.pose.y_m, in.target.x_m - in.pose.x_m);
-  // wrapAngle picks the nearer of e and e ± 2π, which is what the seed's angle_check did.
+  // wrapAngle picks the nearer of e and e ± 2π, which is what the reference project's angle_check
+  // did.
   const double error_rad = wrapAngle(bearing_rad - in.pose.yaw_rad);
   // Turn until the error is below the tolerance; while driving, keep both wheels equal and turn
   // again only once the error has grown past the re-turn threshold. Between the two the path
-  // bends freely with whatever the wheels do, which is how unequal wheel lag took the seed's
-  // robot off its line.
+  // bends freely with whatever the wheels do, which is how unequal wheel lag took the reference
+  // project's robot off its line.
   if (std::abs(error_rad) < params_.bearing_tolerance_rad) driving_ = true;
   if (std::abs(error_rad) > params_.bearing_retry_rad) driving_ = false;
   if (!driving_) {
@@ -26,13 +27,13 @@ WheelCommand BearingController::step(const ControlInput& in) {
 
 WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measured,
                               const ControlParams& control) {
-  // The seed applied this only to straight driving (equal, non-zero commands). Its code tested
-  // the same condition twice and so only ever slowed the right wheel; this does what the report
-  // describes: the faster wheel waits for the slower one.
+  // The reference project applied this only to straight driving (equal, non-zero commands). Its
+  // code tested the same condition twice and so only ever slowed the right wheel; this does what
+  // the report describes: the faster wheel waits for the slower one.
   if (cmd.left_rad_s != cmd.right_rad_s || cmd.left_rad_s == 0.0) return cmd;
-  // Progress of each wheel in the commanded direction. The seed compared absolute speeds, which
-  // counts a wheel still spinning backwards after a turn as "fast"; a wheel going the wrong way
-  // has made no progress, so it is taken as 0.
+  // Progress of each wheel in the commanded direction. The reference project compared absolute
+  // speeds, which counts a wheel still spinning backwards after a turn as "fast"; a wheel going the
+  // wrong way has made no progress, so it is taken as 0.
   const double sign = cmd.left_rad_s > 0.0 ? 1.0 : -1.0;
   const double left = std::max(0.0, sign * measured.left_rad_s);
   const double right = std::max(0.0, sign * measured.right_rad_s);

@@ -1,6 +1,7 @@
-// The seed team's controller: turn on the spot until the bearing error is below the tolerance,
-// then drive with equal wheel speeds, re-computing the bearing every step and turning again when
-// it grows past the tolerance; optionally with the seed's wheel-speed matching fix.
+// The reference project's controller: turn on the spot until the bearing error is below the
+// tolerance, then drive with equal wheel speeds, re-computing the bearing every step and turning
+// again when it grows past the tolerance; optionally with the reference project's wheel-speed
+// matching fix.
 #pragma once
 
 #include "core/stack/controller.hpp"

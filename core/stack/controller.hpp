@@ -7,9 +7,10 @@
 
 namespace ab {
 
-// Wheel commands that turn the seed's equal-speed command into matched speeds: while the two
-// measured wheel speeds differ by more than the tolerance, the faster wheel is commanded the
-// slower one's measured speed plus the offset (the reference project's report, "Autonomous IK with Waypoints").
+// Wheel commands that turn the reference project's equal-speed command into matched speeds: while
+// the two measured wheel speeds differ by more than the tolerance, the faster wheel is commanded
+// the slower one's measured speed plus the offset (the reference project's report, "Autonomous IK
+// with Waypoints").
 WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measured,
                               const ControlParams& control);
 

@@ -31,8 +31,8 @@ void Odometry::update(const EncoderReading& encoders, const CompassReading& comp
   if (params_.heading == HeadingSource::Compass)
     dyaw_rad = wrapAngle(compass.yaw_rad - compass_at_reset_rad_ - pose_.yaw_rad);
 
-  // The seed advanced x, y along the old heading (Euler). Moving along the chord of the arc
-  // instead is exact for motion of constant curvature over the interval, so with perfect
+  // The reference project advanced x, y along the old heading (Euler). Moving along the chord of
+  // the arc instead is exact for motion of constant curvature over the interval, so with perfect
   // encoders the only integration error left is the curvature change within one control step.
   const double half_rad = 0.5 * dyaw_rad;
   const double chord_m =

@@ -1,5 +1,6 @@
-// Wheel odometry as the seed computed it, from encoder readings (or from the commanded speeds,
-// the seed's first, drifting version), heading from the encoders or the compass.
+// Wheel odometry as the reference project computed it, from encoder readings (or from the commanded
+// speeds, the reference project's first, drifting version), heading from the encoders or the
+// compass.
 #pragma once
 
 #include "core/geom/pose2.hpp"
@@ -22,7 +23,7 @@ class Odometry {
               const WheelCommand& applied);
 
   const Pose2& pose() const { return pose_; }
-  // Wheel speeds measured as the seed did: Δposition / Δt of the encoder readings.
+  // Wheel speeds measured as the reference project did: Δposition / Δt of the encoder readings.
   const WheelSpeeds& measuredSpeeds() const { return measured_; }
 
  private:

@@ -1,6 +1,7 @@
 // Where the base should stand to grasp a block it believes in: beside the block's shelf unit,
 // facing along the unit's open front with the shelf on the robot's left, where the arm reaches
-// (as at the seed's grab stops, whose grasp points lie 0.7-0.8 m to the left of base_link).
+// (as at the reference project's grab stops, whose grasp points lie 0.7-0.8 m to the left of
+// base_link).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
-// A better controller than the seed's: pure pursuit along the route segment with a speed ramp,
-// turning on the spot only for large heading errors, and a PI loop per wheel on the measured
-// wheel speed that compensates unequal wheel lag instead of waiting for the slow wheel.
+// A better controller than the reference project's: pure pursuit along the route segment with a
+// speed ramp, turning on the spot only for large heading errors, and a PI loop per wheel on the
+// measured wheel speed that compensates unequal wheel lag instead of waiting for the slow wheel.
 #pragma once
 
 #include "core/stack/controller.hpp"

@@ -1,6 +1,6 @@
 // The robot's software for one episode: reads sensors through the SensorPort, keeps odometry,
-// follows its route, runs the seed's grasp state machine at grasp waypoints and returns wheel
-// and arm commands. It never sees the simulator's ground truth.
+// follows its route, runs the reference project's grasp state machine at grasp waypoints and
+// returns wheel and arm commands. It never sees the simulator's ground truth.
 #pragma once
 
 #include <cstdint>
@@ -58,7 +58,7 @@ class RobotStack {
   CompassReading readCompass(SensorPort& sensors) const;
   void enableSensors(SensorPort& sensors) const;
   void resetOdometry(SensorPort& sensors);
-  // The seed's grasp at a waypoint with action 1 (high block) or 0 (low block).
+  // The reference project's grasp at a waypoint with action 1 (high block) or 0 (low block).
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
   const RobotKnowledge& knowledge_;
@@ -74,8 +74,8 @@ class RobotStack {
   EncoderReading encoders_;
 };
 
-// The arm command in force while the base drives, gripper open: the seed's basket preset, or
-// for the autonomous mission the tuck preset.
+// The arm command in force while the base drives, gripper open: the reference project's basket
+// preset, or for the autonomous mission the tuck preset.
 ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission = MissionKind::Waypoints);
 
 // The mission's waypoints (odometry frame) as a route: grasp waypoints (action ≥ 0) are stops.

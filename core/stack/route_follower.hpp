@@ -1,6 +1,6 @@
 // Drives a route of points in the odometry frame with a controller: segment by segment, coming
-// to rest (both measured wheel speeds zero, the seed's Stop state) where a point asks for it,
-// and at a stop with a heading settling onto the point's pose with slow fine moves.
+// to rest (both measured wheel speeds zero, the reference project's Stop state) where a point asks
+// for it, and at a stop with a heading settling onto the point's pose with slow fine moves.
 #pragma once
 
 #include <memory>
@@ -17,7 +17,7 @@ namespace ab {
 struct RoutePoint {
   Point2 at;
   bool stop = false;  // come to rest here before going on (grasp waypoints, the route's end)
-  int action = -1;    // the seed's waypoint action, carried for the mission
+  int action = -1;    // the reference project's waypoint action, carried for the mission
   // A stop point with a heading (route frame): after arriving, turn on the spot to it before
   // coming to rest (a grasp needs the base square to the shelf). With
   // control.stop_position_tolerance_m > 0 the robot first creeps onto the point as well.
@@ -39,7 +39,8 @@ class RouteFollower {
 
   bool done() const { return index_ >= route_.size() && phase_ == Phase::Drive; }
   // The action of the point where the robot has just come to rest (once per stop), else
-  // nullopt. The mission acts on it (the seed's grasp) before stepping the follower again.
+  // nullopt. The mission acts on it (the reference project's grasp) before stepping the follower
+  // again.
   std::optional<int> takeStop() { return std::exchange(stopped_action_, std::nullopt); }
   int reached() const { return reached_; }
 
