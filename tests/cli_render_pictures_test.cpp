@@ -231,7 +231,8 @@ TEST_F(CliRenderFiles, MissingDataGivesOneNotePerPictureKind) {
             "aislebench render: map_built_vs_true.png and frontiers.png skipped: the episode kept "
             "no built map\n"
             "aislebench render: plan_NNN.png and plans_all.png skipped: the episode made no plans "
-            "(only the autonomous and plan_queries missions plan; mission.strategy is another)\n");
+            "(only a mission that explores, or a planner study, plans; mission 'waypoints' does "
+            "not)\n");
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 

@@ -105,7 +105,7 @@ TEST(ScenarioErrors, UnknownEnumValueListsTheAllowedOnes) {
 TEST(ScenarioErrors, AutonomousMissionNeedsItsSensorsMapAndIk) {
   // The keys are absent from the file, so the error has no line of its own.
   expectError("mission:\n  strategy: autonomous\n", 0, "robot.sensors.camera.enabled",
-              "autonomous mission needs it");
+              "mission 'autonomous' needs it");
   expectError("mission: {strategy: autonomous}\nrobot: {sensors: {camera: {enabled: true}}}\n"
               "mapping: {enabled: true}\n",
               0, "arm.strategy", "must be ik");

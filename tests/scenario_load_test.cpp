@@ -31,7 +31,7 @@ TEST(ScenarioLoad, BuiltinStoreIsTheSeedsStore) {
   EXPECT_DOUBLE_EQ(s.robot.start.yaw_rad, 0.0);
   EXPECT_TRUE(s.robot.noise_enabled);
   // The main job is the whole pick mission: camera, lidar map, planner, IK arm.
-  EXPECT_EQ(s.mission.strategy, MissionKind::Autonomous);
+  EXPECT_EQ(s.mission.strategy, "autonomous");
   EXPECT_TRUE(s.robot.camera.enabled);
   EXPECT_TRUE(s.mapping.enabled);
   EXPECT_EQ(s.arm.strategy, ArmStrategy::Ik);
@@ -92,7 +92,7 @@ TEST(ScenarioLoad, EveryShippedFileLoads) {
 
 TEST(ScenarioLoad, UmbmarkHallFitsBothSquares) {
   const Scenario s = loadScenario(kScenarios + "umbmark.yaml").configs[0];
-  EXPECT_EQ(s.mission.strategy, MissionKind::Square);
+  EXPECT_EQ(s.mission.strategy, "square");
   const double side = s.mission.square.side_m;
   // Corners of the clockwise (y <= 0) and counter-clockwise (y >= 0) squares from the origin.
   for (double x : {0.0, side}) {
@@ -122,7 +122,7 @@ TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   // The store's world driven along the reference project's route with the reference project's
   // stack.
   const Scenario& c = ci.configs[0];
-  EXPECT_EQ(c.mission.strategy, MissionKind::Waypoints);
+  EXPECT_EQ(c.mission.strategy, "waypoints");
   ASSERT_EQ(c.mission.waypoints.size(), 9u);
   const int actions[9] = {-1, 1, 0, 1, -1, 0, 1, 0, -1};
   for (int i = 0; i < 9; ++i) EXPECT_EQ(c.mission.waypoints[i].action, actions[i]) << i;
@@ -181,7 +181,7 @@ TEST(ScenarioLoad, KeysFillTheirFields) {
   EXPECT_TRUE(s.control.velocity_matching);
   EXPECT_EQ(s.odometry.source, OdometrySource::Commands);
   EXPECT_EQ(s.odometry.heading, HeadingSource::Compass);
-  EXPECT_EQ(s.mission.strategy, MissionKind::Square);
+  EXPECT_EQ(s.mission.strategy, "square");
   EXPECT_EQ(s.mission.square.side_m, 3.0);
   EXPECT_EQ(s.score.rpe_segment_lengths_m, (std::vector<double>{0.5, 1}));
   ASSERT_EQ(s.world.items.size(), 1u);

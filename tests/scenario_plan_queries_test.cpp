@@ -21,7 +21,7 @@ InputError errorOf(const std::string& text) {
 
 TEST(ScenarioPlanQueries, DefaultsAndKeys) {
   const ScenarioSet d = loadScenarioText(kBase + "mission: {strategy: plan_queries}\n", "t.yaml");
-  EXPECT_EQ(d.configs.at(0).mission.strategy, MissionKind::PlanQueries);
+  EXPECT_EQ(d.configs.at(0).mission.strategy, "plan_queries");
   EXPECT_EQ(d.configs[0].mission.queries.count, 20);
   EXPECT_EQ(d.configs[0].mission.queries.min_distance_m, 3.0);
   const ScenarioSet s = loadScenarioText(

@@ -21,7 +21,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
   EXPECT_EQ(s.name, "reference-waypoints");
   EXPECT_EQ(s.episodes, 50);
   EXPECT_EQ(s.world.blocks.size(), 10u);  // the reference project's store
-  EXPECT_EQ(s.mission.strategy, MissionKind::Waypoints);
+  EXPECT_EQ(s.mission.strategy, "waypoints");
   ASSERT_EQ(s.mission.waypoints.size(), 9u);
   // The reference project's actions; its ninth waypoint has none, a plain turn.
   const int actions[9] = {-1, 1, 0, 1, -1, 0, 1, 0, -1};

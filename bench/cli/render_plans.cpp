@@ -122,16 +122,21 @@ cv::Mat drawPlansOverlay(const World& world, const PlanSpace& space,
                     legend);
 }
 
+// The mission plans paths: it explores (the autonomous mission) or is a planner study.
+static bool missionPlans(const MissionParams& mission, const Components& components) {
+  const MissionProtocol p = makeMission(mission, components)->protocol();
+  return p.explores || p.planner_study;
+}
+
 void writePlanPictures(const Scenario& scenario, const EpisodeTrace& trace,
                        const std::filesystem::path& dir, std::ostream& notes) {
   if (trace.plans.empty()) {
     notes << "aislebench render: plan_NNN.png and plans_all.png skipped: the episode made no "
              "plans"
-          << (scenario.mission.strategy == MissionKind::Autonomous ||
-                      scenario.mission.strategy == MissionKind::PlanQueries
+          << (missionPlans(scenario.mission, *scenario.components)
                   ? ""
-                  : " (only the autonomous and plan_queries missions plan; mission.strategy is "
-                    "another)")
+                  : " (only a mission that explores, or a planner study, plans; mission '" +
+                        scenario.mission.strategy + "' does not)")
           << "\n";
     return;
   }

@@ -19,18 +19,17 @@
 #include "core/score/metrics.hpp"
 #include "core/stack/plan_queries.hpp"
 #include "core/stack/robot_stack.hpp"
-#include "core/stack/route_follower.hpp"
 
 namespace ab {
 namespace {
 
 class EpisodeLoop {
  public:
-  EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, bool keep_trace,
-              WorkerResources* resources)
+  EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, ArmHold hold,
+              bool keep_trace, WorkerResources* resources)
       : scenario_(scenario),
         arm_(tiagoSteelArm()),
-        world_(scenario, setup, arm_, armHoldCommand(scenario.arm, scenario.mission.strategy),
+        world_(scenario, setup, arm_, armHoldCommand(scenario.arm, hold),
                cameraRenderer(setup.robot.camera, resources)),
         knowledge_(robotKnowledge(scenario)),
         random_(setup.seed),
@@ -229,9 +228,11 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
   row.metrics.assign(metricRegistry().size(), std::numeric_limits<double>::quiet_NaN());
   try {
     const EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
+    const std::unique_ptr<Mission> mission = makeMission(scenario.mission, *scenario.components);
+    const MissionProtocol protocol = mission->protocol();
     // Planner-only studies: no world, no driving; only the plan columns are measured (the others
     // stay NaN, written empty like any column an episode does not measure).
-    if (scenario.mission.strategy == MissionKind::PlanQueries) {
+    if (protocol.planner_study) {
       const Pose2& start = setup.robot.start;
       const RandomStreams random(setup.seed);
       PlanQueriesResult q =
@@ -245,38 +246,23 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     // Without a worker's resources (a single episode, a test) the episode makes its own.
     std::optional<WorkerResources> own;
     if (!resources) resources = &own.emplace();
-    EpisodeLoop loop(scenario, setup, keep_trace, resources);
+    EpisodeLoop loop(scenario, setup, protocol.hold, keep_trace, resources);
     EpisodeScoreInput in;
     std::vector<RunTrajectories>& runs = in.runs;
     bool finished = true;
     int reached = 0;
-    const auto countReached = [&reached, &loop] {
+    // The mission's runs; a mission that puts the robot back on its mark before each run (as
+    // UMBmark's experimenter does) has every run start from the episode's true start.
+    const Pose2 mark = setup.robot.start;
+    for (int k = 0; k < protocol.runs && finished; ++k) {
+      const RunStart run{k, protocol.runs};
+      if (protocol.back_to_mark) loop.world().base().placeRobot(mark);
+      const std::string label = mission->runLabel(run);
+      if (!label.empty()) loop.addEvent(label);
+      runs.emplace_back();
+      finished = loop.drive(run, mission->route(run), runs.back());
       const int n = loop.program().waypointsReached();
       reached = n < 0 || reached < 0 ? -1 : reached + n;
-    };
-    if (scenario.mission.strategy == MissionKind::Square) {
-      // UMBmark (Borenstein & Feng 1996): runs_per_direction clockwise squares, then as many
-      // counter-clockwise, each from the same true start with odometry reset, as the experimenter
-      // puts the robot back on its mark between runs.
-      const Pose2 mark = setup.robot.start;
-      const int n = scenario.mission.square.runs_per_direction;
-      for (int k = 0; k < 2 * n && finished; ++k) {
-        const bool clockwise = k < n;
-        loop.world().base().placeRobot(mark);
-        loop.addEvent(std::string("umbmark run ") + std::to_string(k) +
-                      (clockwise ? " clockwise" : " counter-clockwise"));
-        runs.emplace_back();
-        finished = loop.drive({k, 2 * n}, squareRoute(scenario.mission.square.side_m, clockwise),
-                              runs.back());
-        countReached();
-      }
-    } else if (scenario.mission.strategy == MissionKind::Autonomous) {
-      runs.emplace_back();
-      finished = loop.drive({}, {}, runs.back());
-    } else {
-      runs.emplace_back();
-      finished = loop.drive({}, waypointRoute(scenario.mission), runs.back());
-      countReached();
     }
 
     in.sim_time_s = loop.world().base().time_s();
@@ -284,7 +270,7 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     in.collisions = loop.world().base().collisions();
     in.waypoints_reached = reached;
     in.lidar_min_range_m = loop.world().lidarMinRange_m();
-    in.square = scenario.mission.strategy == MissionKind::Square;
+    in.square = protocol.umbmark_scores;
     in.square_side_m = scenario.mission.square.side_m;
     in.runs_per_direction = scenario.mission.square.runs_per_direction;
     in.nominal_track_m = scenario.odometry.track_m;
@@ -292,7 +278,7 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     fill(row, scoreEpisode(in).values);
     if (reached < 0)  // the program does not say: not measured
       setMetric(row, "waypoints_reached", std::numeric_limits<double>::quiet_NaN());
-    if (scenario.mission.strategy != MissionKind::Square) {
+    if (!protocol.umbmark_scores) {
       const World& store = loop.world().store();
       const ReachOptions reach = reachOptions(scenario);
       const int reachable = resources->reachable(reachKey(store, reach), [&] {
@@ -303,8 +289,9 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
       RobotStack* stack = loop.stack();
       if (const BlockPerception* p = stack ? stack->perception() : nullptr)
         fill(row, visionScores(loop.detections(), store.blocks, p->map()));
-      std::vector<Pose2> truth;  // a waypoint mission is one run
-      for (const StampedPose2& p : runs.front().truth) truth.push_back(p.pose);
+      std::vector<Pose2> truth;  // every run's, as the belief is kept
+      for (const RunTrajectories& r : runs)
+        for (const StampedPose2& p : r.truth) truth.push_back(p.pose);
       fill(row, localizationScores(truth, loop.beliefWorld()));
       if (const OccupancyGrid* map = stack ? stack->model().map() : nullptr) {
         fill(row, mapScores(store, *map, setup.robot.start));

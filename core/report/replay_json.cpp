@@ -120,9 +120,12 @@ std::string runLengthCells(const CellMap& map) {
 
 std::vector<Eigen::Vector2d> routeWorld(const Scenario& scenario, const Pose2& true_start) {
   std::vector<Eigen::Vector2d> out;
-  if (scenario.mission.strategy != MissionKind::Waypoints) return out;
+  // A mission of one run along a given route (the waypoints) has that route drawn.
+  const std::unique_ptr<Mission> mission = makeMission(scenario.mission, *scenario.components);
+  const MissionProtocol protocol = mission->protocol();
+  if (protocol.runs != 1 || protocol.explores || protocol.planner_study) return out;
   out.emplace_back(true_start.x_m, true_start.y_m);
-  for (const RoutePoint& p : waypointRoute(scenario.mission)) {
+  for (const RoutePoint& p : mission->route({})) {
     const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
     out.emplace_back(w.x_m, w.y_m);
   }

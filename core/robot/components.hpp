@@ -1,5 +1,6 @@
-// The component registries: each kind of replaceable part of the robot's software (the whole
-// program, the built-in stack's controller, planner, localiser and block detector) is a table from a name to a factory and the parameter schema the part declares.
+// The component registries: each kind of replaceable part (the mission, the whole robot
+// program, the built-in stack's controller, planner, localiser and block detector) is a table
+// from a name to a factory and the parameter schema the part declares.
 // The built-in parts are registered the same way a plugin registers its own (no dispatch by
 // enum): a scenario names a part by string (`control.controller: my_pid`) and gives it its
 // parameters (`control.params: {kp: 2.0}`). A Components object is built once, before any
@@ -18,6 +19,7 @@
 #include "core/robot/block_detector.hpp"
 #include "core/robot/controller.hpp"
 #include "core/robot/localizer.hpp"
+#include "core/robot/mission.hpp"
 #include "core/robot/planner.hpp"
 #include "core/robot/robot_program.hpp"
 
@@ -85,8 +87,10 @@ using ProgramTable = ComponentTable<RobotProgram, ProgramContext>;
 using PlannerTable = ComponentTable<Planner, PlannerContext>;
 using LocalizerTable = ComponentTable<Localizer, LocalizerContext>;
 using DetectorTable = ComponentTable<BlockDetector, BlockDetectorContext>;
+using MissionTable = ComponentTable<Mission, MissionContext>;
 
 struct Components {
+  MissionTable missions;        // mission.strategy, mission.params: what an episode asks
   ProgramTable programs;        // program.name, program.params: the whole robot software
   ControllerTable controllers;  // control.controller, control.params (the built-in stack's)
   PlannerTable planners;        // planner.name, planner.params (the built-in stack's)
@@ -104,11 +108,18 @@ struct TableKeys {
 // Calls f(keys, table) for every table, in a fixed order (listings, plugin reports).
 template <class Fn>
 void forEachTable(const Components& c, Fn&& f) {
+  f(TableKeys{"mission", "mission.strategy", "mission.params"}, c.missions);
   f(TableKeys{"robot program", "program.name", "program.params"}, c.programs);
   f(TableKeys{"controller", "control.controller", "control.params"}, c.controllers);
   f(TableKeys{"planner", "planner.name", "planner.params"}, c.planners);
   f(TableKeys{"localizer", "localization.method", "localization.params"}, c.localizers);
   f(TableKeys{"block detector", "perception.detector", "perception.params"}, c.detectors);
+}
+
+// The mission a mission section names (registered: checked when the scenario was loaded).
+inline std::unique_ptr<Mission> makeMission(const MissionParams& mission,
+                                            const Components& components) {
+  return components.missions.make("mission", mission.strategy, {mission, mission.params});
 }
 
 // The built-in components only (bearing, pure_pursuit, ...): made once, never changed.

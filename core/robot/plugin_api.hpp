@@ -17,7 +17,7 @@
 #include "core/robot/components.hpp"
 
 // Bumped whenever a type that crosses the plugin boundary changes.
-#define AISLEBENCH_PLUGIN_ABI 3
+#define AISLEBENCH_PLUGIN_ABI 4
 
 namespace ab {
 
@@ -28,6 +28,7 @@ class PluginRegistrar {
   PluginRegistrar(Components& components, std::string origin)
       : components_(components), origin_(std::move(origin)) {}
 
+  void addMission(MissionTable::Entry e) { add(components_.missions, std::move(e)); }
   void addProgram(ProgramTable::Entry e) { add(components_.programs, std::move(e)); }
   void addController(ControllerTable::Entry e) { add(components_.controllers, std::move(e)); }
   void addPlanner(PlannerTable::Entry e) { add(components_.planners, std::move(e)); }

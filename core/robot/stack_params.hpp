@@ -85,8 +85,6 @@ struct ControlParams {
   SafetyParams safety;
 };
 
-enum class MissionKind { Waypoints, Square, Autonomous, PlanQueries };
-
 // Waypoint actions from the seed: -1 turn only, 1 grab the high block, 0 grab the low block.
 struct Waypoint {
   double x_m = 0.0;  // odometry frame: origin = start pose, x forward
@@ -130,8 +128,12 @@ struct QueryParams {
   double min_distance_m = 3.0;  // each goal at least this far (straight line) from its start
 };
 
+// The mission section. `strategy` names a registered mission (core/robot/mission.hpp;
+// checked when the scenario is loaded) and `params` are its own parameters; the rest are the
+// built-in missions' settings.
 struct MissionParams {
-  MissionKind strategy = MissionKind::Waypoints;
+  std::string strategy = "waypoints";
+  ComponentParams params;
   std::vector<Waypoint> waypoints;
   SquareParams square;
   AutonomyParams autonomous;

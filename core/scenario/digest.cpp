@@ -17,6 +17,9 @@ std::string taskText(const Scenario& scenario) {
     const bool keep = k == "seed" || k.rfind("world.", 0) == 0 || k.rfind("mission.", 0) == 0 ||
                       k.rfind("sim.", 0) == 0 || k.rfind("score.", 0) == 0 ||
                       k.rfind("randomize.", 0) == 0;
+    // A mission without parameters of its own (every built-in) digests as before missions
+    // could have them, so results made then still compare with results made now.
+    if (k == "mission.params" && scenario.mission.params.values().empty()) continue;
     if (keep) task.push_back(std::move(f));
   }
   return tableText(task);

@@ -123,11 +123,8 @@ Table scenarioFields(Scenario& s) {
       realField("control.safety.backoff_timeout_s", c.safety.backoff_timeout_s, pos),
       intField("control.safety.stops_per_leg", c.safety.stops_per_leg, closed(1, 1000)),
 
-      enumField("mission.strategy", m.strategy,
-                {{"waypoints", MissionKind::Waypoints},
-                 {"square", MissionKind::Square},
-                 {"autonomous", MissionKind::Autonomous},
-                 {"plan_queries", MissionKind::PlanQueries}}),
+      textField("mission.strategy", m.strategy),  // a registered name, checked after parsing
+      componentParamsField("mission.params", m.params),
       waypointsField(m.waypoints),
       realField("mission.square.side_m", m.square.side_m, pos),
       intField("mission.square.runs_per_direction", m.square.runs_per_direction, closed(1, 1000)),

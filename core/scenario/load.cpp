@@ -257,8 +257,8 @@ Scenario loadConfig(const std::string& text, const std::string& source, const Lo
   if (options.seed) s.seed = *options.seed;
   if (options.episodes) s.episodes = *options.episodes;
   s.components = options.components ? options.components : &builtinComponents();
+  resolveComponents(s, state);  // first: what the named mission needs is validated below
   validateScenario(s, state);
-  resolveComponents(s, state);
   return s;
 }
 

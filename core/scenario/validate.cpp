@@ -64,20 +64,28 @@ void validateScenario(const Scenario& s, const ParseState& state) {
     }
   }
 
-  // The autonomous mission sees blocks with the camera, explores on the lidar map and grasps
-  // where it sees them (the reference project's presets only fit the reference project's stops).
-  if (s.mission.strategy == MissionKind::Autonomous) {
-    const char* need = " (the autonomous mission needs it)";
-    if (!s.robot.camera.enabled)
-      fail("robot.sensors.camera.enabled", std::string("must be true") + need);
-    if (!s.robot.lidar.enabled)
-      fail("robot.sensors.lidar.enabled", std::string("must be true") + need);
-    if (!s.mapping.enabled) fail("mapping.enabled", std::string("must be true") + need);
-    if (s.arm.strategy != ArmStrategy::Ik) fail("arm.strategy", std::string("must be ik") + need);
+  // What the mission needs: the autonomous mission sees blocks with the camera, explores on the
+  // lidar map and grasps where it sees them (the reference project's presets only fit the
+  // reference project's stops).
+  std::unique_ptr<Mission> mission;
+  try {
+    mission = makeMission(s.mission, *s.components);
+  } catch (const std::exception& e) {
+    fail("mission.strategy", e.what());
   }
+  const MissionProtocol protocol = mission->protocol();
+  const std::string need = " (mission '" + s.mission.strategy + "' needs it)";
+  if (protocol.needs_camera && !s.robot.camera.enabled)
+    fail("robot.sensors.camera.enabled", "must be true" + need);
+  if (protocol.needs_lidar_map && !s.robot.lidar.enabled)
+    fail("robot.sensors.lidar.enabled", "must be true" + need);
+  if (protocol.needs_lidar_map && !s.mapping.enabled) fail("mapping.enabled", "must be true" + need);
+  if (protocol.needs_ik_arm && s.arm.strategy != ArmStrategy::Ik)
+    fail("arm.strategy", "must be ik" + need);
+  if (protocol.runs < 1) fail("mission.strategy", "mission '" + s.mission.strategy + "' has no runs");
 
   // Plan queries need no camera, arm or map, only room for goals that far apart.
-  if (s.mission.strategy == MissionKind::PlanQueries) {
+  if (protocol.planner_study) {
     const double diagonal_m = std::hypot(w.floor_size_m[0], w.floor_size_m[1]);
     if (s.mission.queries.min_distance_m >= diagonal_m)
       fail("mission.queries.min_distance_m",
@@ -113,6 +121,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
       fail(params_key + "." + param, problem + " (" + kind + " '" + entry->name + "')");
     params = resolveParams(entry->params, params.values());
   };
+  resolve(s.components->missions, "mission", "mission.strategy", s.mission.strategy,
+          "mission.params", s.mission.params);
   resolve(s.components->programs, "robot program", "program.name", s.program.name,
           "program.params", s.program.params);
   resolve(s.components->controllers, "controller", "control.controller", s.control.controller,

@@ -4,6 +4,7 @@
 #include "core/perception/blob_detector.hpp"
 #include "core/planning/builtin_planners.hpp"
 #include "core/stack/bearing_controller.hpp"
+#include "core/stack/builtin_missions.hpp"
 #include "core/stack/builtin_program.hpp"
 #include "core/stack/localizers.hpp"
 #include "core/stack/pursuit_controller.hpp"
@@ -12,6 +13,7 @@ namespace ab {
 
 Components componentsWithBuiltins() {
   Components c;
+  addBuiltinMissions(c.missions);
   c.programs.add({"builtin_stack",
                   "the built-in robot software: odometry, lidar map and localiser, vision, "
                   "planner, controller and grasp, as the mission and the other sections say",

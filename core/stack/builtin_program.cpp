@@ -4,25 +4,11 @@
 namespace ab {
 
 BuiltinStackProgram::BuiltinStackProgram(const ProgramContext& context)
-    : knowledge_(context.knowledge),
-      arm_(tiagoSteelArm()),
+    : arm_(tiagoSteelArm()),
       stack_(context.knowledge, arm_, context.random, context.keep_trace, context.components) {}
 
 void BuiltinStackProgram::begin(SensorPort& sensors, const RunStart& run) {
-  const MissionParams& mission = knowledge_.mission;
-  switch (mission.strategy) {
-    case MissionKind::Autonomous:
-      stack_.startAutonomous(sensors);
-      return;
-    case MissionKind::Square: {
-      // UMBmark: the first half of the runs clockwise, the second counter-clockwise.
-      const bool clockwise = run.index < run.count / 2;
-      stack_.startRoute(sensors, squareRoute(mission.square.side_m, clockwise));
-      return;
-    }
-    default:
-      stack_.startRoute(sensors, waypointRoute(mission));
-  }
+  stack_.begin(sensors, run);
 }
 
 void BuiltinStackProgram::step(SensorPort& sensors, CommandSink& commands) {

@@ -1,6 +1,5 @@
-// The built-in stack as a RobotProgram ("builtin_stack"): the reference project's waypoint
-// route, UMBmark's squares or the autonomous mission, as the scenario's mission says, driven by
-// RobotStack with the parts the registry names.
+// The built-in stack as a RobotProgram ("builtin_stack"): the scenario's mission (a route per
+// run, or exploring for blocks) driven by RobotStack with the parts the registry names.
 #pragma once
 
 #include "core/arm/arm_model.hpp"
@@ -22,7 +21,6 @@ class BuiltinStackProgram final : public RobotProgram {
   RobotStack* builtinStack() override { return &stack_; }
 
  private:
-  const RobotKnowledge& knowledge_;
   ArmModel arm_;  // the robot's own model of its arm (the TIAGo Steel datasheet)
   RobotStack stack_;
 };

@@ -6,8 +6,8 @@
 
 
 namespace ab {
-ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
-  const ArmPreset& q = mission == MissionKind::Autonomous ? arm.tuck : arm.basket;
+ArmCommand armHoldCommand(const ArmParams& arm, ArmHold hold) {
+  const ArmPreset& q = hold == ArmHold::Tuck ? arm.tuck : arm.basket;
   ArmCommand c;
   c.joints[0] = arm.torso_m;
   for (int i = 0; i < 7; ++i) c.joints[i + 1] = q[i];
@@ -18,16 +18,18 @@ ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
 RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
                        const RandomStreams& random, bool keep_plans, const Components& components)
     : knowledge_(knowledge),
+      task_(makeMission(knowledge.mission, components)),
+      protocol_(task_->protocol()),
       odometry_(knowledge.robot.odometry),
       follower_(knowledge.control, knowledge.robot.odometry, components),
-      grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, knowledge.mission.strategy),
+      grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, protocol_.hold),
              random.seed("ik")),
       model_(knowledge, random.seed("particle_filter"), components),
       safety_(knowledge.control.safety, knowledge.robot.footprint_radius_m,
               knowledge.robot.odometry.wheel_radius_m) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception, components);
-  if (knowledge.mission.strategy == MissionKind::Autonomous)
+  if (protocol_.explores)
     mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"),
                      random.seed("explorer"), keep_plans, components);
 }
@@ -56,6 +58,13 @@ void RobotStack::resetOdometry(SensorPort& sensors) {
   encoders_ = sensors.encoders();
   odometry_.reset(encoders_, readCompass(sensors));
   applied_ = {};
+}
+
+void RobotStack::begin(SensorPort& sensors, const RunStart& run) {
+  if (protocol_.explores)
+    startAutonomous(sensors);
+  else
+    startRoute(sensors, task_->route(run));
 }
 
 void RobotStack::startRoute(SensorPort& sensors, std::vector<RoutePoint> route) {
@@ -124,18 +133,6 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     events.push_back("arm " + ge[grasp_events_seen_].state);
   cmd.wheels = applied_;
   return cmd;
-}
-
-std::vector<RoutePoint> waypointRoute(const MissionParams& mission) {
-  std::vector<RoutePoint> route;
-  for (const Waypoint& w : mission.waypoints)
-    route.push_back({{w.x_m, w.y_m}, w.action >= 0 || w.heading_rad, w.action, w.heading_rad});
-  return route;
-}
-
-std::vector<RoutePoint> squareRoute(double side_m, bool clockwise) {
-  const double s = clockwise ? -side_m : side_m;
-  return {{{side_m, 0.0}}, {{side_m, s}}, {{0.0, s}}, {{0.0, 0.0}, true}};
 }
 
 }  // namespace ab

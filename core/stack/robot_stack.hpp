@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <limits>
 #include <optional>
 #include <string>
@@ -31,9 +32,13 @@ class RobotStack {
   RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm, const RandomStreams& random,
              bool keep_plans = false, const Components& components = builtinComponents());
 
+  // Starts run `run` of the scenario's mission from the robot's current place: resets odometry,
+  // then follows the mission's route for the run or, for a mission that explores, starts the
+  // autonomous mission.
+  void begin(SensorPort& sensors, const RunStart& run);
   // Resets odometry at the robot's current place and starts following `route` from there.
   void startRoute(SensorPort& sensors, std::vector<RoutePoint> route);
-  // Resets odometry and starts the autonomous mission (mission.strategy: autonomous).
+  // Resets odometry and starts the autonomous mission (a mission that explores).
   void startAutonomous(SensorPort& sensors);
   // One control step: read sensors, update odometry, return the commands for the next interval.
   // Mission events of this step are appended to `events` ("t_s" is added by the caller).
@@ -62,6 +67,8 @@ class RobotStack {
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
   const RobotKnowledge& knowledge_;
+  std::unique_ptr<Mission> task_;  // the scenario's mission: what each run asks
+  MissionProtocol protocol_;
   Odometry odometry_;
   RouteFollower follower_;
   GraspMachine grasp_;
@@ -74,14 +81,8 @@ class RobotStack {
   EncoderReading encoders_;
 };
 
-// The arm command in force while the base drives, gripper open: the reference project's basket
-// preset, or for the autonomous mission the tuck preset.
-ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission = MissionKind::Waypoints);
-
-// The mission's waypoints (odometry frame) as a route: grasp waypoints (action ≥ 0) are stops.
-std::vector<RoutePoint> waypointRoute(const MissionParams& mission);
-
-// One UMBmark run: the L × L square from the origin facing +x, clockwise = right turns.
-std::vector<RoutePoint> squareRoute(double side_m, bool clockwise);
+// The arm command in force while the base drives, gripper open: the mission's preset (the
+// reference project's basket pose, or tucked).
+ArmCommand armHoldCommand(const ArmParams& arm, ArmHold hold = ArmHold::Basket);
 
 }  // namespace ab

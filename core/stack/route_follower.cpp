@@ -41,6 +41,7 @@ RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams&
       wheel_radius_m_(odometry.wheel_radius_m),
       track_m_(odometry.track_m),
       odometry_(odometry),
+      controllers_(components.controllers),
       entry_(&controllerEntry(components, control.controller)) {
   restartController();
 }
@@ -48,13 +49,7 @@ RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams&
 void RouteFollower::restartController() {
   // A fresh controller: the speed set-point and wheel loops of the last move are stale once the
   // base has come to rest (pure pursuit would otherwise resume at its arrival speed).
-  try {
-    controller_ = entry_->make({control_, odometry_, control_.params});
-  } catch (const std::exception& e) {
-    throw std::runtime_error("controller '" + entry_->name + "' failed to start: " + e.what());
-  }
-  if (!controller_)
-    throw std::runtime_error("controller '" + entry_->name + "' made no controller");
+  controller_ = controllers_.make("controller", entry_->name, {control_, odometry_, control_.params});
 }
 
 // A user's controller may throw or return nonsense: either ends the episode with a message

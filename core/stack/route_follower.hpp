@@ -9,20 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/robot/components.hpp"
+#include "core/robot/components.hpp"  // and RoutePoint (core/robot/mission.hpp)
 #include "core/stack/controller.hpp"
 
 namespace ab {
-
-struct RoutePoint {
-  Point2 at;
-  bool stop = false;  // come to rest here before going on (grasp waypoints, the route's end)
-  int action = -1;    // the reference project's waypoint action, carried for the mission
-  // A stop point with a heading (route frame): after arriving, turn on the spot to it before
-  // coming to rest (a grasp needs the base square to the shelf). With
-  // control.stop_position_tolerance_m > 0 the robot first creeps onto the point as well.
-  std::optional<double> heading_rad = std::nullopt;
-};
 
 class RouteFollower {
  public:
@@ -75,7 +65,8 @@ class RouteFollower {
   double wheel_radius_m_;
   double track_m_;
   OdometryParams odometry_;
-  const ControllerTable::Entry* entry_;  // control.controller in the registry
+  const ControllerTable& controllers_;   // the registry the controller is made from
+  const ControllerTable::Entry* entry_;  // control.controller in it
   std::unique_ptr<Controller> controller_;
   std::vector<RoutePoint> route_;
   std::size_t index_ = 0;
