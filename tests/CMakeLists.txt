@@ -2,6 +2,13 @@
 # module it tests (the part before the first underscore), registered with CTest.
 include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The tests that run the built tool (AB_TOOL, tests/tool_runner.hpp) need it built first; they
+# carry the CTest label `tool`. Every other test is a dependency of `ab_unit_tests`, the
+# sanitizer build's suite (scripts/sanitize: ninja ab_unit_tests, ctest -LE tool).
+set(ab_tool_tests e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_webots_mission_test
+                  compare_e2e_test cli_messages_test cli_reach_test report_cli_test
+                  plugin_loading_test)
+add_custom_target(ab_unit_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX MATCH "^[a-z]+" module ${name})
@@ -16,13 +23,13 @@ foreach(src ${test_sources})
   endif()
   target_compile_definitions(${name} PRIVATE
     AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AB_TOOL="$<TARGET_FILE:aislebench>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endforeach()
-
-# The tests that run the built tool (AB_TOOL) need it built first.
-foreach(name e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_webots_mission_test
-             compare_e2e_test cli_messages_test cli_reach_test report_cli_test)
-  add_dependencies(${name} aislebench)
+  if(name IN_LIST ab_tool_tests)
+    add_dependencies(${name} aislebench)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS tool)
+  else()
+    add_dependencies(ab_unit_tests ${name})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()
 
 # The robot wall: no source of the robot's software includes a header of the simulator's side.
@@ -52,6 +59,6 @@ foreach(kind BAD_ABI DUPLICATE NOT_A_PLUGIN THROWING NAN RANDOM)
   target_compile_definitions(ab_test_plugin_${lower} PRIVATE AB_${kind})
   list(APPEND ab_test_plugins ab_test_plugin_${lower})
 endforeach()
-add_dependencies(plugin_loading_test aislebench ${ab_test_plugins})
+add_dependencies(plugin_loading_test ${ab_test_plugins})
 target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")

@@ -1,5 +1,5 @@
 // Episodes per configuration for the end-to-end tests' batches: the environment variable
-// AB_E2E_EPISODES when set (scripts/sanitize sets it: the sanitizer builds run ~6x slower, and
+// AB_E2E_EPISODES when set (for a sanitizer run of these tests: such builds run ~6x slower, and
 // the properties checked, byte-identical CSVs for any -j, shard or resume, hold on any number of
 // rows), else the test's own count. Empty result = leave the scenario file's count.
 #pragma once

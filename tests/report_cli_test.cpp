@@ -1,7 +1,8 @@
 // The built tool's report and replay commands on a real short batch: the report re-simulates the
 // episodes of a run from its manifest (the default selection and --replay), a task changed since
 // the run is refused by name, a robot setting changed since makes a note, and replay writes a WebM
-// video and a PNG frame, refusing other file types with exit 2.
+// video and a PNG frame (with the head camera's inset when asked), refusing other file types
+// with exit 2.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -98,6 +99,18 @@ TEST_F(ReportCli, ReplayWritesAVideoAndAFrame) {
   EXPECT_NE(out.find("ep.gif"), std::string::npos) << out;
   EXPECT_EQ(tool("replay " + scenario + " --episode 1 -o f.png", out), 2);
   EXPECT_NE(out.find("--at"), std::string::npos) << out;
+  // This route's robot has no head camera: no inset to show.
+  EXPECT_EQ(tool("replay " + scenario + " --episode 1 -o c.png --at 3 --camera-inset", out), 2);
+  EXPECT_NE(out.find("robot.sensors.camera.enabled"), std::string::npos) << out;
+}
+
+TEST_F(ReportCli, ReplayShowsTheHeadCameraAsAnInsetWhenAsked) {
+  std::string out;
+  ASSERT_EQ(tool("replay --episode 0" + kShort + " -o plain.png --at 5", out), 0) << out;
+  ASSERT_EQ(tool("replay --episode 0" + kShort + " -o inset.png --at 5 --camera-inset", out), 0)
+      << out;
+  EXPECT_EQ(read("inset.png").substr(1, 3), "PNG");
+  EXPECT_NE(read("inset.png"), read("plain.png"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/batch/episode.hpp"
+#include "core/camera/llvmpipe_settings.hpp"
 #include "core/report/replay_json.hpp"
 #include "core/scenario/load.hpp"
 
@@ -82,6 +83,45 @@ TEST(ReportReplay, FramesSampleTheEpisodeWithLidarArmAndMaps) {
     at = comma + 1;
   }
   EXPECT_EQ(decoded, last.cells);
+}
+
+TEST(ReportReplay, CameraFramesAreKeptOnlyWhenAskedEachOnceAndNoNewerThanTheirFrame) {
+  LoadOptions options;
+  options.overrides = {parseOverride("sim.max_time_s=8")};
+  const Scenario s =
+      loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/grocery.yaml", options).configs.front();
+  ASSERT_TRUE(s.robot.camera.enabled);
+  applyLlvmpipeSettings();  // the camera renders with Mesa's llvmpipe, as the tool sets it up
+  const EpisodeOutput plain = runEpisode(s, 0, 1, true);
+  EXPECT_TRUE(plain.trace.replay.camera_frames.empty());
+  TraceOptions with_camera;
+  with_camera.camera_frames = true;
+  const EpisodeOutput out = runTracedEpisode(s, 0, 1, with_camera);
+  ASSERT_NE(out.row.status, EpisodeStatus::Error) << out.row.message;
+  const ReplayRecording& rec = out.trace.replay;
+  // 8 s at the camera's 2 Hz, each frame the robot saw kept once.
+  ASSERT_GE(rec.camera_frames.size(), 8u);
+  EXPECT_LE(rec.camera_frames.size(), 17u);
+  for (std::size_t i = 1; i < rec.camera_frames.size(); ++i)
+    EXPECT_GT(rec.camera_frames[i].t_s, rec.camera_frames[i - 1].t_s);
+  const CameraImage& first = rec.camera_frames.front();
+  EXPECT_EQ(first.width_px, s.robot.camera.width_px);
+  EXPECT_EQ(first.rgb.size(), static_cast<std::size_t>(3 * first.width_px * first.height_px));
+  // Every replay frame shows the newest camera frame taken by its time.
+  int last = -1;
+  for (const ReplayFrame& f : rec.frames) {
+    EXPECT_GE(f.camera_frame, last);
+    last = f.camera_frame;
+    if (f.camera_frame < 0) continue;
+    const std::size_t i = static_cast<std::size_t>(f.camera_frame);
+    EXPECT_LE(rec.camera_frames[i].t_s, f.t_s + 1e-9);
+    if (i + 1 < rec.camera_frames.size()) EXPECT_GT(rec.camera_frames[i + 1].t_s, f.t_s - 1e-9);
+  }
+  EXPECT_EQ(last, static_cast<int>(rec.camera_frames.size()) - 1);
+  // Keeping them changes no result.
+  ASSERT_EQ(out.row.metrics.size(), plain.row.metrics.size());
+  for (std::size_t i = 0; i < out.row.metrics.size(); ++i)
+    if (!std::isnan(plain.row.metrics[i])) EXPECT_EQ(out.row.metrics[i], plain.row.metrics[i]) << i;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // `aislebench replay [SCENARIO] --episode K -o EP.mp4|EP.webm|FRAME.png`: one episode,
 // re-simulated from its seed, as the report's top-down replay in a video file (OpenCV's videoio
 // with Debian's FFmpeg: H.264 in .mp4, VP8 in .webm), or with --at T the single frame at
-// simulated time T as a PNG.
+// simulated time T as a PNG; --camera-inset adds what the head camera showed the robot.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -28,6 +28,7 @@ struct ReplayArgs {
   std::vector<std::string> plugins;
   double fps = 25.0;  // frames are 0.2 simulated s apart: 25 fps plays 5x faster than real time
   double at_s = -1.0;
+  bool camera_inset = false;
 };
 
 std::string extension(const std::string& path) {
@@ -72,7 +73,12 @@ int replayCommand(const ReplayArgs& args) {
     throw InputError("--episode", 0, "",
                      "episode " + std::to_string(args.episode) + " is beyond the scenario's " +
                          std::to_string(s.episodes) + " episodes");
-  const EpisodeOutput ep = runEpisode(s, args.config, args.episode, true);
+  TraceOptions trace;
+  trace.camera_frames = args.camera_inset;
+  if (args.camera_inset && !s.robot.camera.enabled)
+    throw InputError("--camera-inset", 0, "",
+                     "the scenario's robot has no head camera (robot.sensors.camera.enabled)");
+  const EpisodeOutput ep = runTracedEpisode(s, args.config, args.episode, trace);
   if (ep.row.status == EpisodeStatus::Error)
     std::cerr << "aislebench: episode ended with an error: " << ep.row.message << "\n";
   const ReplayInput in{s, ep.row, drawEpisodeSetup(s, ep.row.seed).blocks, ep.trace};
@@ -124,6 +130,8 @@ Command addReplayCommand(CLI::App& app, const Context&) {
       ->capture_default_str();
   sub->add_option("--at", args->at_s, "With a .png output: the simulated time T in seconds")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--camera-inset", args->camera_inset,
+                "Show the newest head-camera frame the robot saw as an inset");
   return {sub, [args] { return replayCommand(*args); }};
 }
 

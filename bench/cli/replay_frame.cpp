@@ -1,6 +1,7 @@
 // Drawing one replay frame; see replay_frame.hpp.
 #include "bench/cli/replay_frame.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -59,6 +60,27 @@ void drawRobot(TopView& view, const Pose2& p, const cv::Scalar& col, int thickne
   cv::line(view.image(), c,
            view.px(p.x_m + 0.35 * std::cos(p.yaw_rad), p.y_m + 0.35 * std::sin(p.yaw_rad)), col,
            thickness, cv::LINE_AA);
+}
+
+// The head camera's newest frame, as the robot saw it, in the picture's bottom-right corner:
+// a third of the picture wide, framed, with the frame's time.
+void drawCameraInset(cv::Mat& out, const CameraImage& image) {
+  const cv::Mat rgb(image.height_px, image.width_px, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.rgb.data()));
+  const int width = std::max(image.width_px, out.cols / 3);
+  const int height = width * image.height_px / image.width_px;
+  if (width + 8 > out.cols || height + 8 > out.rows) return;
+  cv::Mat scaled;
+  cv::resize(rgb, scaled, cv::Size(width, height), 0, 0, cv::INTER_LINEAR);
+  cv::cvtColor(scaled, scaled, cv::COLOR_RGB2BGR);
+  const cv::Rect at(out.cols - width - 6, out.rows - height - 6, width, height);
+  const cv::Rect border(at.x - 2, at.y - 2, at.width + 4, at.height + 4);
+  cv::rectangle(out, border, kWall, cv::FILLED);
+  scaled.copyTo(out(at));
+  char caption[64];
+  std::snprintf(caption, sizeof caption, "head camera, t = %.1f s", image.t_s);
+  cv::putText(out, caption, at.tl() + cv::Point(6, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -139,6 +161,8 @@ cv::Mat drawReplayFrame(const ReplayInput& in, std::size_t index) {
                                 {kSeen, "blocks mapped"},
                                 {colour::kOccupied, "map: occupied"}};
   cv::Mat out = withHeader(view.image(), title, legend);
+  if (f.camera_frame >= 0)
+    drawCameraInset(out, rec.camera_frames[static_cast<std::size_t>(f.camera_frame)]);
   // Even width and height for the encoders.
   cv::copyMakeBorder(out, out, 0, out.rows % 2, 0, out.cols % 2, cv::BORDER_CONSTANT,
                      colour::kFree);

@@ -1,7 +1,8 @@
 // One picture of an episode replay at simulated time t: the store plan, the robot's map as it
 // was then, the route or plans, the lidar sweep, the true and believed paths so far, the robot,
 // the true blocks (grey once in the basket), the blocks the camera has mapped, and a header with
-// time, grasp state, arm, basket count and collisions. `aislebench replay` encodes these as a
+// time, grasp state, arm, basket count and collisions; with the head-camera frames kept
+// (TraceOptions), the robot's newest camera frame as an inset. `aislebench replay` encodes these as a
 // video; the HTML report draws the same layers in the browser.
 #pragma once
 

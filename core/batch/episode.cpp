@@ -215,10 +215,9 @@ void fill(EpisodeRow& row, const MetricValues& values) {
   for (const auto& [name, value] : values) setMetric(row, name, value);
 }
 
-}  // namespace
-
-EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
-                         bool keep_trace, WorkerResources* resources) {
+EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_index,
+                      bool keep_trace, WorkerResources* resources,
+                      const TraceOptions& trace_options) {
   EpisodeOutput out;
   EpisodeRow& row = out.row;
   row.config = config_index;
@@ -247,6 +246,7 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     std::optional<WorkerResources> own;
     if (!resources) resources = &own.emplace();
     EpisodeLoop loop(scenario, setup, protocol.hold, keep_trace, resources);
+    loop.trace().replay.keep_camera = keep_trace && trace_options.camera_frames;
     EpisodeScoreInput in;
     std::vector<RunTrajectories>& runs = in.runs;
     bool finished = true;
@@ -313,6 +313,18 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
     row.message = e.what();
   }
   return out;
+}
+
+}  // namespace
+
+EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
+                         bool keep_trace, WorkerResources* resources) {
+  return episode(scenario, config_index, episode_index, keep_trace, resources, {});
+}
+
+EpisodeOutput runTracedEpisode(const Scenario& scenario, int config_index, int episode_index,
+                               const TraceOptions& options) {
+  return episode(scenario, config_index, episode_index, true, nullptr, options);
 }
 
 }  // namespace ab

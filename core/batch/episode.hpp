@@ -36,7 +36,16 @@ struct EpisodeOutput {
 
 // Never throws: a failure becomes row.status = Error with the message. `resources`: the calling
 // worker's (nullptr: the episode makes its own).
+// What a kept trace holds beyond trajectories, events, plans and replay frames.
+struct TraceOptions {
+  bool camera_frames = false;  // the head-camera frames the robot saw (ReplayRecording)
+};
+
 EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
                          bool keep_trace, WorkerResources* resources = nullptr);
+
+// runEpisode keeping the trace, with what `options` adds to it (a replay's camera frames).
+EpisodeOutput runTracedEpisode(const Scenario& scenario, int config_index, int episode_index,
+                               const TraceOptions& options);
 
 }  // namespace ab

@@ -52,6 +52,8 @@ class EpisodeWorld final : public SensorPort {
   // The shortest range of every sweep the robot read (+inf before the first).
   double lidarMinRange_m() const { return lidar_min_range_m_; }
   const CameraImage* camera() override;
+  // The newest frame captured for the program (nullptr before the first), for replays.
+  const CameraImage* lastCameraFrame() const { return frame_.rgb.empty() ? nullptr : &frame_; }
   ArmReading arm() override { return arm_.reading(); }
 
  private:

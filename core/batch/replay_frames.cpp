@@ -19,6 +19,9 @@ void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& 
     for (std::size_t i = 0; i < scan->ranges_m.size(); i += ReplayRecording::kLidarStride)
       rec.last_ranges_m.push_back(static_cast<float>(scan->ranges_m[i]));
   }
+  if (const CameraImage* image = rec.keep_camera ? world.lastCameraFrame() : nullptr)
+    if (rec.camera_frames.empty() || rec.camera_frames.back().t_s != image->t_s)
+      rec.camera_frames.push_back(*image);
   const double t = world.time_s();
   if (t + 1e-9 >= rec.next_frame_s) {
     rec.next_frame_s = t + rec.frame_period_s;
@@ -33,6 +36,7 @@ void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& 
     f.held_block = world.armTruth().heldBlock();
     f.blocks_in_basket = world.armTruth().blocksInBasket();
     f.base_collisions = world.base().collisions();
+    f.camera_frame = static_cast<int>(rec.camera_frames.size()) - 1;
     rec.frames.push_back(std::move(f));
   }
   if (t + 1e-9 >= rec.next_map_s) {

@@ -1,7 +1,8 @@
 // What an episode replay shows beyond the trajectories of the trace: at a fixed simulated-time
 // period, the lidar sweep, the arm and grasp state and the blocks in the basket, and at a
 // longer period a snapshot of the robot's map and of the blocks its camera has mapped. Recorded
-// only when the trace is kept (report, replay, render, run --trace).
+// only when the trace is kept (report, replay, render, run --trace); the head-camera frames the
+// robot saw only when asked (replay --camera-inset).
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/geom/pose2.hpp"
+#include "core/io/camera_image.hpp"
 #include "core/io/readings.hpp"
 #include "core/mapping/cell_map.hpp"
 
@@ -28,6 +30,7 @@ struct ReplayFrame {
   int held_block = -1;
   int blocks_in_basket = 0;
   int base_collisions = 0;  // contacts begun so far
+  int camera_frame = -1;    // the newest ReplayRecording::camera_frames entry by then, if kept
 };
 
 struct MapSnapshot {
@@ -46,6 +49,10 @@ struct ReplayRecording {
   double lidar_mount_x_m = 0.0, lidar_mount_y_m = 0.0;
   std::vector<ReplayFrame> frames;
   std::vector<MapSnapshot> maps;
+  // The head-camera frames the robot saw, each once (only when keep_camera is set: a 240 x 135
+  // frame at 2 Hz is ~200 KB per simulated second).
+  bool keep_camera = false;
+  std::vector<CameraImage> camera_frames;
 
   // Recording state.
   double next_frame_s = 0.0, next_map_s = 0.0;
