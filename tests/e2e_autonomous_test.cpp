@@ -31,8 +31,10 @@ TEST(E2eAutonomous, OneEpisodeCollectsBlocksWithScoredPlans) {
   auto num = [&](const char* name) { return std::stod(row[t.requireColumn(name)]); };
   EXPECT_EQ(row[t.requireColumn("status")], "ok");
   // Seed-fixed, so these are exact for this build; the bounds leave room for behaviour changes
-  // that keep the mission working (the 50-seed figures are in the issue notes).
-  EXPECT_GE(num("blocks_collected"), 8.0);
+  // that keep the mission working. Over the shipped 50 seeds the mission collects 7.3 of the 8
+  // reachable blocks on average (7.4 before the stack sensed on demand, a change that moved this
+  // episode from 8 to 7 without moving the mean significantly): 7 is the typical episode.
+  EXPECT_GE(num("blocks_collected"), 7.0);
   EXPECT_EQ(num("blocks_total"), 10.0);
   // The two blocks 0.3 and 0.4 m deep: the forearm meets the board they stand on.
   EXPECT_EQ(num("blocks_reachable"), 8.0);

@@ -8,6 +8,7 @@
 
 #include "core/mapping/true_map.hpp"
 #include "core/stack/pregrasp.hpp"
+#include "core/stack/sensing_schedule.hpp"
 
 namespace ab {
 namespace {
@@ -16,6 +17,9 @@ namespace {
 // the camera's height at full torso lift (tilt axis + the camera's offset above it), for aiming.
 constexpr double kPanAxisX_m = 0.128;
 constexpr double kCameraZ_m = 1.42;
+// A mapped block is refined by frames until it has this many sightings (targets need
+// autonomy.min_sightings; the later ones average its position down).
+constexpr int kConfirmSightings = 5;
 // A close-look sighting is the target when it lies this near the target's mapped position.
 constexpr double kLookGate_m = 0.3;
 // Returns to earlier exploration goals when no frontier is reachable (see explore()).
@@ -66,6 +70,16 @@ double AutonomousMission::coverage(const OccupancyGrid& map) const {
   for (std::size_t i = 0; i < reachable_.size() && i < seen.size(); ++i)
     n += reachable_[i] & seen[i];
   return static_cast<double>(n) / static_cast<double>(reachable_cells_);
+}
+
+bool AutonomousMission::frameCanInform(const Pose2& pose, double pan_rad,
+                                       const BlockMap& map) const {
+  if (phase_ == Phase::Look) return true;
+  if (view_.wouldSee(pose, pan_rad)) return true;
+  return blockToConfirmInView(map, pose, pan_rad, knowledge_.robot.camera.hfov_rad,
+                              knowledge_.perception.max_range_m,
+                              std::max(kConfirmSightings, params_.min_sightings),
+                              [this](int i) { return targets_.status(i) == TargetStatus::Open; });
 }
 
 HeadCommand AutonomousMission::lookAt(const Pose2& base, const Eigen::Vector3d& block_m) const {

@@ -62,6 +62,12 @@ class AutonomousMission {
   // attempt and the mission decides anew.
   void replan(const MissionView& view, std::vector<std::string>& events);
   bool finished() const { return phase_ == Phase::Finished; }
+  // Still exploring: the built map decides goals (afterwards only the plan is planned on).
+  bool exploring() const { return exploring_; }
+  // A head-camera frame from `pose` with the head panned by `pan_rad` could change what the
+  // mission knows: the close look, an unseen shelf front or a block still being confirmed in
+  // view (the stack's SensingSchedule asks, once per camera period).
+  bool frameCanInform(const Pose2& pose, double pan_rad, const BlockMap& map) const;
   BasePlanner& planner() { return planner_; }
   const std::vector<Eigen::Vector2d>& explorationGoals() const { return goals_; }
   // Every leg's planned path, joined in the order driven (for cross-track error).

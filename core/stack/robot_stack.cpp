@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-
 namespace ab {
 ArmCommand armHoldCommand(const ArmParams& arm, MissionKind mission) {
   const ArmPreset& q = mission == MissionKind::Autonomous ? arm.tuck : arm.basket;
@@ -27,9 +26,12 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
               knowledge.robot.odometry.wheel_radius_m) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception, components);
-  if (knowledge.mission.strategy == MissionKind::Autonomous)
-    mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"),
-                     random.seed("explorer"), keep_plans, components);
+  if (knowledge.mission.strategy == MissionKind::Autonomous) {
+    mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"), random.seed("explorer"),
+                     keep_plans, components);
+    sensing_.emplace(knowledge, model_.localizing() || knowledge.control.safety.enabled);
+  }
+  head_pan_rad_ = knowledge.robot.camera.head_pan_rad;
 }
 
 // The compass is read only when odometry takes its heading from it: an unused sensor costs
@@ -41,7 +43,8 @@ CompassReading RobotStack::readCompass(SensorPort& sensors) const {
 
 // The sensors the stack reads, each at the rate its consumers use: the encoders every control
 // step, the compass only when odometry takes its heading from it, the lidar and the camera at
-// their full rates when the robot has them.
+// their full rates when the robot has them (the autonomous mission then senses on demand, see
+// sensing_schedule.hpp).
 void RobotStack::enableSensors(SensorPort& sensors) const {
   const BelievedRobot& robot = knowledge_.robot;
   sensors.enable(Sensor::Encoders, knowledge_.control_step_s);
@@ -79,6 +82,15 @@ void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& ev
 RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& events) {
   encoders_ = sensors.encoders();
   odometry_.update(encoders_, readCompass(sensors), applied_);
+  if (sensing_) {
+    // Once exploration is over nothing reads the map again: no sweep is wanted for it.
+    sensing_->beforeLidar(sensors, sensors.time_s(),
+                          mission_->exploring() && model_.wantsSweepAt(odometry_.pose()));
+    sensing_->beforeCamera(sensors, sensors.time_s(), [&] {
+      return grasp_.idle() &&
+             mission_->frameCanInform(worldPose(), head_pan_rad_, perception_->map());
+    });
+  }
   const LidarScan* scan = knowledge_.robot.lidar.present ? sensors.lidar() : nullptr;
   model_.update(odometry_.pose(), scan);
   // While the arm works the base stands still and the mission waits, so the head camera is not
@@ -104,6 +116,7 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     applied_ = safety_.filter(out.wheels, scan, view.measured, knowledge_.control_step_s, &stop);
     if (!stop.empty()) events.push_back(std::move(stop));
     cmd.head = out.head;
+    if (out.head) head_pan_rad_ = out.head->pan_rad;
     cmd.arm = out.arm;
     if (out.grasp) grasp_.begin(*out.grasp, encoders_.t_s);
   } else if (grasp_.idle()) {

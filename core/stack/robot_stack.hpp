@@ -19,6 +19,7 @@
 #include "core/stack/odometry.hpp"
 #include "core/stack/route_follower.hpp"
 #include "core/stack/safety_layer.hpp"
+#include "core/stack/sensing_schedule.hpp"
 #include "core/stack/world_model.hpp"
 
 namespace ab {
@@ -68,7 +69,9 @@ class RobotStack {
   WorldModel model_;
   std::optional<BlockPerception> perception_;
   std::optional<AutonomousMission> mission_;
-  SafetyLayer safety_;  // between the autonomous mission and the wheels
+  SafetyLayer safety_;                      // between the autonomous mission and the wheels
+  std::optional<SensingSchedule> sensing_;  // the autonomous mission senses on demand
+  double head_pan_rad_ = 0.0;               // as last commanded
   std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
   EncoderReading encoders_;

@@ -46,26 +46,39 @@ ViewCoverage::ViewCoverage(const StorePlan& plan, const GridGeometry& geometry,
   for (std::size_t i = 0; i < cells_.size(); ++i) unseen_[i] = i;
 }
 
-void ViewCoverage::observe(const Pose2& base, double pan_rad) {
+ViewCoverage::ViewRay ViewCoverage::viewFrom(const Pose2& base, double pan_rad) const {
   const double yaw = base.yaw_rad + pan_rad;
   const Eigen::Vector2d axis(std::cos(yaw), std::sin(yaw));
   const Eigen::Vector2d cam = Eigen::Vector2d(base.x_m + kPanAxisAhead_m * std::cos(base.yaw_rad),
                                               base.y_m + kPanAxisAhead_m * std::sin(base.yaw_rad)) +
                               kCameraAheadOfPan_m * axis;
-  const double cos_half = std::cos(half_fov_rad_);
+  return {cam, axis, std::cos(half_fov_rad_)};
+}
+
+bool ViewCoverage::inView(const ViewRay& ray, const StripCell& cell) const {
+  const Eigen::Vector2d v = cell.center_m - ray.cam;
+  const double d = v.norm();
+  return !(d > range_m_ || d < 1e-9 || v.dot(cell.normal) >= 0.0) &&
+         !(v.dot(ray.axis) < ray.cos_half * d);
+}
+
+void ViewCoverage::observe(const Pose2& base, double pan_rad) {
+  const ViewRay ray = viewFrom(base, pan_rad);
   // Only the cells not seen yet are tested; those seen now leave the list (in order).
   std::size_t kept = 0;
   for (const std::size_t i : unseen_) {
-    const Eigen::Vector2d v = cells_[i].center_m - cam;
-    const double d = v.norm();
-    const bool in_view = !(d > range_m_ || d < 1e-9 || v.dot(cells_[i].normal) >= 0.0) &&
-                         !(v.dot(axis) < cos_half * d);
-    if (in_view)
+    if (inView(ray, cells_[i]))
       seen_[i] = 1;
     else
       unseen_[kept++] = i;
   }
   unseen_.resize(kept);
+}
+
+bool ViewCoverage::wouldSee(const Pose2& base, double pan_rad) const {
+  const ViewRay ray = viewFrom(base, pan_rad);
+  return std::any_of(unseen_.begin(), unseen_.end(),
+                     [&](std::size_t i) { return inView(ray, cells_[i]); });
 }
 
 CellMap ViewCoverage::explorationMap(const CellMap& lidar) const {

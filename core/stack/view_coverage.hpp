@@ -26,6 +26,9 @@ class ViewCoverage {
   // cells within range_m of the camera, inside 90 % of its horizontal field of view, on the
   // front side of their face. Occlusion is ignored (aisles are open between the fronts).
   void observe(const Pose2& base, double pan_rad);
+  // Whether a frame from `base` with the head panned by `pan_rad` would mark a strip cell seen
+  // (observe's test, nothing marked): what the camera can still add to the coverage from there.
+  bool wouldSee(const Pose2& base, double pan_rad) const;
 
   // `lidar` with the unseen strip cells as Unknown: frontier search then finds the aisle beside
   // them as it finds the edge of the unmapped floor.
@@ -38,6 +41,14 @@ class ViewCoverage {
     Eigen::Vector2d center_m;
     Eigen::Vector2d normal;  // the face's outward normal
   };
+  // The camera's place and view axis in the plane for a frame from `base` with pan `pan_rad`.
+  struct ViewRay {
+    Eigen::Vector2d cam, axis;
+    double cos_half;
+  };
+  ViewRay viewFrom(const Pose2& base, double pan_rad) const;
+  bool inView(const ViewRay& ray, const StripCell& cell) const;
+
   std::vector<StripCell> cells_;
   std::vector<std::uint8_t> seen_;
   std::vector<std::size_t> unseen_;  // indices into cells_ of the cells not seen yet, in order

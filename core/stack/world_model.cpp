@@ -27,16 +27,16 @@ void WorldModel::update(const Pose2& odometry_pose, const LidarScan* scan) {
   } catch (const std::exception& e) {
     throw std::runtime_error("localizer '" + localizer_name_ + "': " + e.what());
   }
-  if (map_ && scan && sweepIsNews()) {
+  if (map_ && scan && sweepIsNews(pose())) {
     last_mapped_ = pose();
     map_->grid.integrate(*scan, *last_mapped_);
     ++map_->sweeps;
   }
 }
 
-bool WorldModel::sweepIsNews() const {
+bool WorldModel::sweepIsNews(const Pose2& belief) const {
   if (!last_mapped_) return true;
-  const Pose2 moved = last_mapped_->between(pose());
+  const Pose2 moved = last_mapped_->between(belief);
   return std::hypot(moved.x_m, moved.y_m) >= update_min_d_m_ ||
          std::abs(moved.yaw_rad) >= update_min_a_rad_;
 }

@@ -33,6 +33,12 @@ class WorldModel {
   // The localiser corrects the odometry (else routes are followed by the odometry itself).
   bool localizing() const { return localizer_->correctsOdometry(); }
   const OccupancyGrid* map() const { return map_ ? &map_->grid : nullptr; }
+  // A sweep read with `odometry_pose` would be added to the map (the belief moved
+  // mapping.update_min_* since the last sweep added). Exact for a localiser that does not
+  // correct odometry (its belief is the given start composed with odometry).
+  bool wantsSweepAt(const Pose2& odometry_pose) const {
+    return map_ && sweepIsNews(given_start_.compose(odometry_pose));
+  }
 
  private:
   // The built map as the localiser reads it.
@@ -44,7 +50,7 @@ class WorldModel {
     int sweeps = 0;
   };
   // Map updates (mapping.update_min_*): the pose the last sweep was added at.
-  bool sweepIsNews() const;
+  bool sweepIsNews(const Pose2& belief) const;
 
   Pose2 given_start_;
   std::string localizer_name_;
