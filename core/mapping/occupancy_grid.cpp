@@ -51,19 +51,23 @@ void OccupancyGrid::integrate(const LidarScan& scan, const Pose2& base_pose) {
   // One loop per rule, so the per-cell update does not test the rule.
   double* value = value_.data();
   std::uint8_t* observed = observed_.data();
+  std::uint64_t touched = 0;
   if (params_.rule == MapRule::Seed) {
     const SeedRuleParams p = params_.seed;
-    traceSweep(geometry_, scan, base_pose, [=](std::size_t i, bool hit) {
+    traceSweep(geometry_, scan, base_pose, [=, &touched](std::size_t i, bool hit) {
+      ++touched;
       observed[i] = 1;  // passed cells keep their value
       if (hit) value[i] = std::min(p.cap, value[i] + p.increment);
     });
   } else {
     const LogOddsParams p = params_.logodds;
-    traceSweep(geometry_, scan, base_pose, [=](std::size_t i, bool hit) {
+    traceSweep(geometry_, scan, base_pose, [=, &touched](std::size_t i, bool hit) {
+      ++touched;
       observed[i] = 1;
       value[i] = hit ? std::min(p.max, value[i] + p.occ) : std::max(p.min, value[i] + p.free);
     });
   }
+  cells_touched_ += touched;
 }
 
 CellMap OccupancyGrid::cellMap() const {

@@ -39,6 +39,9 @@ class OccupancyGrid {
   // The occupied cells (unknown counts as free), for scoring and likelihood fields.
   BinaryGrid obstacles() const;
   const std::vector<std::uint8_t>& observedMask() const { return observed_; }
+  // Cells updated so far, one per beam that passes or ends in a cell (the work of integrate(),
+  // for the speed benchmark's cost floor).
+  std::uint64_t cellsTouched() const { return cells_touched_; }
 
  private:
   bool isOccupied(std::size_t i) const { return value_[i] > threshold(); }
@@ -48,6 +51,7 @@ class OccupancyGrid {
   MappingParams params_;
   std::vector<double> value_;
   std::vector<std::uint8_t> observed_;
+  std::uint64_t cells_touched_ = 0;
 };
 
 }  // namespace ab
