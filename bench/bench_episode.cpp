@@ -114,12 +114,14 @@ void BM_AutonomousCostFloor(benchmark::State& state) {
     std::printf(
         "episode %d: %.1f sim s, CPU %.3f s (%.0fx), floor %.3f s, CPU/floor %.2f | physics %ld "
         "steps x %.2f us = %.3f s | lidar %ld rays x %.1f ns = %.3f s | map %llu cells x %.1f "
-        "ns = %.3f s | camera %ld px x %.1f ns = %.3f s (%ld frames)\n",
+        "ns = %.3f s | camera %ld px x %.1f ns = %.3f s (%ld frames)%s\n",
         episode, c.sim_s, cpu, c.sim_s / cpu, c.floor_s(), cpu / c.floor_s(), c.physics_steps,
         1e6 * c.physics_s / std::max(1L, c.physics_steps), c.physics_s, c.rays,
         1e9 * c.lidar_s / std::max(1L, c.rays), c.lidar_s,
         static_cast<unsigned long long>(c.map_cells), 1e9 * c.map_cell_s, map_s, c.pixels,
-        1e9 * c.camera_s / std::max(1L, c.pixels), c.camera_s, c.frames);
+        1e9 * c.camera_s / std::max(1L, c.pixels), c.camera_s, c.frames,
+        episode == 0 ? " | the worker's first: its CPU includes the reach analysis, once per worker"
+                     : "");
     std::fflush(stdout);
     cpu_s += cpu;
     floor_s += c.floor_s();

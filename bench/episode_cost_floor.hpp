@@ -35,6 +35,15 @@ inline double threadCpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// What one timed interval adds by reading the clock twice (a system call in a VM, ~0.1-1 us):
+// subtracted from every interval timed in place, so the floor holds the primitives alone.
+inline double clockOverhead_s() {
+  constexpr int kReads = 20000;
+  const double t0 = threadCpu_s();
+  for (int i = 0; i < kReads; ++i) threadCpu_s();
+  return (threadCpu_s() - t0) / kReads;
+}
+
 struct EpisodeCosts {
   double sim_s = 0.0;
   int blocks_in_basket = 0;
@@ -55,7 +64,8 @@ struct EpisodeCosts {
 // sweep or render a frame, and keeping a few sweeps (with the true pose) to price the map.
 class TimedPort final : public SensorPort {
  public:
-  TimedPort(EpisodeWorld& world, EpisodeCosts& costs) : world_(world), costs_(costs) {}
+  TimedPort(EpisodeWorld& world, EpisodeCosts& costs, double overhead_s)
+      : world_(world), costs_(costs), overhead_s_(overhead_s) {}
   void enable(Sensor sensor, double period_s) override { world_.enable(sensor, period_s); }
   double time_s() const override { return world_.time_s(); }
   EncoderReading encoders() override { return world_.encoders(); }
@@ -64,7 +74,7 @@ class TimedPort final : public SensorPort {
     const double t0 = threadCpu_s();
     const LidarScan* scan = world_.lidar();
     if (!scan) return nullptr;
-    costs_.lidar_s += threadCpu_s() - t0;
+    costs_.lidar_s += threadCpu_s() - t0 - overhead_s_;
     ++costs_.sweeps;
     costs_.rays += static_cast<long>(scan->ranges_m.size());
     if (costs_.sweeps % 16 == 1 && kept.size() < 64)
@@ -75,7 +85,7 @@ class TimedPort final : public SensorPort {
     const double t0 = threadCpu_s();
     const CameraImage* frame = world_.camera();
     if (!frame) return nullptr;
-    costs_.camera_s += threadCpu_s() - t0;
+    costs_.camera_s += threadCpu_s() - t0 - overhead_s_;
     ++costs_.frames;
     costs_.pixels += static_cast<long>(frame->width_px) * frame->height_px;
     return frame;
@@ -91,6 +101,7 @@ class TimedPort final : public SensorPort {
  private:
   EpisodeWorld& world_;
   EpisodeCosts& costs_;
+  double overhead_s_;
 };
 
 // Seconds per cell update of OccupancyGrid::integrate on `sweeps`, added repeatedly to a fresh
@@ -130,7 +141,8 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
   const std::unique_ptr<RobotProgram> program =
       components.programs.make("robot program", scenario.program.name,
                                {knowledge, scenario.program.params, components, random, false});
-  TimedPort port(world, c);
+  const double overhead_s = clockOverhead_s();
+  TimedPort port(world, c, overhead_s);
   CommandSink sink;
   const int substeps =
       static_cast<int>(std::lround(scenario.sim.control_step_s / scenario.sim.physics_step_s));
@@ -141,12 +153,10 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
     const RobotCommand cmd = sink.take();
     if (program->finished()) break;
     world.command(cmd);
-    for (int k = 0; k < substeps; ++k) {
-      const double t0 = threadCpu_s();
-      world.step();
-      c.physics_s += threadCpu_s() - t0;
-      ++c.physics_steps;
-    }
+    const double t0 = threadCpu_s();
+    for (int k = 0; k < substeps; ++k) world.step();
+    c.physics_s += threadCpu_s() - t0 - overhead_s;
+    c.physics_steps += substeps;
   }
   c.sim_s = world.time_s();
   c.blocks_in_basket = world.armTruth().blocksInBasket();

@@ -49,6 +49,19 @@ TEST(MappingGrid, LogOddsPassesCellsBeforeTheHitAndHitsTheEndCell) {
   EXPECT_EQ(cells.at(12, 5), Cell::Unknown);
 }
 
+TEST(MappingGrid, CountsEveryCellUpdateOfEverySweep) {
+  MappingParams p;
+  OccupancyGrid map(grid20x10(), p);
+  EXPECT_EQ(map.cellsTouched(), 0u);
+  map.integrate(oneBeam(1.0), {0.05, 0.55, 0.0});  // cells 0..10 of row 5
+  EXPECT_EQ(map.cellsTouched(), 11u);
+  // The same cells again count again (the work, not the distinct cells); a max-range beam
+  // passes the cells up to range_max (x = 1.55: cells 0..15).
+  map.integrate(oneBeam(1.0), {0.05, 0.55, 0.0});
+  map.integrate(oneBeam(std::numeric_limits<double>::infinity()), {0.05, 0.55, 0.0});
+  EXPECT_EQ(map.cellsTouched(), 11u + 11u + 16u);
+}
+
 TEST(MappingGrid, GrazingBeamMarksOnlyTheCellsItCrosses) {
   // From (0.05, 0.51) to (1.85, 0.61): the beam enters row 6 at y = 0.6, x = 0.05 + 1.8 * 0.9 =
   // 1.67, i.e. in cell 16. A Bresenham line would switch rows near its middle.
