@@ -133,11 +133,11 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
       setup.robot.camera.enabled
           ? &resources.renderer(setup.robot.camera.width_px, setup.robot.camera.height_px)
           : nullptr;
-  EpisodeWorld world(scenario, setup, arm, armHoldCommand(scenario.arm, scenario.mission.strategy),
-                     renderer);
+  const Components& components = *scenario.components;
+  const ArmHold hold = makeMission(scenario.mission, components)->protocol().hold;
+  EpisodeWorld world(scenario, setup, arm, armHoldCommand(scenario.arm, hold), renderer);
   const RobotKnowledge knowledge = robotKnowledge(scenario);
   const RandomStreams random(setup.seed);
-  const Components& components = *scenario.components;
   const std::unique_ptr<RobotProgram> program =
       components.programs.make("robot program", scenario.program.name,
                                {knowledge, scenario.program.params, components, random, false});

@@ -105,10 +105,13 @@ TEST_F(ReportCli, ReplayWritesAVideoAndAFrame) {
 }
 
 TEST_F(ReportCli, ReplayShowsTheHeadCameraAsAnInsetWhenAsked) {
+  // The waypoint route with the head camera on: the stack reads it at 2 Hz from the start.
+  const std::string run = "replay " + std::string(AB_SOURCE_DIR) +
+                          "/scenarios/reference-waypoints.yaml --episode 0" + kShort +
+                          " --set robot.sensors.camera.enabled=true --at 5";
   std::string out;
-  ASSERT_EQ(tool("replay --episode 0" + kShort + " -o plain.png --at 5", out), 0) << out;
-  ASSERT_EQ(tool("replay --episode 0" + kShort + " -o inset.png --at 5 --camera-inset", out), 0)
-      << out;
+  ASSERT_EQ(tool(run + " -o plain.png", out), 0) << out;
+  ASSERT_EQ(tool(run + " -o inset.png --camera-inset", out), 0) << out;
   EXPECT_EQ(read("inset.png").substr(1, 3), "PNG");
   EXPECT_NE(read("inset.png"), read("plain.png"));
 }

@@ -86,10 +86,13 @@ TEST(ReportReplay, FramesSampleTheEpisodeWithLidarArmAndMaps) {
 }
 
 TEST(ReportReplay, CameraFramesAreKeptOnlyWhenAskedEachOnceAndNoNewerThanTheirFrame) {
+  // The waypoint route with the head camera on: the stack reads it at its 2 Hz throughout.
   LoadOptions options;
-  options.overrides = {parseOverride("sim.max_time_s=8")};
+  options.overrides = {parseOverride("sim.max_time_s=8"),
+                       parseOverride("robot.sensors.camera.enabled=true")};
   const Scenario s =
-      loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/grocery.yaml", options).configs.front();
+      loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml", options)
+          .configs.front();
   ASSERT_TRUE(s.robot.camera.enabled);
   applyLlvmpipeSettings();  // the camera renders with Mesa's llvmpipe, as the tool sets it up
   const EpisodeOutput plain = runEpisode(s, 0, 1, true);
