@@ -66,6 +66,19 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of plugin librarie
 add_subdirectory(core)
 add_subdirectory(bench)
 include(cmake/install.cmake)
+# The Python module (python/): bindings, Python components, and .py plugins for the tool.
+# Off by default in the sanitizer builds: an ASan/TSan-built extension cannot be imported by the
+# system interpreter, which is not built with the sanitizer runtime.
+if(AISLEBENCH_SANITIZE OR AISLEBENCH_TSAN)
+  set(ab_python_default OFF)
+else()
+  set(ab_python_default ON)
+endif()
+option(AISLEBENCH_PYTHON "Build the aislebench Python module and the tool's Python plugins"
+       ${ab_python_default})
+if(AISLEBENCH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -35,6 +35,7 @@ if(GIT_FOUND)
     endif()
   endif()
 endif()
+set(AB_GIT_COMMIT ${AB_GIT_COMMIT} PARENT_SCOPE)  # the Python module's manifests say it too
 target_compile_definitions(aislebench PRIVATE
   AB_VERSION="${PROJECT_VERSION}"
   AB_GIT_COMMIT="${AB_GIT_COMMIT}"

@@ -13,6 +13,7 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/python_plugins.hpp"
 #include "bench/cli/render_canvas.hpp"
 #include "bench/cli/render_map.hpp"
 #include "bench/cli/render_plans.hpp"
@@ -146,6 +147,7 @@ int renderCommand(const RenderArgs& args) {
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   PluginRegistry registry;
+  enablePythonPlugins(registry);
   for (const std::string& path : args.plugins) registry.load(path);
   registry.bind(load);
   const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);

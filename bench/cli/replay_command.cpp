@@ -10,6 +10,7 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/python_plugins.hpp"
 #include "bench/cli/replay_frame.hpp"
 #include "core/batch/plugin_registry.hpp"
 #include "bench/cli/scenario_name.hpp"
@@ -60,6 +61,7 @@ int replayCommand(const ReplayArgs& args) {
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   PluginRegistry registry;
+  enablePythonPlugins(registry);
   for (const std::string& path : args.plugins) registry.load(path);
   registry.bind(load);
   const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);

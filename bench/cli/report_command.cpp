@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "bench/cli/commands.hpp"
+#include "bench/cli/python_plugins.hpp"
 #include "core/batch/episode.hpp"
 #include "core/compare/run_compare.hpp"
 #include "core/report/replay_json.hpp"
@@ -59,6 +60,7 @@ void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
   if (rows.empty()) return;
   ScenarioSet set;
   PluginRegistry registry;  // the plugins the run loaded, for as long as its episodes replay
+  enablePythonPlugins(registry);
   try {
     set = scenarioOfRun(run.path, registry);
   } catch (const InputError& e) {

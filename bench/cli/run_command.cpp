@@ -14,6 +14,7 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/python_plugins.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
 #include "bench/cli/run_summary.hpp"
 #include "bench/cli/scenario_name.hpp"
@@ -108,6 +109,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   // The registry: the built-ins and what each plugin adds, from --plugin and the scenario's
   // plugins: list (it outlives the scenarios and the batch).
   PluginRegistry registry;
+  enablePythonPlugins(registry);
   for (const std::string& path : args.plugins) registry.load(path);
   registry.bind(load);
   const std::string scenario = resolveScenario(args.scenario, scenarioDir());

@@ -4,13 +4,23 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/robot/input_error.hpp"
+
 namespace ab {
 
 void PluginRegistry::load(const std::string& path) {
   std::error_code ec;
   const std::string file = std::filesystem::weakly_canonical(path, ec).string();
   if (!ec && std::find(files_.begin(), files_.end(), file) != files_.end()) return;
-  loaded_.push_back(loadPlugin(path, components_));
+  if (std::filesystem::path(path).extension() == ".py") {
+    if (!script_loader_)
+      throw InputError(path, 0, "plugin",
+                       "a Python plugin needs aislebench built with Python "
+                       "(cmake -DAISLEBENCH_PYTHON=ON, Debian's pybind11-dev and python3-dev)");
+    loaded_.push_back(script_loader_(path, components_));
+  } else {
+    loaded_.push_back(loadPlugin(path, components_));
+  }
   files_.push_back(ec ? path : file);
 }
 

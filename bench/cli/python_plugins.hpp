@@ -1,0 +1,11 @@
+// `.py` plugins in the tool: a registry that hands them to the embedded interpreter (builds
+// with AISLEBENCH_PYTHON; without it a .py plugin is an input error saying so).
+#pragma once
+
+#include "core/batch/plugin_registry.hpp"
+
+namespace ab::cli {
+
+void enablePythonPlugins(PluginRegistry& registry);
+
+}  // namespace ab::cli

@@ -1,0 +1,75 @@
+"""The original student team's waypoint controller, in Python, as an aislebench component.
+
+Their Webots controller turned on the spot until the bearing to the next waypoint was within a
+tolerance, then drove straight, turning again when the error grew (the "angle_check" picked the
+nearer of e and e +- 2 pi). Its fix for TIAGo's unequal wheel lag: while driving straight, when
+the wheels' measured speeds differ by more than TOLERANCE (0.5 rad/s), the faster wheel is sent
+the slower wheel's speed + 0.1, so the slower one catches up.
+
+Registered as ``py_seed_bearing``; name it in a scenario (``control: {controller:
+py_seed_bearing}``) or with ``--set control.controller=py_seed_bearing``, and load this file with
+``aislebench run --plugin examples/python/seed_bearing.py`` or ``aislebench.run(...,
+plugins=["examples/python/seed_bearing.py"])``. It gives the same bytes as the built-in
+``bearing`` controller with ``control.velocity_matching: true``: the same floating-point
+operations in the same order (Python floats are IEEE doubles; math calls the same libm).
+"""
+import math
+
+import aislebench
+
+__version__ = "1.0"
+
+_TWO_PI = 2.0 * math.pi
+
+
+def angle_check(error_rad: float) -> float:
+    """The nearer of e and e +- 2 pi, in (-pi, pi] (aislebench.wrap_angle, in Python)."""
+    a = math.remainder(error_rad, _TWO_PI)
+    return a + _TWO_PI if a <= -math.pi else a
+
+
+@aislebench.register("py_seed_bearing",
+                     summary="the original team's bearing controller with wheel-speed matching, "
+                             "in Python")
+class SeedBearing(aislebench.Controller):
+    def __init__(self, context):
+        super().__init__()
+        c = context.control
+        self.tolerance_rad = c.bearing_tolerance_rad  # turn-then-drive threshold
+        self.retry_rad = c.bearing_retry_rad  # while driving, turn again above this
+        self.turn_speed = c.turn_speed_rad_s
+        self.drive_speed = c.drive_speed_rad_s
+        self.matching_tolerance = c.matching_tolerance_rad_s  # the team's TOLERANCE, 0.5
+        self.matching_offset = c.matching_offset_rad_s  # the team's "+ 0.1"
+        self.driving = False
+
+    def begin_segment(self):
+        self.driving = False
+
+    def step(self, inp):
+        pose, target = inp.pose, inp.target
+        bearing = math.atan2(target.y_m - pose.y_m, target.x_m - pose.x_m)
+        error = angle_check(bearing - pose.yaw_rad)
+        if abs(error) < self.tolerance_rad:
+            self.driving = True
+        if abs(error) > self.retry_rad:
+            self.driving = False
+        if not self.driving:
+            s = self.turn_speed if error > 0.0 else -self.turn_speed
+            return aislebench.WheelCommand(-s, s)
+        v = self.drive_speed
+        return aislebench.WheelCommand(*self.match(v, inp.measured))
+
+    def match(self, v, measured):
+        """The wheel-speed matching fix: the faster wheel waits for the slower one. A wheel
+        still turning backwards after a turn has made no progress (0); the faster wheel never
+        gets more than the command."""
+        if v == 0.0:
+            return v, v
+        sign = 1.0 if v > 0.0 else -1.0
+        left = max(0.0, sign * measured.left_rad_s)
+        right = max(0.0, sign * measured.right_rad_s)
+        if abs(left - right) <= self.matching_tolerance:
+            return v, v
+        matched = sign * min(abs(v), min(left, right) + self.matching_offset)
+        return (matched, v) if left > right else (v, matched)

@@ -1,0 +1,69 @@
+# python/: the pybind11 module. `_aislebench` (the C++ bindings, python/src/) and the pure-Python
+# package `aislebench` (python/aislebench/) are put together in <build>/python, so that
+# PYTHONPATH=<build>/python imports them, and installed by cmake --install. The same bindings are
+# embedded in the command line tool for `--plugin my_controller.py` (ab_python_host): libpython
+# stays out of the core and robot-side libraries.
+
+# Debian's python3-numpy and python3-pytest live in the system interpreter's dist-packages; an
+# interpreter earlier on PATH (pyenv, a venv) would not see them.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+# A Python extension is a shared library: everything it links statically must be
+# position-independent (the tool's own executable does not care).
+set_target_properties(${ab_present} ab_camera_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+set(ab_python_dir ${PROJECT_BINARY_DIR}/python)
+file(GLOB ab_binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM ab_binding_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/extension_main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/python_host.cpp)
+
+# The bindings once, for both the extension module and the tool's embedded interpreter.
+add_library(ab_python_bindings STATIC ${ab_binding_sources}
+            ${PROJECT_SOURCE_DIR}/bench/cli/build_info.cpp
+            ${PROJECT_SOURCE_DIR}/bench/cli/scenario_name.cpp)
+set_target_properties(ab_python_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(ab_python_bindings PUBLIC aislebench_core pybind11::headers Python::Module
+                      PRIVATE box2d::box2d SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core
+                      TBB::tbb nlohmann_json::nlohmann_json)
+target_include_directories(ab_python_bindings PRIVATE ${OMPL_INCLUDE_DIRS})
+target_compile_definitions(ab_python_bindings PRIVATE
+  AB_VERSION="${PROJECT_VERSION}" AB_GIT_COMMIT="${AB_GIT_COMMIT}"
+  AB_BOX2D_VERSION="${box2d_VERSION}" AB_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
+  AB_OMPL_VERSION="${OMPL_VERSION}" AB_OPENCV_VERSION="${OpenCVModules_VERSION}"
+  AB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+pybind11_add_module(_aislebench MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/extension_main.cpp)
+target_link_libraries(_aislebench PRIVATE ab_python_bindings)
+set_target_properties(_aislebench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ab_python_dir})
+
+# The pure-Python package, copied beside the extension on every build.
+file(GLOB ab_python_package CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aislebench/*.py)
+add_custom_target(ab_python_package ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ab_python_dir}/aislebench
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ab_python_package} ${ab_python_dir}/aislebench/
+  DEPENDS ${ab_python_package} COMMENT "aislebench Python package -> ${ab_python_dir}")
+add_dependencies(_aislebench ab_python_package)
+# scripts/test runs pytest with the interpreter the module was built for.
+file(WRITE ${ab_python_dir}/interpreter "${Python_EXECUTABLE}\n")
+
+# The tool's host for Python plugins: an embedded interpreter with the same bindings built in.
+add_library(ab_python_host STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/python_host.cpp)
+target_link_libraries(ab_python_host PUBLIC ab_python_bindings PRIVATE pybind11::embed)
+target_compile_definitions(ab_python_host PRIVATE AB_PYTHON_DIR="${ab_python_dir}")
+
+set(AISLEBENCH_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where cmake --install puts the aislebench Python package (relative to the prefix)")
+install(TARGETS _aislebench LIBRARY DESTINATION ${AISLEBENCH_PYTHON_INSTALL_DIR})
+install(FILES ${ab_python_package} DESTINATION ${AISLEBENCH_PYTHON_INSTALL_DIR}/aislebench)
+
+# The tool loads .py plugins through the embedded host.
+target_compile_definitions(ab_python_host PRIVATE
+  AB_PYTHON_INSTALL_DIR="${AISLEBENCH_PYTHON_INSTALL_DIR}")
+target_link_libraries(aislebench PRIVATE ab_python_host)
+target_compile_definitions(aislebench PRIVATE AB_WITH_PYTHON)
+add_dependencies(aislebench ab_python_package)
