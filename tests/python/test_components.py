@@ -62,19 +62,21 @@ def test_a_factory_that_returns_the_wrong_thing_is_an_error_row(short_waypoints)
 
 
 class Spinner(aislebench.RobotProgram):
-    """A whole program: enables the encoders and the lidar, turns on the spot for 2 s and
-    checks every sweep arrives as a read-only float64 view (no copy)."""
+    """A whole program: enables the encoders, the lidar and the camera, turns on the spot for
+    2 s and checks every sweep and frame arrives as a read-only numpy view (no copy)."""
 
     def __init__(self, context):
         super().__init__()
         self.step_s = context.control_step_s
         self.t_s = 0.0
         self.sweeps = 0
+        self.frames = 0
         self.start = context.start
 
     def begin(self, sensors, run):
         sensors.enable(aislebench.Sensor.ENCODERS, self.step_s)
         sensors.enable(aislebench.Sensor.LIDAR, 0.1)
+        sensors.enable(aislebench.Sensor.CAMERA, 0.5)
 
     def step(self, sensors, commands):
         self.t_s = sensors.time_s()
@@ -84,9 +86,18 @@ class Spinner(aislebench.RobotProgram):
             assert ranges.dtype == np.float64 and ranges.ndim == 1 and len(ranges) > 100
             assert not ranges.flags.owndata and not ranges.flags.writeable
             self.sweeps += 1
+        frame = sensors.camera()
+        if frame is not None:
+            rgb = frame.rgb
+            assert rgb.shape == (frame.height_px, frame.width_px, 3) and rgb.dtype == np.uint8
+            assert not rgb.flags.owndata and not rgb.flags.writeable
+            assert rgb.max() > rgb.min()  # a rendered store, not a blank buffer
+            self.frames += 1
         commands.set_wheels(-1.0, 1.0)
 
     def finished(self):
+        if self.t_s >= 2.0 and (self.sweeps < 10 or self.frames < 3):
+            raise AssertionError(f"{self.sweeps} sweeps and {self.frames} frames in 2 s")
         return self.t_s >= 2.0
 
     def odometry_pose(self):
@@ -98,7 +109,8 @@ class Spinner(aislebench.RobotProgram):
 
 def test_a_python_robot_program_runs_and_reads_the_lidar(short_waypoints):
     result = aislebench.run(short_waypoints, episodes=1, jobs=1,
-                            set={"program.name": "spinner"},
+                            set={"program.name": "spinner",
+                                 "robot.sensors.camera.enabled": True},
                             components={"spinner": Spinner})
     row = result[0]
     assert row["status"] == "ok", row["message"]
