@@ -11,6 +11,8 @@
 
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/python_plugins.hpp"
+#include "core/batch/plugin_registry.hpp"
 #include "core/batch/plugins.hpp"
 #include "core/planning/planner_registry.hpp"
 #include "core/robot/components.hpp"
@@ -103,8 +105,10 @@ int listScenarios() {
 // Every registered component: kind, name, where it comes from, its one-line summary and its
 // own parameters (<section>.params.NAME) with unit, default and range.
 int listComponents(const std::vector<std::string>& plugin_paths) {
-  Components components = componentsWithBuiltins();
-  for (const std::string& path : plugin_paths) loadPlugin(path, components);
+  PluginRegistry registry;  // libraries and .py files, as run loads them
+  enablePythonPlugins(registry);
+  for (const std::string& path : plugin_paths) registry.load(path);
+  const Components& components = registry.components();
   std::vector<std::vector<std::string>> rows = {{"KIND", "NAME", "FROM", "WHAT"}};
   std::vector<std::vector<std::string>> params = {
       {"COMPONENT", "PARAMETER", "UNIT", "DEFAULT", "RANGE", "MEANING"}};
@@ -115,8 +119,8 @@ int listComponents(const std::vector<std::string>& plugin_paths) {
   };
   forEachTable(components, [&](const TableKeys& keys, const auto& table) {
     for (const auto& e : table.entries()) {
-      rows.push_back({std::string(keys.kind) + " (" + keys.name_key + ")", e.name, e.origin,
-                      e.summary});
+      rows.push_back(
+          {std::string(keys.kind) + " (" + keys.name_key + ")", e.name, e.origin, e.summary});
       for (const ParamSpec& p : e.params)
         params.push_back({e.name, std::string(keys.params_key) + "." + p.name,
                           p.unit.empty() ? "-" : p.unit, number(p.default_value),

@@ -13,6 +13,7 @@ from _aislebench import (  # noqa: F401  (the C++ types a component reads and wr
 
 from ._batch import run  # noqa: F401
 from ._compare import Comparison, compare  # noqa: F401
+from ._env import Env  # noqa: F401
 from ._components import Param, Registration, register, registered, unregister  # noqa: F401
 from ._results import RunResult  # noqa: F401
 from ._scenario import Scenario, load_scenario  # noqa: F401

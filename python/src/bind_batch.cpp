@@ -20,6 +20,7 @@
 #include "core/scenario/load.hpp"
 #include "core/score/metrics.hpp"
 #include "python/src/bindings.hpp"
+#include "python/src/loaded_set.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_plugin_file.hpp"
 
@@ -56,19 +57,11 @@ std::string buildId(const BuildInfo& b) {
   return b.tool_version + " " + b.git_commit + " " + b.compiler;
 }
 
-struct Registry {
-  Registry() : plugins(std::make_shared<PluginRegistry>()) {
-    plugins->setScriptLoader(loadPythonFile);
-  }
-  std::shared_ptr<PluginRegistry> plugins;
-};
+}  // namespace
 
-// A loaded scenario set and the registry its component names were checked against (kept alive
-// with it: the episodes make their parts from it).
-struct LoadedSet {
-  std::shared_ptr<PluginRegistry> plugins;
-  ScenarioSet set;
-};
+Registry::Registry() : plugins(std::make_shared<PluginRegistry>()) {
+  plugins->setScriptLoader(loadPythonFile);
+}
 
 LoadedSet loadSet(const Registry& registry, const std::string& path,
                   const std::vector<std::string>& sets, std::optional<std::uint64_t> seed,
@@ -80,13 +73,10 @@ LoadedSet loadSet(const Registry& registry, const std::string& path,
   registry.plugins->bind(load);
   const std::string file = cli::resolveScenario(path, cli::scenarioDir());
   if (!file.empty()) (void)readTextFile(file);
-  LoadedSet out{registry.plugins, {}};
-  {
-    // Loading may run a scenario's .py plugins, which take the GIL themselves.
-    out.set = loadScenario(file, load);
-  }
-  return out;
+  return LoadedSet{registry.plugins, loadScenario(file, load)};
 }
+
+namespace {
 
 std::vector<RowTuple> runRows(const LoadedSet& s, int jobs, int shard_index, int shard_count,
                               std::optional<int> episode) {

@@ -1,0 +1,62 @@
+"""aislebench.Env: Gymnasium's reset/step signature over one episode of the batch loop, its
+spaces, the documented reward, determinism per seed, and the row at the end."""
+import math
+
+import numpy as np
+import pytest
+
+import aislebench
+
+
+@pytest.fixture()
+def env(short_waypoints):
+    e = aislebench.Env(short_waypoints, set={"sim.max_time_s": 3})
+    yield e
+    e.close()
+
+
+def play(env, seed, action, steps=None):
+    obs, info = env.reset(seed=seed)
+    trajectory = [obs]
+    while True:
+        obs, reward, terminated, truncated, info = env.step(action)
+        trajectory.append(obs)
+        if terminated or truncated or (steps is not None and len(trajectory) > steps):
+            return trajectory, reward, terminated, truncated, info
+
+
+def test_spaces_describe_what_reset_and_step_return(env):
+    assert env.action_space.shape == (2,) and env.action_space.high[0] > 5.0
+    obs, info = env.reset(seed=0)
+    assert env.observation_space.contains(obs), obs
+    assert info["episode"] == 0 and obs["t_s"][0] == 0.0
+    obs, reward, terminated, truncated, info = env.step(env.action_space.high * 0.3)
+    assert env.observation_space.contains(obs)
+    assert obs["t_s"][0] > 0.0 and not (terminated or truncated)
+    # Driving straight ahead: the time penalty only.
+    assert reward == pytest.approx(-0.01 * obs["t_s"][0])
+
+
+def test_the_time_limit_truncates_with_the_episode_row(env):
+    trajectory, reward, terminated, truncated, info = play(env, 2, [2.0, 2.0])
+    assert truncated and not terminated and info["status"] == "timeout"
+    row = info["row"]
+    assert row["episode"] == 2 and row["sim_time_s"] == pytest.approx(3.0, abs=0.04)
+    assert trajectory[-1]["odometry"][0] > 0.2  # it drove forward
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step([0.0, 0.0])
+
+
+def test_a_seed_replays_its_episode_and_another_differs(env):
+    first = play(env, 5, [1.0, 3.0], steps=60)[0]
+    again = play(env, 5, [1.0, 3.0], steps=60)[0]
+    other = play(env, 6, [1.0, 3.0], steps=60)[0]
+    for key in ("wheel_angles_rad", "compass_yaw_rad", "lidar_ranges_m", "odometry"):
+        assert all(np.array_equal(a[key], b[key]) for a, b in zip(first, again)), key
+        assert any(not np.array_equal(a[key], b[key]) for a, b in zip(first, other)), key
+
+
+def test_the_row_seed_is_the_batch_episode_seed(env, short_waypoints):
+    info = play(env, 1, [0.0, 0.0])[4]
+    batch = aislebench.run(short_waypoints, episodes=2, jobs=1, set={"sim.max_time_s": 3})
+    assert info["row"]["seed"] == batch[1]["seed"]
