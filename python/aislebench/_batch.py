@@ -9,6 +9,8 @@ import multiprocessing
 import os
 import tempfile
 import pickle
+import queue
+import threading
 import time
 import warnings
 from typing import Any, Optional, Sequence
@@ -18,16 +20,18 @@ import _aislebench as _core
 from . import _components, _scenario
 from ._results import RunResult
 
-# Worker-process state: the scenario each recipe loads to, loaded once per process.
-_worker_sets: dict = {}
+# A worker process's scenario, loaded by its first task and kept for the next ones (with the
+# per-worker caches its rows share, as a worker thread's).
+_worker_loaded: dict = {}
 
 
-def _worker_rows(recipe, registrations, shard_index, shard_count):
+def _worker_rows(recipe, registrations, refs):
+    """In a worker process: the given (config, episode) rows."""
     key = (recipe, tuple((r.kind, r.name) for r in registrations))
-    loaded = _worker_sets.get(key)
-    if loaded is None:
-        loaded = _worker_sets[key] = _scenario.load(recipe, registrations)
-    return loaded.run_rows(1, shard_index, shard_count)
+    if key not in _worker_loaded:
+        _worker_loaded.clear()
+        _worker_loaded[key] = _scenario.load(recipe, registrations)
+    return _worker_loaded[key].run_row_list(refs)
 
 
 def _uses_python(recipe, registrations) -> bool:
@@ -46,17 +50,42 @@ def _unpicklable(registrations) -> list:
     return names
 
 
-def _in_processes(recipe, registrations, jobs: int, rows: int):
-    """The rows in `jobs` spawned processes. More shards than processes even out episodes of
-    different lengths; a process loads the scenario once for all its shards."""
-    shards = max(1, min(rows, 4 * jobs))
+def _in_processes(loaded, recipe, registrations, jobs: int):
+    """The rows on `jobs` workers: this process (its C++ runs with the GIL released; its Python
+    components take it per call) and jobs - 1 spawned processes, one interpreter and GIL each.
+    Rows are handed out one at a time as workers become free, so episodes of different lengths
+    even out; each worker keeps its loaded scenario and per-worker caches for all its rows."""
+    work = queue.SimpleQueue()
+    for ref in loaded.row_refs:
+        work.put([ref])
+    done = []  # list.append is atomic: the workers' threads add to it
+    failures = []
+
+    def drain(run_chunk):
+        try:
+            while True:
+                try:
+                    chunk = work.get_nowait()
+                except queue.Empty:
+                    return
+                done.extend(run_chunk(chunk))
+        except BaseException as e:  # re-raised in the caller's thread
+            failures.append(e)
+
     context = multiprocessing.get_context("spawn")  # fork would copy the parent's TBB threads
-    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
-        parts = pool.map(_worker_rows, [recipe] * shards, [registrations] * shards,
-                         range(1, shards + 1), [shards] * shards)
-        out = [row for part in parts for row in part]
-    out.sort(key=lambda t: (t[0], t[1]))
-    return out
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs - 1, mp_context=context) as pool:
+        def remote(chunk):
+            return pool.submit(_worker_rows, recipe, registrations, chunk).result()
+
+        threads = [threading.Thread(target=drain, args=(remote,)) for _ in range(jobs - 1)]
+        for t in threads:
+            t.start()
+        drain(loaded.run_row_list)
+        for t in threads:
+            t.join()
+    if failures:
+        raise failures[0]
+    return sorted(done, key=lambda t: (t[0], t[1]))
 
 
 def _command_line(recipe, jobs) -> list:
@@ -98,8 +127,7 @@ def run(scenario: Any = "", *, episodes: Optional[int] = None, jobs: Optional[in
                       "this process, where the GIL serialises the Python calls", RuntimeWarning)
         parallel = False
     if parallel:
-        rows = _in_processes(recipe, registrations, min(jobs, loaded.row_count),
-                             loaded.row_count)
+        rows = _in_processes(loaded, recipe, registrations, min(jobs, loaded.row_count))
     else:
         rows = loaded.run_rows(jobs)
     wall_s = time.monotonic() - start

@@ -95,6 +95,24 @@ std::vector<RowTuple> runRows(const LoadedSet& s, int jobs, int shard_index, int
   return out;
 }
 
+// The given (config, episode) rows in order on this thread, with the set's kept resources.
+std::vector<RowTuple> runRowList(const LoadedSet& s, const std::vector<std::pair<int, int>>& refs) {
+  std::vector<RowTuple> out;
+  py::gil_scoped_release release;
+  for (const auto& [config, episode] : refs) {
+    const RowRef ref{config, episode};
+    const EpisodeRow row = runRow(s.set, ref, runEpisode, {}, true, s.resources.get());
+    out.push_back(toTuple(row));
+  }
+  return out;
+}
+
+std::vector<std::pair<int, int>> rowRefs(const LoadedSet& s) {
+  std::vector<std::pair<int, int>> out;
+  for (const RowRef& r : allRows(s.set)) out.emplace_back(r.config, r.episode);
+  return out;
+}
+
 // The CLI's three files beside each other: OUT.csv, OUT.csv.json, OUT.csv.timing.json.
 void writeOutputs(const LoadedSet& s, const std::string& out, const std::vector<RowTuple>& tuples,
                   const std::vector<std::string>& command_line, double wall_s) {
@@ -186,6 +204,9 @@ void bindBatch(py::module_& m) {
       .def_property_readonly("row_count", [](const LoadedSet& s) { return allRows(s.set).size(); })
       .def("run_rows", &runRows, py::arg("jobs"), py::arg("shard_index") = 1,
            py::arg("shard_count") = 1, py::arg("episode") = std::nullopt)
+      .def("run_row_list", &runRowList, py::arg("rows"),
+           "The (config, episode) rows in order in this thread (a worker's share)")
+      .def_property_readonly("row_refs", &rowRefs)
       .def("csv",
            [](const LoadedSet& s, const std::vector<RowTuple>& rows) {
              return resultCsv(s.set, fromTuples(rows));

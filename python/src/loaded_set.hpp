@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/batch/plugin_registry.hpp"
+#include "core/batch/worker_resources.hpp"
 
 namespace ab::python {
 
@@ -21,6 +22,10 @@ struct Registry {
 struct LoadedSet {
   std::shared_ptr<PluginRegistry> plugins;
   ScenarioSet set;
+  // For rows run one list at a time in this process (a worker process's share of a batch): what
+  // a worker thread keeps between its episodes (the reach analysis, the renderer), kept here
+  // between the lists. Reusing it changes no result.
+  std::shared_ptr<WorkerResources> resources = std::make_shared<WorkerResources>();
 };
 
 // As `aislebench run PATH --set ... --seed ... -n ...` loads it; PATH may be a shipped name.
