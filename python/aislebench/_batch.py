@@ -69,8 +69,13 @@ def _in_processes(loaded, recipe, registrations, jobs: int):
                 except queue.Empty:
                     return
                 done.extend(run_chunk(chunk))
-        except BaseException as e:  # re-raised in the caller's thread
+        except BaseException as e:  # re-raised in the caller's thread (Ctrl-C included)
             failures.append(e)
+            while True:  # the other workers stop after their current row
+                try:
+                    work.get_nowait()
+                except queue.Empty:
+                    break
 
     context = multiprocessing.get_context("spawn")  # fork would copy the parent's TBB threads
     with concurrent.futures.ProcessPoolExecutor(max_workers=jobs - 1, mp_context=context) as pool:

@@ -19,6 +19,14 @@
 
 namespace ab::python {
 
+// A controller's step may return a WheelCommand or any pair of numbers (left, right).
+inline WheelCommand wheelCommandOf(const pybind11::object& result) {
+  namespace py = pybind11;
+  if (py::isinstance<WheelCommand>(result)) return result.cast<WheelCommand>();
+  const auto pair = result.cast<std::pair<double, double>>();
+  return {pair.first, pair.second};
+}
+
 // Calls the Python override `name` of `self`; `fallback` runs when the subclass has none (a
 // method the interface gives a default for); nullptr: the method is required.
 template <class R, class Self, class Fallback, class... Args>
@@ -36,6 +44,8 @@ R callOverride(const Self* self, const char* name, Fallback&& fallback, Args&&..
     py::object result = f(std::forward<Args>(args)...);
     if constexpr (std::is_void_v<R>)
       return;
+    else if constexpr (std::is_same_v<R, WheelCommand>)
+      return wheelCommandOf(result);
     else
       return result.template cast<R>();
   } catch (py::error_already_set& e) {

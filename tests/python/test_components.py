@@ -8,33 +8,39 @@ import aislebench
 
 
 class Stubborn(aislebench.Controller):
-    """Turns on the spot; with params fail = 1 it raises on its 40th step."""
+    """Turns on the spot (a pair of wheel speeds is a WheelCommand too); with params fail = 1 it
+    raises on its 40th step, with fail = 2 it returns a string there."""
 
     def __init__(self, context):
         super().__init__()
-        self.fail = context.params["fail"] == 1.0
+        self.fail = context.params["fail"]
         self.steps = 0
 
     def step(self, inp):
         self.steps += 1
-        if self.fail and self.steps == 40:
+        if self.fail == 1.0 and self.steps == 40:
             raise ValueError(f"wheel speed out of range at step {self.steps}")
-        return aislebench.WheelCommand(-1.0, 1.0)
+        if self.fail == 2.0 and self.steps == 40:
+            return "fast"
+        return (-1.0, 1.0)
 
 
 STUBBORN = {"stubborn": aislebench.Registration(
-    "controller", "stubborn", Stubborn, [aislebench.Param("fail", 0.0, min=0.0, max=1.0)])}
+    "controller", "stubborn", Stubborn, [aislebench.Param("fail", 0.0, min=0.0, max=2.0)])}
 
 
 def test_python_exception_is_an_error_row_and_the_batch_goes_on(short_waypoints):
     sweep = {"control.controller": "stubborn", "sim.max_time_s": 5,
-             "matrix": "{control.params.fail: [0, 1]}"}
+             "matrix": "{control.params.fail: [0, 1, 2]}"}
     for jobs in (1, 2):
         result = aislebench.run(short_waypoints, episodes=2, jobs=jobs, set=sweep,
                                 components=STUBBORN)
         assert [(r["control.params.fail"], r["status"]) for r in result] == [
-            ("0", "timeout"), ("0", "timeout"), ("1", "error"), ("1", "error")]
+            ("0", "timeout"), ("0", "timeout"), ("1", "error"), ("1", "error"), ("2", "error"),
+            ("2", "error")]
         assert result[2]["message"].endswith("ValueError: wheel speed out of range at step 40")
+        assert "controller 'stubborn'" in result[2]["message"]
+        assert "step() returned the wrong type" in result[4]["message"]
 
 
 def test_unknown_parameter_is_a_load_error(short_waypoints):
