@@ -1,6 +1,8 @@
 // `.py` plugins in the tool; see python_plugins.hpp.
 #include "bench/cli/python_plugins.hpp"
 
+#include <filesystem>
+
 #ifdef AB_WITH_PYTHON
 #include "python/src/python_host.hpp"
 #endif
@@ -13,6 +15,12 @@ void enablePythonPlugins(PluginRegistry& registry) {
 #else
   (void)registry;
 #endif
+}
+
+bool loadsPythonPlugins(const PluginRegistry& registry) {
+  for (const LoadedPlugin& p : registry.loaded())
+    if (std::filesystem::path(p.path).extension() == ".py") return true;
+  return false;
 }
 
 }  // namespace ab::cli

@@ -8,4 +8,7 @@ namespace ab::cli {
 
 void enablePythonPlugins(PluginRegistry& registry);
 
+// Whether the registry loaded a .py plugin.
+bool loadsPythonPlugins(const PluginRegistry& registry);
+
 }  // namespace ab::cli

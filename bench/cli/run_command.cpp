@@ -14,8 +14,8 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
-#include "bench/cli/python_plugins.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
+#include "bench/cli/python_plugins.hpp"
 #include "bench/cli/run_summary.hpp"
 #include "bench/cli/scenario_name.hpp"
 #include "core/batch/batch_runner.hpp"
@@ -121,6 +121,13 @@ int runCommand(const RunArgs& args, const Context& context) {
 
   BatchOptions options;
   options.jobs = *args.jobs_opt ? args.jobs : 0;
+  if (!*args.jobs_opt && loadsPythonPlugins(registry)) {
+    // One interpreter: its calls take turns under the GIL, and two threads taking turns cost
+    // more than they gain, so the default is one worker.
+    options.jobs = 1;
+    std::cerr << "aislebench: Python components run in one interpreter here, so -j defaults to "
+                 "1; aislebench.run(..., jobs=N) from Python runs them in N processes\n";
+  }
   if (*args.shard_opt) options.selection.shard = parseShard(args.shard);
   if (*args.episode_opt) options.selection.episode = args.episode;
   const std::size_t total = selectRows(set, options.selection).size();

@@ -51,3 +51,10 @@ def test_seed_waypoints_8_seeds_byte_identical(tmp_path):
     assert (tmp_path / "python.csv").read_bytes() == (tmp_path / "builtin.csv").read_bytes()
     assert sum(r["blocks_collected"] for r in python) > 0  # the route really ran
     assert [r["status"] for r in python] == ["ok"] * 8
+
+
+def test_cli_defaults_to_one_worker_with_python_components(tool, short_waypoints, tmp_path):
+    done = subprocess.run([tool, "run", short_waypoints, "-n", "1", "--plugin", str(SEED_BEARING),
+                           "--set", "control.controller=py_seed_bearing", "-o",
+                           str(tmp_path / "one.csv")], capture_output=True, text=True, check=True)
+    assert "-j defaults to 1" in done.stderr
