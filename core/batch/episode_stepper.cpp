@@ -31,6 +31,28 @@ struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("the stepped episode was ended by its caller") {}
 };
 
+// Hands the observation to the caller and waits for its wheel command (the episode's thread).
+WheelCommand exchange(EpisodeStepper::Channel& channel, AgentObservation o);
+
+// The agent as the built-in stack's controller.
+class AgentController final : public Controller {
+ public:
+  explicit AgentController(std::shared_ptr<EpisodeStepper::Channel> channel)
+      : channel_(std::move(channel)) {}
+  WheelCommand step(const ControlInput& in) override {
+    AgentObservation o;
+    o.control = in;
+    o.new_segment = new_segment_;
+    new_segment_ = false;
+    return exchange(*channel_, std::move(o));
+  }
+  void beginSegment() override { new_segment_ = true; }
+
+ private:
+  std::shared_ptr<EpisodeStepper::Channel> channel_;
+  bool new_segment_ = false;
+};
+
 class AgentProgram final : public RobotProgram {
  public:
   AgentProgram(std::shared_ptr<EpisodeStepper::Channel> channel, const RobotKnowledge& k)
@@ -62,7 +84,7 @@ class AgentProgram final : public RobotProgram {
       o.blocks_in_basket = world->armTruth().blocksInBasket();
       o.collisions = world->base().collisions();
     }
-    commands.setWheels(exchange(std::move(o)));
+    commands.setWheels(exchange(*channel_, std::move(o)));
   }
 
   bool finished() const override { return false; }  // the time limit ends the episode
@@ -84,20 +106,6 @@ class AgentProgram final : public RobotProgram {
     last_ = e;
   }
 
-  // Hands the observation to the caller and waits for its wheel command.
-  WheelCommand exchange(AgentObservation o) {
-    std::unique_lock lock(channel_->mutex);
-    channel_->observation = std::move(o);
-    channel_->have_observation = true;
-    channel_->turn = EpisodeStepper::Channel::Turn::Caller;
-    channel_->changed.notify_all();
-    channel_->changed.wait(lock, [&] {
-      return channel_->cancelled || channel_->turn == EpisodeStepper::Channel::Turn::Agent;
-    });
-    if (channel_->cancelled) throw Cancelled();
-    return channel_->action;
-  }
-
   std::shared_ptr<EpisodeStepper::Channel> channel_;
   Pose2 start_;
   double radius_m_, track_m_, step_s_;
@@ -106,6 +114,19 @@ class AgentProgram final : public RobotProgram {
   Pose2 odometry_;
   std::vector<double> last_ranges_;
 };
+
+WheelCommand exchange(EpisodeStepper::Channel& channel, AgentObservation o) {
+  std::unique_lock lock(channel.mutex);
+  channel.observation = std::move(o);
+  channel.have_observation = true;
+  channel.turn = EpisodeStepper::Channel::Turn::Caller;
+  channel.changed.notify_all();
+  channel.changed.wait(lock, [&] {
+    return channel.cancelled || channel.turn == EpisodeStepper::Channel::Turn::Agent;
+  });
+  if (channel.cancelled) throw Cancelled();
+  return channel.action;
+}
 
 }  // namespace
 
@@ -119,6 +140,16 @@ EpisodeStepper::EpisodeStepper(Components& components) : channel_(std::make_shar
          std::shared_ptr<Channel> c = channel.lock();
          if (!c) throw std::logic_error("the stepper of this agent is gone");
          return std::make_unique<AgentProgram>(c, k.knowledge);
+       },
+       "aislebench.Env"});
+  components.controllers.add(
+      {kAgentProgram,
+       "the agent of aislebench.Env as the stack's controller: wheel commands from outside",
+       {},
+       [channel](const ControllerContext&) -> std::unique_ptr<Controller> {
+         std::shared_ptr<Channel> c = channel.lock();
+         if (!c) throw std::logic_error("the stepper of this agent is gone");
+         return std::make_unique<AgentController>(c);
        },
        "aislebench.Env"});
 }
@@ -138,8 +169,10 @@ void EpisodeStepper::finish() {
 bool EpisodeStepper::reset(const ScenarioSet& set, int config, int episode) {
   if (config < 0 || config >= static_cast<int>(set.configs.size()))
     throw std::out_of_range("no configuration " + std::to_string(config));
-  if (set.configs[config].program.name != kAgentProgram)
-    throw std::invalid_argument(std::string("the scenario's program.name must be ") +
+  if (set.configs[config].program.name != kAgentProgram &&
+      set.configs[config].control.controller != kAgentProgram)
+    throw std::invalid_argument(std::string("the scenario's program.name or control.controller "
+                                            "must be ") +
                                 kAgentProgram);
   finish();
   {

@@ -18,15 +18,22 @@
 #include "core/io/commands.hpp"
 #include "core/io/readings.hpp"
 #include "core/robot/components.hpp"
+#include "core/robot/controller.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ab {
 
-// The robot program name the agent is registered under (program.name).
+// The name the agent is registered under: as the whole robot program (program.name), or as the
+// built-in stack's controller (control.controller), when the stack keeps its mission, planner
+// and arm and the agent only drives.
 inline constexpr const char* kAgentProgram = "env_agent";
 
 struct AgentObservation {
   double t_s = 0.0;
+  // As the controller: the controller's input (pose belief, route segment, measured wheel
+  // speeds); the sensor fields below stay empty then, and the truth counters 0.
+  std::optional<ControlInput> control;
+  bool new_segment = false;  // the route moved on to a new segment since the last step
   EncoderReading encoders;
   CompassReading compass;
   std::vector<double> lidar_ranges_m;  // the newest complete sweep (empty before the first)
@@ -39,8 +46,8 @@ struct AgentObservation {
 
 class EpisodeStepper {
  public:
-  // Registers the agent program (kAgentProgram) in `components`; scenarios loaded against them
-  // with program.name = kAgentProgram are stepped by this stepper. One stepper per registry.
+  // Registers the agent (kAgentProgram) as a program and as a controller in `components`;
+  // scenarios loaded against them that name it are stepped by this stepper. One per registry.
   explicit EpisodeStepper(Components& components);
   ~EpisodeStepper();  // ends a running episode (its row is dropped)
   EpisodeStepper(const EpisodeStepper&) = delete;

@@ -1,5 +1,6 @@
-// The stepped episode for aislebench.Env: a registry with the agent program, the scenario loaded
-// with program.name = the agent, and reset/step with the GIL released while the episode runs.
+// The stepped episode for aislebench.Env: a registry with the agent, the scenario loaded with
+// it named (program.name or control.controller = env_agent, among `sets`), and reset/step with
+// the GIL released while the episode runs.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -20,7 +21,6 @@ struct Stepped {
           std::optional<std::uint64_t> seed)
       : registry(std::move(r)),
         stepper(std::make_unique<EpisodeStepper>(registry.plugins->mutableComponents())) {
-    sets.push_back(std::string("program.name=") + kAgentProgram);
     loaded = std::make_unique<LoadedSet>(loadSet(registry, path, sets, seed, std::nullopt));
   }
   ~Stepped() {
@@ -34,6 +34,18 @@ struct Stepped {
 
 py::dict observationOf(const AgentObservation& o) {
   py::dict d;
+  if (o.control) {  // the agent as the stack's controller: its input
+    const ControlInput& c = *o.control;
+    d["pose"] = py::array_t<double>(3, std::array{c.pose.x_m, c.pose.y_m, c.pose.yaw_rad}.data());
+    d["segment"] = py::array_t<double>(
+        4, std::array{c.segment_start.x_m, c.segment_start.y_m, c.target.x_m, c.target.y_m}.data());
+    d["stop_at_target"] = c.stop_at_target;
+    d["measured_rad_s"] =
+        py::array_t<double>(2, std::array{c.measured.left_rad_s, c.measured.right_rad_s}.data());
+    d["dt_s"] = c.dt_s;
+    d["new_segment"] = o.new_segment;
+    return d;
+  }
   d["t_s"] = o.t_s;
   d["wheel_angles_rad"] =
       py::array_t<double>(2, std::array{o.encoders.left_rad, o.encoders.right_rad}.data());

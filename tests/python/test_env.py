@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import aislebench
+from conftest import SEED_BEARING
 
 
 @pytest.fixture()
@@ -60,3 +61,49 @@ def test_the_row_seed_is_the_batch_episode_seed(env, short_waypoints):
     info = play(env, 1, [0.0, 0.0])[4]
     batch = aislebench.run(short_waypoints, episodes=2, jobs=1, set={"sim.max_time_s": 3})
     assert info["row"]["seed"] == batch[1]["seed"]
+
+
+def seed_bearing_policy():
+    """The reference project's bearing controller with its matching fix, as a policy over the
+    controller agent's observation (the reference scenario's settings)."""
+    from seed_bearing import angle_check  # examples/python, on the path below
+    state = {"driving": False}
+
+    def act(o):
+        if o["new_segment"][0]:
+            state["driving"] = False
+        x, y, yaw = o["pose"]
+        e = angle_check(math.atan2(o["segment"][3] - y, o["segment"][2] - x) - yaw)
+        if abs(e) < 0.05:
+            state["driving"] = True
+        if abs(e) > 0.05:  # the scenario's bearing_retry_rad
+            state["driving"] = False
+        if not state["driving"]:
+            return (-2.0, 2.0) if e > 0.0 else (2.0, -2.0)
+        left, right = (max(0.0, m) for m in o["measured_rad_s"])
+        if abs(left - right) <= 0.5:
+            return (5.0, 5.0)
+        matched = min(5.0, min(left, right) + 0.1)
+        return (matched, 5.0) if left > right else (5.0, matched)
+    return act
+
+
+def test_a_controller_agent_replays_the_batch_row(short_waypoints, monkeypatch):
+    monkeypatch.syspath_prepend(str(SEED_BEARING.parent))
+    env = aislebench.Env(short_waypoints, agent="controller")
+    assert set(env.observation_space.spaces) >= {"pose", "segment", "measured_rad_s"}
+    act = seed_bearing_policy()
+    obs, info = env.reset(seed=1)
+    total = 0.0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(act(obs))
+        total += reward
+        if terminated or truncated:
+            break
+    assert terminated and info["status"] == "ok"
+    row = info["row"]
+    batch = aislebench.run(short_waypoints, episodes=2, jobs=1)[1]
+    assert row.keys() == batch.keys()
+    assert all(row[k] == batch[k] or (row[k] != row[k] and batch[k] != batch[k]) for k in row)
+    assert total == pytest.approx(10 * row["blocks_collected"] - row["collisions"] -
+                                  0.01 * row["sim_time_s"])
