@@ -2,7 +2,8 @@
 the built-in bearing controller and with its Python port (examples/python/seed_bearing.py,
 byte-identical rows), in this process with jobs=1, then the Python one with jobs=2 (two worker
 processes). Prints wall seconds, episodes per second, and the Python controller's overhead per
-control step (the time difference over the control steps both ran).
+control step (the time difference over the control steps both ran), and what one step of
+aislebench.Env costs.
 
     PYTHONPATH=build/python python3 bench/bench_python.py [EPISODES]   (default 24)
 """
@@ -48,6 +49,14 @@ def main():
           f"(wall), {(cpu_py1 - cpu_cpp) / steps * 1e6:.2f} us (CPU)")
     print(f"CPU seconds:                  built-in jobs=1 {cpu_cpp:.2f}, Python jobs=1 "
           f"{cpu_py1:.2f}, Python jobs=2 {cpu_py2:.2f} (both processes)")
+    env = aislebench.Env("seed-waypoints")
+    env.reset(seed=0)
+    start, cpu = time.perf_counter(), cpu_s()
+    for _ in range(5000):
+        env.step((3.0, 3.2))
+    wall, cpu = time.perf_counter() - start, cpu_s() - cpu
+    print(f"aislebench.Env (program agent): {wall / 5000 * 1e6:7.1f} us per step (wall), "
+          f"{cpu / 5000 * 1e6:.1f} us (CPU), physics included")
     print(f"load average while measuring: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
 
 
