@@ -80,7 +80,13 @@ def _in_processes(loaded, recipe, registrations, jobs: int):
     context = multiprocessing.get_context("spawn")  # fork would copy the parent's TBB threads
     with concurrent.futures.ProcessPoolExecutor(max_workers=jobs - 1, mp_context=context) as pool:
         def remote(chunk):
-            return pool.submit(_worker_rows, recipe, registrations, chunk).result()
+            try:
+                return pool.submit(_worker_rows, recipe, registrations, chunk).result()
+            except concurrent.futures.process.BrokenProcessPool as e:
+                raise RuntimeError(
+                    "a worker process died: it could not import a component class (define "
+                    "components at module level of a module the workers can import, or load "
+                    "them from a .py plugin file), or a component crashed it") from e
 
         threads = [threading.Thread(target=drain, args=(remote,)) for _ in range(jobs - 1)]
         for t in threads:

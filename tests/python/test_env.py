@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 import aislebench
-from conftest import SEED_BEARING
 
 
 @pytest.fixture()
@@ -65,8 +64,13 @@ def test_the_row_seed_is_the_batch_episode_seed(env, short_waypoints):
 
 def seed_bearing_policy():
     """The reference project's bearing controller with its matching fix, as a policy over the
-    controller agent's observation (the reference scenario's settings)."""
-    from seed_bearing import angle_check  # examples/python, on the path below
+    controller agent's observation (the reference scenario's settings). Written out here:
+    importing examples/python/seed_bearing.py as a module would register its controller in
+    this process for every later run."""
+    def angle_check(a):
+        a = math.remainder(a, 2.0 * math.pi)
+        return a + 2.0 * math.pi if a <= -math.pi else a
+
     state = {"driving": False}
 
     def act(o):
@@ -88,8 +92,7 @@ def seed_bearing_policy():
     return act
 
 
-def test_a_controller_agent_replays_the_batch_row(short_waypoints, monkeypatch):
-    monkeypatch.syspath_prepend(str(SEED_BEARING.parent))
+def test_a_controller_agent_replays_the_batch_row(short_waypoints):
     env = aislebench.Env(short_waypoints, agent="controller")
     assert set(env.observation_space.spaces) >= {"pose", "segment", "measured_rad_s"}
     act = seed_bearing_policy()
