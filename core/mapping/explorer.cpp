@@ -69,10 +69,18 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
               field_);
   const PathField& field = field_;
   const Eigen::Vector2d robot(pose.x_m, pose.y_m);
+  // Within min_goal_distance_m of the robot or an earlier goal. The squared distance decides
+  // unless it lies within rounding of the limit's square; there the distance itself does.
+  const double lim = params_.min_goal_distance_m, lim2_lo = lim * lim * (1.0 - 1e-9),
+               lim2_hi = lim * lim * (1.0 + 1e-9);
+  const auto near = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    const double d2 = (p - q).squaredNorm();
+    return d2 < lim2_lo || (d2 <= lim2_hi && (p - q).norm() < lim);
+  };
   auto skipped = [&](const Eigen::Vector2d& p) {
-    if ((p - robot).norm() < params_.min_goal_distance_m) return true;
+    if (near(p, robot)) return true;
     for (const Eigen::Vector2d& e : earlier_goals_)
-      if ((p - e).norm() < params_.min_goal_distance_m) return true;
+      if (near(p, e)) return true;
     return false;
   };
 
@@ -101,12 +109,13 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
         candidate_[i] = 1;  // each cell is judged once per cluster
         judged_.push_back(i);
         const Eigen::Vector2d p(g.centerX(ix), g.centerY(iy));
-        if (skipped(p)) continue;
         const double d = (p - c.centroid_m).norm();
-        if (d < nearest || (d == nearest && static_cast<std::int64_t>(i) < cell)) {
-          nearest = d;
-          cell = static_cast<std::int64_t>(i);
-        }
+        // Only a cell that would become the nearest is tested for a skipped goal: the same
+        // choice as testing every cell, without a pass over the earlier goals for each.
+        if (!(d < nearest || (d == nearest && static_cast<std::int64_t>(i) < cell))) continue;
+        if (skipped(p)) continue;
+        nearest = d;
+        cell = static_cast<std::int64_t>(i);
       }
     }
     // Clearing only the judged cells: a full clear per cluster cost O(cells).

@@ -200,13 +200,40 @@ double LikelihoodField::distance_m(double x_m, double y_m) const {
 }
 
 BinaryGrid inflate(const BinaryGrid& map, double radius_m) {
+  const GridGeometry& g = map.geometry;
   BinaryGrid out;
-  out.geometry = map.geometry;
-  out.occupied.resize(map.occupied.size());
-  const cv::Mat d = cellDistances(map, true);
-  const float* p = d.ptr<float>();
-  const double r_cells = radius_m / map.geometry.resolution_m;
-  for (std::size_t i = 0; i < out.occupied.size(); ++i) out.occupied[i] = p[i] <= r_cells ? 1 : 0;
+  out.geometry = g;
+  out.occupied.assign(map.occupied.size(), 0);
+  const double r_cells = radius_m / g.resolution_m;
+  if (!(r_cells >= 0.0) || g.cells() == 0) return out;  // no distance is within a negative radius
+  // A cell is within r_cells of an obstacle cell exactly when an obstacle cell lies at one of
+  // the offsets whose distance is within r_cells: dilation by that disk is the threshold of the
+  // distance transform (the distance of a pixel to its nearest obstacle is the least over the
+  // obstacles, and the threshold is monotonic), at a quarter of its cost for the exploration
+  // radii. The disk's distances come from the transform itself (of one obstacle pixel), so
+  // rounding at its rim is the transform's. Wide disks cost more than the transform: those
+  // threshold it.
+  const int k = static_cast<int>(std::floor(r_cells)) + 1;
+  constexpr int kMaxDiskRadius_cells = 24;
+  if (k > kMaxDiskRadius_cells) {
+    const cv::Mat d = cellDistances(map, true);
+    const float* p = d.ptr<float>();
+    for (std::size_t i = 0; i < out.occupied.size(); ++i) out.occupied[i] = p[i] <= r_cells ? 1 : 0;
+    return out;
+  }
+  cv::Mat point(2 * k + 1, 2 * k + 1, CV_8U, cv::Scalar(255));
+  point.at<std::uint8_t>(k, k) = 0;
+  cv::Mat point_distance;
+  cv::distanceTransform(point, point_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::Mat disk(2 * k + 1, 2 * k + 1, CV_8U);
+  for (int y = 0; y <= 2 * k; ++y)
+    for (int x = 0; x <= 2 * k; ++x)
+      disk.at<std::uint8_t>(y, x) = point_distance.at<float>(y, x) <= r_cells ? 1 : 0;
+  cv::Mat src(g.height, g.width, CV_8U);
+  for (std::size_t i = 0; i < g.cells(); ++i) src.data[i] = map.occupied[i] != 0 ? 1 : 0;
+  // Off-grid cells are no obstacles (dilate's default border, as for the transform).
+  cv::Mat dst(g.height, g.width, CV_8U, out.occupied.data());
+  cv::dilate(src, dst, disk);
   return out;
 }
 

@@ -70,7 +70,7 @@ class LikelihoodField {
 };
 
 // Inflates obstacles: a cell becomes an obstacle when its centre lies within radius_m of the
-// centre of an obstacle cell (same distance transform).
+// centre of an obstacle cell (exact Euclidean distances, as cv::distanceTransform gives them).
 BinaryGrid inflate(const BinaryGrid& map, double radius_m);
 
 }  // namespace ab
