@@ -13,6 +13,14 @@
 
 namespace ab {
 
+// Each beam's direction in the sensor frame (cos and sin of angle_min + k * increment), kept
+// while the sweeps have the same beams.
+struct BeamDirections {
+  double angle_min_rad = 0.0, angle_increment_rad = 0.0;
+  std::vector<double> cos, sin;
+  const BeamDirections& of(const LidarScan& scan);  // remade when the beams differ
+};
+
 class OccupancyGrid {
  public:
   OccupancyGrid(const GridGeometry& geometry, const MappingParams& params);
@@ -52,6 +60,7 @@ class OccupancyGrid {
   std::vector<double> value_;
   std::vector<std::uint8_t> observed_;
   std::uint64_t cells_touched_ = 0;
+  BeamDirections beams_;
 };
 
 }  // namespace ab
