@@ -15,6 +15,7 @@
 #include <exception>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -158,8 +159,11 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
   std::atomic<std::size_t> done{plan.size() - todo.size()};
   std::atomic<std::size_t> skipped{0};
   if (!todo.empty()) {
-    // One set of worker resources (the camera's GL context) per thread of the arena.
-    tbb::enumerable_thread_specific<WorkerResources> resources;
+    // One set of worker resources (the camera's GL context) per thread of the arena; the reach
+    // analyses once per batch.
+    const auto reach = std::make_shared<ReachCache>();
+    tbb::enumerable_thread_specific<WorkerResources> resources(
+        [reach] { return WorkerResources(reach); });
     tbb::task_arena arena(jobs);
     // Row k of `todo`. Everything it touches is released on `done` at its end, for the caller
     // to acquire once parallel_for returns.
