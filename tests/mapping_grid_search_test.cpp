@@ -111,6 +111,45 @@ TEST(MappingGridSearch, MatchesTheBinaryHeapOnRandomGridsWithReusedBuffers) {
   }
 }
 
+TEST(MappingGridSearch, ReachAndTheSearchToTheNearestTargetAgreeWithTheFullSearch) {
+  Rng rng(77);
+  GridDijkstra search;
+  PathField full, part;
+  std::vector<std::uint8_t> reached;
+  for (int t = 0; t < 60; ++t) {
+    const int w = 2 + static_cast<int>(rng.below(50)), h = 2 + static_cast<int>(rng.below(40));
+    BinaryGrid g = openGrid(w, h, t % 2 == 0 ? 1.0 : 0.05);
+    const double density = t % 5 == 0 ? 0.0 : 0.45 * rng.uniform01();
+    for (auto& c : g.occupied) c = rng.uniform01() < density ? 1 : 0;
+    const int sx = static_cast<int>(rng.below(w)), sy = static_cast<int>(rng.below(h));
+    search.run(g, sx, sy, full);
+    // Reachability: exactly the cells with a finite distance (the source too, blocked or not).
+    search.reach(g, sx, sy, reached);
+    for (std::size_t i = 0; i < g.geometry.cells(); ++i)
+      ASSERT_EQ(reached[i] != 0, full.reachable(i)) << "grid " << t << " cell " << i;
+    // A few random targets (some unreachable, some none at all).
+    std::vector<std::uint8_t> target(g.geometry.cells(), 0);
+    const int n = static_cast<int>(rng.below(4));
+    double want = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = rng.below(g.geometry.cells());
+      target[i] = 1;
+      want = std::min(want, full.distance_m[i]);
+    }
+    const double got = search.runToNearest(g, sx, sy, target, part);
+    EXPECT_EQ(got, want) << "grid " << t;
+    for (std::size_t i = 0; i < g.geometry.cells(); ++i) {
+      if (full.distance_m[i] <= want) {
+        // Settled: the full search's distance and parent.
+        ASSERT_EQ(part.distance_m[i], full.distance_m[i]) << "grid " << t << " cell " << i;
+        ASSERT_EQ(part.parent[i], full.parent[i]) << "grid " << t << " cell " << i;
+      } else {
+        ASSERT_GT(part.distance_m[i], want) << "grid " << t << " cell " << i;
+      }
+    }
+  }
+}
+
 std::vector<std::size_t> gridWalk(const GridGeometry& g, double x0, double y0, double x1,
                                   double y1) {
   std::vector<std::size_t> cells;

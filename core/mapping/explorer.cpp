@@ -65,8 +65,9 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
     out.done = true;
     return out;
   }
-  search_.run(blocked, static_cast<int>(start % g.width), static_cast<int>(start / g.width),
-              field_);
+  const int sx = static_cast<int>(start % g.width), sy = static_cast<int>(start / g.width);
+  // Reachability first (a flood fill, cheaper than path distances): it picks the candidates.
+  search_.reach(blocked, sx, sy, reached_);
   const PathField& field = field_;
   const Eigen::Vector2d robot(pose.x_m, pose.y_m);
   // Within min_goal_distance_m of the robot or an earlier goal. The squared distance decides
@@ -85,7 +86,6 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
   };
 
   std::int64_t goal = -1;
-  double best = -std::numeric_limits<double>::infinity();
   // A cluster's candidate goals: reachable cells within the inflation radius plus two cells of
   // one of its cells (the frontier itself borders unknown space, so it is never reachable).
   const int reach_cells = radius_cells + 2;
@@ -96,6 +96,7 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
       if (dx * dx + dy * dy <= reach_cells * reach_cells) disk.emplace_back(dx, dy);
   // All zero between calls (each cluster clears what it set); sized on the first call.
   if (candidate_.size() != g.cells()) candidate_.assign(g.cells(), 0);
+  chosen_.clear();
   for (const FrontierCluster& c : clusters) {
     std::int64_t cell = -1;
     double nearest = std::numeric_limits<double>::infinity();
@@ -105,7 +106,7 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
         const int ix = fx + dx, iy = fy + dy;
         if (!g.contains(ix, iy)) continue;
         const std::size_t i = g.index(ix, iy);
-        if (candidate_[i] || !field.reachable(i)) continue;
+        if (candidate_[i] || !reached_[i]) continue;
         candidate_[i] = 1;  // each cell is judged once per cluster
         judged_.push_back(i);
         const Eigen::Vector2d p(g.centerX(ix), g.centerY(iy));
@@ -121,7 +122,20 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
     // Clearing only the judged cells: a full clear per cluster cost O(cells).
     for (std::size_t i : judged_) candidate_[i] = 0;
     judged_.clear();
-    if (cell < 0) continue;
+    if (cell >= 0) chosen_.push_back(cell);
+  }
+  // Path distances: nearest frontier needs them only up to the nearest chosen cell (every
+  // farther cell scores lower); the other strategies everywhere.
+  if (params_.strategy == ExplorationKind::NearestFrontier) {
+    if (target_.size() != g.cells()) target_.assign(g.cells(), 0);
+    for (std::int64_t c : chosen_) target_[static_cast<std::size_t>(c)] = 1;
+    search_.runToNearest(blocked, sx, sy, target_, field_);
+    for (std::int64_t c : chosen_) target_[static_cast<std::size_t>(c)] = 0;
+  } else {
+    search_.run(blocked, sx, sy, field_);
+  }
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::int64_t cell : chosen_) {
     const double path_m = field.distance_m[static_cast<std::size_t>(cell)];
     double score = -path_m;
     if (params_.strategy == ExplorationKind::InformationGain) {
@@ -144,7 +158,7 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
     const double y = rng_.uniform(g.origin_y_m, g.origin_y_m + g.height * g.resolution_m);
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < g.cells(); ++i) {
-      if (!field.reachable(i) || skipped(centre(g, i))) continue;
+      if (!reached_[i] || skipped(centre(g, i))) continue;
       const double d = (centre(g, i) - Eigen::Vector2d(x, y)).squaredNorm();
       if (d < nearest) {
         nearest = d;

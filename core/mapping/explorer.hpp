@@ -54,6 +54,9 @@ class Explorer {
   PathField field_;
   std::vector<std::uint8_t> candidate_;  // cells judged for the current cluster
   std::vector<std::size_t> judged_;      // their indices, to clear candidate_
+  std::vector<std::uint8_t> reached_;    // the cells reachable from the robot's
+  std::vector<std::int64_t> chosen_;     // each cluster's goal cell, in cluster order
+  std::vector<std::uint8_t> target_;     // chosen_ as a mask (all zero between calls)
 };
 
 }  // namespace ab

@@ -36,11 +36,16 @@ void GridDijkstra::Fifo::take(double d, std::vector<Open>& out) {
 // tied at that distance are sorted by index. Expanding them pushes only larger distances, so the
 // pop order, and hence every distance and parent, is the binary heap's.
 void GridDijkstra::run(const BinaryGrid& blocked, int sx, int sy, PathField& f) {
+  search(blocked, sx, sy, nullptr, f);
+}
+
+double GridDijkstra::runToNearest(const BinaryGrid& blocked, int sx, int sy,
+                                  const std::vector<std::uint8_t>& target, PathField& f) {
+  return search(blocked, sx, sy, target.data(), f);
+}
+
+void GridDijkstra::pad(const BinaryGrid& blocked) {
   const GridGeometry& g = blocked.geometry;
-  f.geometry = g;
-  f.distance_m.assign(g.cells(), std::numeric_limits<double>::infinity());
-  f.parent.assign(g.cells(), -1);
-  if (!g.contains(sx, sy)) return;
   const std::ptrdiff_t w = g.width, pw = w + 2;
   padded_.assign(static_cast<std::size_t>(pw) * (g.height + 2), 1);
   for (int iy = 0; iy < g.height; ++iy) {
@@ -48,6 +53,52 @@ void GridDijkstra::run(const BinaryGrid& blocked, int sx, int sy, PathField& f) 
     std::uint8_t* out = padded_.data() + (iy + 1) * pw + 1;
     for (std::ptrdiff_t ix = 0; ix < w; ++ix) out[ix] = row[ix] != 0 ? 1 : 0;
   }
+}
+
+void GridDijkstra::reach(const BinaryGrid& blocked, int sx, int sy,
+                         std::vector<std::uint8_t>& out) {
+  const GridGeometry& g = blocked.geometry;
+  out.assign(g.cells(), 0);
+  if (!g.contains(sx, sy)) return;
+  pad(blocked);
+  const std::ptrdiff_t w = g.width, pw = w + 2;
+  const auto s = static_cast<std::uint32_t>(g.index(sx, sy));
+  out[s] = 1;  // the source counts as reached even when it is blocked, as for run()
+  flood_.clear();
+  flood_.push_back({s, static_cast<std::uint32_t>((sy + 1) * pw + sx + 1)});
+  while (!flood_.empty()) {
+    const Cell top = flood_.back();
+    flood_.pop_back();
+    const std::uint8_t* b = padded_.data() + top.pi;
+    const auto visit = [&](std::ptrdiff_t dj, std::ptrdiff_t dpj) {
+      const std::size_t j = top.i + dj;
+      if (out[j]) return;
+      out[j] = 1;
+      flood_.push_back({static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(top.pi + dpj)});
+    };
+    // run()'s moves: a diagonal step needs its two side cells free.
+    const bool down = !b[-pw], up = !b[pw], left = !b[-1], right = !b[1];
+    if (down && left && !b[-pw - 1]) visit(-w - 1, -pw - 1);
+    if (down) visit(-w, -pw);
+    if (down && right && !b[-pw + 1]) visit(-w + 1, -pw + 1);
+    if (left) visit(-1, -1);
+    if (right) visit(1, 1);
+    if (up && left && !b[pw - 1]) visit(w - 1, pw - 1);
+    if (up) visit(w, pw);
+    if (up && right && !b[pw + 1]) visit(w + 1, pw + 1);
+  }
+}
+
+double GridDijkstra::search(const BinaryGrid& blocked, int sx, int sy, const std::uint8_t* target,
+                            PathField& f) {
+  const GridGeometry& g = blocked.geometry;
+  f.geometry = g;
+  f.distance_m.assign(g.cells(), std::numeric_limits<double>::infinity());
+  f.parent.assign(g.cells(), -1);
+  double nearest = std::numeric_limits<double>::infinity();
+  if (!g.contains(sx, sy)) return nearest;
+  const std::ptrdiff_t w = g.width, pw = w + 2;
+  pad(blocked);
   straight_.items.clear();
   straight_.head = 0;
   diagonal_.items.clear();
@@ -63,6 +114,8 @@ void GridDijkstra::run(const BinaryGrid& blocked, int sx, int sy, PathField& f) 
                      : diagonal_.empty() ? straight_.items[straight_.head].d
                                          : std::min(straight_.items[straight_.head].d,
                                                     diagonal_.items[diagonal_.head].d);
+    // Every target at the nearest target's distance is settled: the rest are farther.
+    if (d > nearest) break;
     ties_.clear();
     straight_.take(d, ties_);
     diagonal_.take(d, ties_);
@@ -70,6 +123,7 @@ void GridDijkstra::run(const BinaryGrid& blocked, int sx, int sy, PathField& f) 
       std::sort(ties_.begin(), ties_.end(), [](const Open& a, const Open& b) { return a.i < b.i; });
     for (const Open& top : ties_) {
       if (d > dist[top.i]) continue;  // a stale entry: the cell was reached shorter since
+      if (target && target[top.i]) nearest = d;
       const std::uint8_t* b = padded_.data() + top.pi;
       const auto relax = [&](std::ptrdiff_t dj, std::ptrdiff_t dpj, bool diag) {
         const std::size_t j = top.i + dj;
@@ -93,6 +147,7 @@ void GridDijkstra::run(const BinaryGrid& blocked, int sx, int sy, PathField& f) 
       if (up && right && !b[pw + 1]) relax(w + 1, pw + 1, true);
     }
   }
+  return nearest;
 }
 
 std::vector<Eigen::Vector2d> extractPath(const PathField& field, std::size_t goal) {

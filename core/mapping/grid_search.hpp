@@ -31,6 +31,14 @@ PathField gridDijkstra(const BinaryGrid& blocked, int sx, int sy);
 class GridDijkstra {
  public:
   void run(const BinaryGrid& blocked, int sx, int sy, PathField& out);
+  // run() stopped once the nearest cell with target[i] != 0 is settled, with every other target
+  // at the same distance: those cells' distances and parents, and those of every cell nearer,
+  // are run()'s; the rest read run()'s value or more (+inf when not reached yet). Returns the
+  // least target distance (+inf when no target is reachable).
+  double runToNearest(const BinaryGrid& blocked, int sx, int sy,
+                      const std::vector<std::uint8_t>& target, PathField& out);
+  // The cells run() reaches (1) and the others (0), by a flood fill over the same moves.
+  void reach(const BinaryGrid& blocked, int sx, int sy, std::vector<std::uint8_t>& out);
 
  private:
   struct Open {
@@ -53,6 +61,14 @@ class GridDijkstra {
   std::vector<std::uint8_t> padded_;
   Fifo straight_, diagonal_;
   std::vector<Open> ties_;  // the entries at the least open distance
+  struct Cell {
+    std::uint32_t i, pi;  // as in Open
+  };
+  std::vector<Cell> flood_;  // reach()'s stack
+
+  void pad(const BinaryGrid& blocked);  // fills padded_
+  double search(const BinaryGrid& blocked, int sx, int sy, const std::uint8_t* target,
+                PathField& f);
 };
 
 // Cell centres from the source to cell `goal` (empty when unreachable).
