@@ -23,6 +23,7 @@
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/rng/random_streams.hpp"
 #include "core/rng/rng.hpp"
+#include "core/robot/components.hpp"
 #include "core/robot/robot_program.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/stack/robot_stack.hpp"
@@ -133,8 +134,8 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
       setup.robot.camera.enabled
           ? &resources.renderer(setup.robot.camera.width_px, setup.robot.camera.height_px)
           : nullptr;
-  EpisodeWorld world(scenario, setup, arm, armHoldCommand(scenario.arm, scenario.mission.strategy),
-                     renderer);
+  const ArmHold hold = makeMission(scenario.mission, *scenario.components)->protocol().hold;
+  EpisodeWorld world(scenario, setup, arm, armHoldCommand(scenario.arm, hold), renderer);
   const RobotKnowledge knowledge = robotKnowledge(scenario);
   const RandomStreams random(setup.seed);
   const Components& components = *scenario.components;
