@@ -10,9 +10,21 @@ namespace ab {
 std::vector<std::uint8_t> frontierMask(const CellMap& map) {
   const GridGeometry& g = map.geometry;
   std::vector<std::uint8_t> mask(g.cells(), 0);
+  const std::ptrdiff_t w = g.width;
   for (int iy = 0; iy < g.height; ++iy) {
+    const Cell* row = map.cells.data() + iy * w;
+    const bool inner_row = iy > 0 && iy + 1 < g.height;
     for (int ix = 0; ix < g.width; ++ix) {
-      if (map.cells[g.index(ix, iy)] != Cell::Free) continue;
+      if (row[ix] != Cell::Free) continue;
+      if (inner_row && ix > 0 && ix + 1 < g.width) {
+        // All four neighbours on the grid: read them directly.
+        const Cell* c = row + ix;
+        mask[g.index(ix, iy)] = c[1] == Cell::Unknown || c[-1] == Cell::Unknown ||
+                                        c[w] == Cell::Unknown || c[-w] == Cell::Unknown
+                                    ? 1
+                                    : 0;
+        continue;
+      }
       // Off-grid neighbours read Occupied, so the grid's border is never a frontier.
       const bool next_to_unknown =
           map.at(ix + 1, iy) == Cell::Unknown || map.at(ix - 1, iy) == Cell::Unknown ||
