@@ -33,6 +33,8 @@ double obstacleDistance(const BinaryGrid& obstacles, const Eigen::Vector2d& p_m)
         if (!g.contains(ix, iy) || obstacles.occupied[g.index(ix, iy)] == 0) continue;
         const double dx = std::max({ix - u, 0.0, u - (ix + 1)});
         const double dy = std::max({iy - v, 0.0, v - (iy + 1)});
+        // hypot only where it can lower `best`: a square clearly above best's is farther.
+        if (dx * dx + dy * dy > best * best * (1.0 + 1e-9)) continue;
         best = std::min(best, std::hypot(dx, dy));
       }
     }

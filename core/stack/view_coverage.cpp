@@ -57,7 +57,10 @@ ViewCoverage::ViewRay ViewCoverage::viewFrom(const Pose2& base, double pan_rad) 
 
 bool ViewCoverage::inView(const ViewRay& ray, const StripCell& cell) const {
   const Eigen::Vector2d v = cell.center_m - ray.cam;
-  const double d = v.norm();
+  // Most cells are far out of range: a square clearly above the range's says so without a root.
+  const double d2 = v.squaredNorm();
+  if (d2 > range_m_ * range_m_ * (1.0 + 1e-9)) return false;
+  const double d = std::sqrt(d2);
   return !(d > range_m_ || d < 1e-9 || v.dot(cell.normal) >= 0.0) &&
          !(v.dot(ray.axis) < ray.cos_half * d);
 }
