@@ -41,12 +41,16 @@ pybind11_add_module(_aislebench MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/extension
 target_link_libraries(_aislebench PRIVATE ab_python_bindings)
 set_target_properties(_aislebench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ab_python_dir})
 
-# The pure-Python package, copied beside the extension on every build.
+# The pure-Python package, copied beside the extension when one of its files changed (a stamp
+# file, so that an up-to-date build has no work to do).
 file(GLOB ab_python_package CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aislebench/*.py)
-add_custom_target(ab_python_package ALL
+set(ab_python_stamp ${CMAKE_CURRENT_BINARY_DIR}/python_package.stamp)
+add_custom_command(OUTPUT ${ab_python_stamp}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${ab_python_dir}/aislebench
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ab_python_package} ${ab_python_dir}/aislebench/
+  COMMAND ${CMAKE_COMMAND} -E touch ${ab_python_stamp}
   DEPENDS ${ab_python_package} COMMENT "aislebench Python package -> ${ab_python_dir}")
+add_custom_target(ab_python_package ALL DEPENDS ${ab_python_stamp})
 add_dependencies(_aislebench ab_python_package)
 # scripts/test runs pytest with the interpreter the module was built for.
 file(WRITE ${ab_python_dir}/interpreter "${Python_EXECUTABLE}\n")
