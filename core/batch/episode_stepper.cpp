@@ -183,8 +183,9 @@ bool EpisodeStepper::reset(const ScenarioSet& set, int config, int episode) {
   }
   row_.reset();
   std::shared_ptr<Channel> c = channel_;
-  const Scenario& scenario = set.configs[config];
-  episode_ = std::thread([c, &scenario, config, episode] {
+  // The episode's thread owns a copy of its scenario: the caller's set may be gone before a
+  // cancelled episode has unwound (found by ASan: a reset, then the set destroyed first).
+  episode_ = std::thread([c, scenario = set.configs[config], config, episode] {
     EpisodeOutput out = runEpisode(scenario, config, episode, false);
     std::lock_guard lock(c->mutex);
     c->row = std::move(out.row);
