@@ -2,8 +2,8 @@
 // was then, the route or plans, the lidar sweep, the true and believed paths so far, the robot,
 // the true blocks (grey once in the basket), the blocks the camera has mapped, and a header with
 // time, grasp state, arm, basket count and collisions; with the head-camera frames kept
-// (TraceOptions), the robot's newest camera frame as an inset. `aislebench replay` encodes these as a
-// video; the HTML report draws the same layers in the browser.
+// (TraceOptions), the robot's newest camera frame as an inset. `aislebench replay` encodes these
+// as a video; the HTML report draws the same layers in the browser.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -79,10 +79,12 @@ void validateScenario(const Scenario& s, const ParseState& state) {
     fail("robot.sensors.camera.enabled", "must be true" + need);
   if (protocol.needs_lidar_map && !s.robot.lidar.enabled)
     fail("robot.sensors.lidar.enabled", "must be true" + need);
-  if (protocol.needs_lidar_map && !s.mapping.enabled) fail("mapping.enabled", "must be true" + need);
+  if (protocol.needs_lidar_map && !s.mapping.enabled)
+    fail("mapping.enabled", "must be true" + need);
   if (protocol.needs_ik_arm && s.arm.strategy != ArmStrategy::Ik)
     fail("arm.strategy", "must be ik" + need);
-  if (protocol.runs < 1) fail("mission.strategy", "mission '" + s.mission.strategy + "' has no runs");
+  if (protocol.runs < 1)
+    fail("mission.strategy", "mission '" + s.mission.strategy + "' has no runs");
 
   // Plan queries need no camera, arm or map, only room for goals that far apart.
   if (protocol.planner_study) {
@@ -114,8 +116,7 @@ void resolveComponents(Scenario& s, const ParseState& state) {
                                const std::string& name_key, const std::string& name,
                                const std::string& params_key, ComponentParams& params) {
     const auto* entry = table.find(name);
-    if (!entry)
-      fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names());
+    if (!entry) fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names());
     const auto [param, problem] = checkParams(entry->params, params.values());
     if (!problem.empty())
       fail(params_key + "." + param, problem + " (" + kind + " '" + entry->name + "')");
@@ -123,8 +124,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
   };
   resolve(s.components->missions, "mission", "mission.strategy", s.mission.strategy,
           "mission.params", s.mission.params);
-  resolve(s.components->programs, "robot program", "program.name", s.program.name,
-          "program.params", s.program.params);
+  resolve(s.components->programs, "robot program", "program.name", s.program.name, "program.params",
+          s.program.params);
   resolve(s.components->controllers, "controller", "control.controller", s.control.controller,
           "control.params", s.control.params);
   resolve(s.components->planners, "planner", "planner.name", s.planner.name, "planner.params",
