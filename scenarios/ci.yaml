@@ -9,13 +9,16 @@ seed: 1
 # `check`'s relative bounds against results/baseline.csv could never fail.
 episodes: 12
 
-# The wheel lag at which the reference project's literal route is driven without touching a shelf
-# (left 0.6 s, right 0.1 s): with the store's default 0.9 s the bearing controller hits the shelves
-# about 18 times an episode on it, and CI would measure the collisions' chaos, not the stack.
+# The wheel lag at which the reference project's literal route is driven without touching a shelf:
+# the left wheel's lag six times the right's, but both motors with the whole acceleration. With the
+# store's weak left motor (a sixth of the acceleration while speeding up) the bearing controller
+# hits the shelves about 29 times an episode on this route, and CI would measure the collisions'
+# chaos, not the stack.
 robot:
   wheels:
     tau_left_s: 0.6
     tau_right_s: 0.1
+    accel_share_left: 1.0
 
 # The reference project's stack: turn-then-drive bearing controller, preset grasps, the 900 s
 # watchdog.

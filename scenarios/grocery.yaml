@@ -236,17 +236,19 @@ robot:
     max_wheel_speed_rad_s: 10.1523
     max_wheel_accel_rad_s2: 5.0762
   # The reference project's worst problem: "one [wheel] would take nearly six times as long as the
-  # other to reach said speed ... even as both started from 0". Here the left wheel is the slow one:
-  # from rest, with both wheels commanded 2 rad/s (the controllers' turn speed), the encoders show
-  # the right wheel within 5 % after 0.48 s and the left after 2.56 s, 5.3 times as long
-  # (tests/sim_wheel_lag_default_test). Both motors are also held to the TIAGo's 5.0762 rad/s^2,
-  # which alone takes 0.94 s to the 5 rad/s drive speed: there the ratio is 2.8. Making it 6 at
-  # the drive speed takes a 1.9 s left lag, under which the pick mission fails (over 8 seeds:
-  # 0.25 of 10 blocks, 17 collisions an episode, 3 watchdog timeouts; at 1.0 s 5.4 blocks and
-  # 1 collision; here at 0.9 s 7.25 blocks and none; 8.0 and none at the former 0.6 s).
+  # other to reach said speed ... even as both started from 0". Here the left motor is the weak one:
+  # six times the right's lag and a sixth of its acceleration while speeding up (its gearbox's
+  # friction eats most of the torque; braking, friction helps, and both reach the TIAGo's
+  # 5.0762 rad/s^2). From rest with equal commands its speed curve is the right wheel's, six times
+  # slower, at every commanded speed: to 2 rad/s the encoders show the right wheel within 5 %
+  # after 0.48 s and the left after 2.69 s (5.6 times); to the 5 rad/s drive speed 0.99 s and
+  # 5.76 s (5.8 times)
+  # (tests/sim_wheel_lag_default_test).
   wheels:
-    tau_left_s: 0.9
+    tau_left_s: 0.6
     tau_right_s: 0.1
+    accel_share_left: 0.16667
+    accel_share_right: 1.0
   # The torso lifted to 0.35 m sways and pushes the base without turning the wheels.
   sway:
     enabled: true

@@ -1,10 +1,11 @@
 # The reference project's wheel-lag study: one straight 8 m drive down the aisle between the shelf
-# islands at y = 0 and y = 3.95, with equal wheels and with the left wheel's lag six times the
-# right's (the reference project: "one [wheel] would take nearly six times as long as the other to
-# reach said speed"), for the reference project's bearing controller with and without its
-# velocity-matching fix and for the pure-pursuit controller with per-wheel PI speed loops. Compare
-# the configs' cross_track_rmse_m and sim_time_s. (velocity_matching only changes the bearing
-# controller.)
+# islands at y = 0 and y = 3.95, with equal wheels, with the left wheel's lag six times the right's
+# and the store's weak left motor (six times the lag and a sixth of the acceleration; the reference
+# project: "one [wheel] would take nearly six times as long as the other to reach said speed"), for
+# the reference project's bearing controller with and without its velocity-matching fix and for
+# the pure-pursuit controller with per-wheel PI speed loops. Compare the configs'
+# cross_track_rmse_m and sim_time_s. (velocity_matching only changes the bearing controller; the
+# lag-0.1 configs with a sixth of the acceleration are a weak motor without extra lag.)
 base: grocery.yaml
 name: wheel-lag
 episodes: 8
@@ -39,3 +40,4 @@ matrix:
   control.controller: [bearing, pure_pursuit]
   control.velocity_matching: [false, true]
   robot.wheels.tau_left_s: [0.1, 0.6]
+  robot.wheels.accel_share_left: [1.0, 0.16667]

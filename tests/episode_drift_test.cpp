@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/batch/episode.hpp"
 #include "core/scenario/load.hpp"
@@ -78,27 +79,35 @@ TEST(EpisodeUmbmark, RecoversInjectedWheelDiameterRatioAndTrackScale) {
   EXPECT_GT(metric(out, "umbmark_emax_syst_m"), 0.1);
 }
 
-// scenarios/wheel-lag.yaml: 8 m straight down an aisle. Configs: controller × matching × lag.
+// scenarios/wheel-lag.yaml: 8 m straight down an aisle. Configs: controller × matching × motors.
 struct LagRun {
   double cross_track_m, time_s;
 };
 
-LagRun lagRun(const std::string& controller, bool matching, double tau_left_s) {
-  const EpisodeOutput out = runWith(std::string(AB_SOURCE_DIR) + "/scenarios/wheel-lag.yaml",
-                                    {{"robot.noise.enabled", "false"},
-                                     {"matrix", "{}"},
-                                     {"control.controller", controller},
-                                     {"control.velocity_matching", matching ? "true" : "false"},
-                                     {"robot.wheels.tau_left_s", std::to_string(tau_left_s)}});
+// `weak_left`: the store's left motor (six times the right's lag, a sixth of its acceleration
+// speeding up); else both motors equal.
+LagRun lagRun(const std::string& controller, bool matching, bool weak_left) {
+  const EpisodeOutput out =
+      runWith(std::string(AB_SOURCE_DIR) + "/scenarios/wheel-lag.yaml",
+              {{"robot.noise.enabled", "false"},
+               {"matrix", "{}"},
+               {"control.controller", controller},
+               {"control.velocity_matching", matching ? "true" : "false"},
+               {"robot.wheels.tau_left_s", weak_left ? "0.6" : "0.1"},
+               {"robot.wheels.accel_share_left", weak_left ? "0.16667" : "1.0"}});
   EXPECT_EQ(metric(out, "waypoints_reached"), 1.0);
   return {metric(out, "cross_track_rmse_m"), metric(out, "sim_time_s")};
 }
 
 TEST(EpisodeControl, SixfoldWheelLagBendsTheSeedControllerAndThePursuitControllerTracks) {
-  const LagRun equal = lagRun("bearing", false, 0.1);
-  const LagRun plain = lagRun("bearing", false, 0.6);  // 6 × tau_right_s
-  const LagRun matched = lagRun("bearing", true, 0.6);
-  const LagRun pursuit = lagRun("pure_pursuit", false, 0.6);
+  const LagRun equal = lagRun("bearing", false, false);
+  const LagRun plain = lagRun("bearing", false, true);
+  const LagRun matched = lagRun("bearing", true, true);
+  const LagRun pursuit = lagRun("pure_pursuit", false, true);
+  std::printf("cross-track / time: equal %.3f m %.1f s, plain %.3f m %.1f s, matched %.3f m %.1f s, "
+              "pursuit %.3f m %.1f s\n",
+              equal.cross_track_m, equal.time_s, plain.cross_track_m, plain.time_s,
+              matched.cross_track_m, matched.time_s, pursuit.cross_track_m, pursuit.time_s);
   // The lag visibly bends the reference controller's path off the straight line ...
   EXPECT_GT(plain.cross_track_m, 3.0 * equal.cross_track_m);
   // ... the PI wheel loops of the pursuit controller take the lag out ...

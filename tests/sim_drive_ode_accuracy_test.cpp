@@ -51,11 +51,13 @@ std::vector<StepInputs> hardInputs() {
   return seq;
 }
 
-// The reference project's wheels (left lag 0.6 s, right 0.1 s) and the default sway.
+// The built-in store's wheels (left lag 0.6 s and a sixth of the acceleration speeding up, right
+// 0.1 s) and the default sway.
 RobotParams seedRobot() {
   RobotParams r;
   r.wheels.tau_left_s = 0.6;
   r.wheels.tau_right_s = 0.1;
+  r.wheels.accel_share_left = 1.0 / 6.0;
   return r;
 }
 
@@ -99,14 +101,18 @@ double maxError(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // The documented bounds: 6e-4 rad/s, 2e-4 rad of wheel angle, 0.2 mm of sway (measured now:
-// 5.7e-5 rad/s, 7.7e-5 rad, 0.19 mm).
+// 7.2e-5 rad/s, 1.4e-4 rad, 0.18 mm).
 TEST(SimDriveOdeAccuracy, DefaultsStayWithinTheDocumentedErrors) {
   const std::vector<StepInputs> seq = hardInputs();
   const Trajectory ref = integrate(seq, referenceSettings());
   const Trajectory tr = integrate(seq, DriveOdeSettings{});
-  EXPECT_LT(maxError(tr.speed_rad_s, ref.speed_rad_s), 6e-4);
-  EXPECT_LT(maxError(tr.angle_rad, ref.angle_rad), 2e-4);
-  EXPECT_LT(maxError(tr.sway_m, ref.sway_m), 2e-4);
+  const double speed = maxError(tr.speed_rad_s, ref.speed_rad_s);
+  const double angle = maxError(tr.angle_rad, ref.angle_rad);
+  const double sway = maxError(tr.sway_m, ref.sway_m);
+  EXPECT_LT(speed, 6e-4);
+  EXPECT_LT(angle, 2e-4);
+  EXPECT_LT(sway, 2e-4);
+  std::printf("cvode: %.2e rad/s, %.2e rad, %.2e m\n", speed, angle, sway);
 }
 
 // Stepping the Adams history across the kinks instead of restarting there loses accuracy in
@@ -139,8 +145,8 @@ TEST(SimDriveOdeAccuracy, CostMatchesTheRestartSchedule) {
 }
 
 // ARKODE's explicit third-order pair with a relative tolerance of 1e-6 stays within the same
-// documented bounds (measured: 2.2e-5 rad/s, 1.0e-4 rad, 0.03 mm), restarting (ERKStepReset)
-// exactly where CVODE does, at ~2.3 internal steps per physics step on these inputs (1.0 on the
+// documented bounds (measured: 4.6e-5 rad/s, 1.2e-4 rad, 0.03 mm), restarting (ERKStepReset)
+// exactly where CVODE does, at ~2.6 internal steps per physics step on these inputs (1.0 on the
 // benchmark's): a one-step method has no order to ramp up after a restart.
 TEST(SimDriveOdeAccuracy, ArkodeErk3StaysWithinTheDocumentedErrors) {
   const std::vector<StepInputs> seq = hardInputs();

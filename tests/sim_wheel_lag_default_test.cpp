@@ -1,9 +1,8 @@
 // The built-in store's wheels reproduce the reference project's lag by default: from rest, with
-// equal commands of 2 rad/s (the controllers' turn speed), one wheel takes 5-7 times as long as the
-// other to reach the commanded speed ("nearly six times as long ... even as both started from
-// 0"), measured as the robot would measure it: from the simulated wheel encoders at the control
-// step. At the 5 rad/s drive speed both wheels are held to the motors' 5.0762 rad/s^2 for most
-// of the way and the ratio is smaller (printed, and checked to stay above 2).
+// equal commands, one wheel takes 5-7 times as long as the other to reach the commanded speed
+// ("nearly six times as long ... even as both started from 0"), at the controllers' 2 rad/s turn
+// speed, their 5 rad/s drive speed and the motors' top speed, measured as the robot would
+// measure it: from the simulated wheel encoders at the control step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,22 +47,22 @@ double ratio(const ReachTimes& t) {
   return std::max(t.left_s, t.right_s) / std::min(t.left_s, t.right_s);
 }
 
-TEST(SimWheelLagDefault, OneWheelTakesFiveToSevenTimesAsLongFromRest) {
+TEST(SimWheelLagDefault, OneWheelTakesFiveToSevenTimesAsLongFromRestAtEverySpeed) {
   const Scenario s = loadScenario("").configs.at(0);
+  const double speeds_rad_s[] = {s.control.turn_speed_rad_s, s.control.drive_speed_rad_s,
+                                 s.robot.base.max_wheel_speed_rad_s};
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
-    const ReachTimes t = reachTimes(seed, s.control.turn_speed_rad_s);
-    ASSERT_GT(t.left_s, 0.0) << "the left wheel never reached the command";
-    ASSERT_GT(t.right_s, 0.0) << "the right wheel never reached the command";
-    std::printf("seed %d, %.1f rad/s: left %.3f s, right %.3f s, ratio %.2f\n",
-                static_cast<int>(seed), s.control.turn_speed_rad_s, t.left_s, t.right_s, ratio(t));
-    EXPECT_GT(t.left_s, t.right_s);  // the left wheel is the slow one
-    EXPECT_GE(ratio(t), 5.0);
-    EXPECT_LE(ratio(t), 7.0);
+    for (const double cmd : speeds_rad_s) {
+      const ReachTimes t = reachTimes(seed, cmd);
+      ASSERT_GT(t.left_s, 0.0) << "the left wheel never reached " << cmd << " rad/s";
+      ASSERT_GT(t.right_s, 0.0) << "the right wheel never reached " << cmd << " rad/s";
+      std::printf("seed %d, %.2f rad/s: left %.3f s, right %.3f s, ratio %.2f\n",
+                  static_cast<int>(seed), cmd, t.left_s, t.right_s, ratio(t));
+      EXPECT_GT(t.left_s, t.right_s);  // the left wheel is the slow one
+      EXPECT_GE(ratio(t), 5.0) << cmd << " rad/s";
+      EXPECT_LE(ratio(t), 7.0) << cmd << " rad/s";
+    }
   }
-  const ReachTimes drive = reachTimes(1, s.control.drive_speed_rad_s);
-  std::printf("%.1f rad/s: left %.3f s, right %.3f s, ratio %.2f\n", s.control.drive_speed_rad_s,
-              drive.left_s, drive.right_s, ratio(drive));
-  EXPECT_GT(ratio(drive), 2.0);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "core/stack/bearing_controller.hpp"
 #include "core/stack/pursuit_controller.hpp"
 #include "core/stack/route_follower.hpp"
+#include "core/stack/wheel_sync.hpp"
 
 namespace ab {
 namespace {
@@ -128,6 +129,59 @@ TEST(PursuitController, FromRestTurnsOnTheSpotAboveTheAlignAngle) {
   EXPECT_GT(cmd.right_rad_s, cmd.left_rad_s);
 }
 
+TEST(WheelSync, TheFasterWheelWaitsForTheSlowerOnesProgress) {
+  // Left at 1 of 5 rad/s, right at 4: both are held to (1 + 0.3) / 5 of their set-points.
+  EXPECT_DOUBLE_EQ(wheelSyncShare({5.0, 5.0}, {1.0, 4.0}, 0.3), 1.3 / 5.0);
+  // A turn on the spot: progress counts in each wheel's own direction.
+  EXPECT_DOUBLE_EQ(wheelSyncShare({-2.0, 2.0}, {-0.5, 1.9}, 0.3), 0.8 / 2.0);
+  // A wheel still turning the wrong way has made no progress: only the lead is allowed.
+  EXPECT_DOUBLE_EQ(wheelSyncShare({2.0, 2.0}, {-1.0, 2.0}, 0.3), 0.3 / 2.0);
+  // Both at their set-points (or past them), or set-points within the lead: no scaling.
+  EXPECT_EQ(wheelSyncShare({5.0, 5.0}, {5.0, 5.2}, 0.3), 1.0);
+  EXPECT_EQ(wheelSyncShare({0.2, -0.1}, {0.0, 0.0}, 0.3), 1.0);
+}
+
+// Wheels with a first-order lag and each its own acceleration limit, the left one a sixth of the
+// right's (the built-in store's weak left motor), integrated at the control step.
+struct LaggingRobot : IdealRobot {
+  WheelSpeeds speed;
+  void drive(const WheelCommand& c, double dt) {
+    const double tau_s[2] = {0.6, 0.1}, accel_rad_s2[2] = {5.0762 / 6.0, 5.0762};
+    const double cmd[2] = {c.left_rad_s, c.right_rad_s};
+    double* w[2] = {&speed.left_rad_s, &speed.right_rad_s};
+    for (int i = 0; i < 2; ++i) {
+      const double a = std::clamp((cmd[i] - *w[i]) / tau_s[i], -accel_rad_s2[i], accel_rad_s2[i]);
+      *w[i] += a * dt;
+    }
+    apply({speed.left_rad_s, speed.right_rad_s}, dt);
+  }
+};
+
+// A turn on the spot towards a point behind the base, with the weak left motor: the right wheel
+// waits for the left, so the base turns about its centre instead of swinging about the slow
+// wheel (which would carry the centre up to half the track, 0.2 m, off its spot).
+TEST(PursuitController, TurnsOnTheSpotWithAWeakMotor) {
+  ControlParams c;
+  OdometryParams o;
+  PursuitController ctl(c, o);
+  LaggingRobot robot;
+  ControlInput in;
+  in.segment_start = {0.0, 0.0};
+  in.target = {-2.0, 0.5};
+  in.dt_s = 0.032;
+  double max_off_m = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    in.pose = robot.pose;
+    in.measured = robot.speed;
+    robot.drive(ctl.step(in), in.dt_s);
+    const double bearing =
+        std::atan2(in.target.y_m - robot.pose.y_m, in.target.x_m - robot.pose.x_m);
+    if (std::abs(wrapAngle(bearing - robot.pose.yaw_rad)) < 0.05) break;
+    max_off_m = std::max(max_off_m, std::hypot(robot.pose.x_m, robot.pose.y_m));
+  }
+  EXPECT_LT(max_off_m, 0.06);
+}
+
 // The forward speed (from the command of an ideal robot) when the follower passes the corner
 // of a route turning 90° at (2, 0), and how far past the corner's line x = 2 the base gets.
 struct CornerPass {
@@ -154,8 +208,11 @@ CornerPass passCorner(const ControlParams& c) {
 
 // A turn sharper than corner_slow_rad is approached as a stop: the stop's ramp leaves at most
 // 2/s × 0.05 m = 0.1 m/s within the 0.05 m goal tolerance (plus what the wheel loops add), and
-// the base turns where the corner is. Without it the base passes at the full 0.49 m/s and
-// then needs v² / 2a = 0.3 m to stop, which carries it that far past the corner.
+// the base turns where the corner is. Without it the base comes at the full 0.49 m/s and turns as
+// fast as its wheels allow: the outer wheel's set-point jumps, and as the ideal robot's "measured"
+// speeds are its last commands, the wheel synchronisation (wheel_sync.hpp) lets the outer wheel
+// gain only 0.3 rad/s per step and holds both wheels back meanwhile, so the base still passes at
+// about half speed.
 TEST(RouteFollower, SlowsDownForASharpTurn) {
   ControlParams c;
   c.controller = std::string("pure_pursuit");
@@ -164,8 +221,8 @@ TEST(RouteFollower, SlowsDownForASharpTurn) {
   EXPECT_LT(slow.max_x_m, 2.05);
   c.corner_slow_rad = 2.0;  // above the 90° turn: passed at speed
   const CornerPass fast = passCorner(c);
-  EXPECT_GT(fast.speed_m_s, 0.45);
-  EXPECT_GT(fast.max_x_m, 2.2);
+  EXPECT_GT(fast.speed_m_s, 0.2);
+  EXPECT_GT(fast.speed_m_s, 2.0 * slow.speed_m_s);
 }
 
 }  // namespace

@@ -37,6 +37,8 @@ Table robotFields(RobotParams& r) {
 
       realField("robot.wheels.tau_left_s", w.tau_left_s, pos, D),
       realField("robot.wheels.tau_right_s", w.tau_right_s, pos, D),
+      realField("robot.wheels.accel_share_left", w.accel_share_left, share, D),
+      realField("robot.wheels.accel_share_right", w.accel_share_right, share, D),
 
       boolField("robot.sway.enabled", s.enabled),
       realField("robot.sway.mass_kg", s.mass_kg, pos, D),

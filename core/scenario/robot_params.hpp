@@ -22,9 +22,16 @@ struct BaseParams {
   double normal_force_share = 0.5;          // share of the weight on the two drive wheels
 };
 
+// Each wheel's motor: a first-order lag from command to wheel speed, and the share of
+// base.max_wheel_accel_rad_s2 it reaches while speeding up (braking reaches the whole limit: a
+// gearbox's friction that eats drive torque adds to braking torque). A wheel with k times the lag
+// and 1/k of the share follows the other one's speed curve from rest k times slower, at every
+// commanded speed.
 struct WheelLagParams {
-  double tau_left_s = 0.05;  // first-order lag from command to wheel speed
+  double tau_left_s = 0.05;
   double tau_right_s = 0.05;
+  double accel_share_left = 1.0;
+  double accel_share_right = 1.0;
 };
 
 // The lifted torso as a planar damped oscillator about the base (fore-aft and lateral).

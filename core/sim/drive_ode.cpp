@@ -63,6 +63,10 @@ namespace {
 // exceed this, so the relative tolerance never loosens with the distance driven.
 constexpr double kMaxIntegratedAngle_rad = 64.0;
 
+// The speed band about rest over which a wheel's acceleration limit goes from braking's to
+// speeding up's (see derivatives()).
+constexpr double kLimitBlendRadS = 0.3;
+
 // A non-finite derivative (a NaN command, a diverging state) is reported as a recoverable
 // right-hand-side failure: CVODE retries with a smaller step and, if that cannot help, returns
 // CV_FIRST_RHSFUNC_ERR or CV_REPTD_RHSFUNC_ERR, which advance() turns into an exception instead
@@ -111,7 +115,9 @@ DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
   if (!(tau_s_[0] > 0.0) || !(tau_s_[1] > 0.0))
     throw std::invalid_argument("wheel tau must be > 0");
   max_speed_rad_s_ = robot.base.max_wheel_speed_rad_s;
-  max_accel_rad_s2_ = robot.base.max_wheel_accel_rad_s2;
+  max_accel_rad_s2_[0] = robot.base.max_wheel_accel_rad_s2 * robot.wheels.accel_share_left;
+  max_accel_rad_s2_[1] = robot.base.max_wheel_accel_rad_s2 * robot.wheels.accel_share_right;
+  max_brake_rad_s2_ = robot.base.max_wheel_accel_rad_s2;
   sway_ = robot.swayActive();
   mass_kg_ = robot.sway.mass_kg;
   const double wn = 2.0 * std::numbers::pi * robot.sway.frequency_hz;
@@ -181,8 +187,15 @@ void DriveOde::derivatives(const double* y, double* ydot) const {
   for (int w = 0; w < 2; ++w) {
     const double cmd = std::clamp(w == 0 ? in_.cmd_left_rad_s : in_.cmd_right_rad_s,
                                   -max_speed_rad_s_, max_speed_rad_s_);
-    ydot[kOmegaL + w] =
-        std::clamp((cmd - y[kOmegaL + w]) / tau_s_[w], -max_accel_rad_s2_, max_accel_rad_s2_);
+    const double accel = (cmd - y[kOmegaL + w]) / tau_s_[w];
+    // The wheel's speed along the acceleration: >= 0 speeding up (or from rest), < 0 braking.
+    // The limit goes over from braking's to speeding up's within kLimitBlendRadS of rest, as a
+    // regularised friction does: a step between them at zero speed would stall CVODE's
+    // fixed-point iteration every time a wheel reverses.
+    const double along = accel >= 0.0 ? y[kOmegaL + w] : -y[kOmegaL + w];
+    const double braking = std::clamp(-along / kLimitBlendRadS, 0.0, 1.0);
+    const double limit = max_accel_rad_s2_[w] + braking * (max_brake_rad_s2_ - max_accel_rad_s2_[w]);
+    ydot[kOmegaL + w] = std::clamp(accel, -limit, limit);
     ydot[kThetaL + w] = y[kOmegaL + w];
   }
   if (sway_) {

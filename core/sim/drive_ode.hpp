@@ -1,5 +1,6 @@
 // The robot's continuous internal dynamics as one ODE system integrated by SUNDIALS CVODE:
-// both wheel motors (lag + acceleration limit) with their angles, and the torso sway oscillator.
+// both wheel motors (lag, and acceleration limits speeding up and braking) with their angles,
+// and the torso sway oscillator.
 #pragma once
 
 #include <array>
@@ -100,7 +101,9 @@ class DriveOde {
   bool erk_ = false;  // ARKODE ERKStep instead of CVODE
   // Parameters.
   double tau_s_[2] = {0.05, 0.05};
-  double max_speed_rad_s_ = 0.0, max_accel_rad_s2_ = 0.0;
+  double max_speed_rad_s_ = 0.0;
+  double max_accel_rad_s2_[2] = {0.0, 0.0};  // per wheel, speeding up
+  double max_brake_rad_s2_ = 0.0;            // both wheels, slowing down
   bool sway_ = false;
   double mass_kg_ = 1.0, k_ = 0.0, c_ = 0.0;
   long reinits_ = 0;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/stack/wheel_sync.hpp"
+
 namespace ab {
 namespace {
 
@@ -26,6 +28,9 @@ constexpr double kSpinExitRad = 0.05;  // ... until it is below this one
 // final gain (1/s) leaves 0.1 m/s within the 0.05 m goal tolerance.
 constexpr double kStopDecelShare = 0.5;
 constexpr double kFinalGain = 2.0;
+
+// The lead the faster wheel may keep over the slower one's progress (wheel_sync.hpp).
+constexpr double kSyncLeadRadS = 0.3;
 
 }  // namespace
 
@@ -68,8 +73,17 @@ WheelCommand PursuitController::step(const ControlInput& in) {
     yaw_rate_rad_s = speed_m_s_ * 2.0 * std::sin(alpha_rad) / d;
   }
 
-  const WheelSpeeds desired{(speed_m_s_ - 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_,
-                            (speed_m_s_ + 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_};
+  WheelSpeeds desired{(speed_m_s_ - 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_,
+                      (speed_m_s_ + 0.5 * track_m_ * yaw_rate_rad_s) / wheel_radius_m_};
+  // The faster wheel waits for the slower one: a motor that cannot spin up as fast as the other
+  // (its PI loop saturated) would otherwise bend an arc, or a turn on the spot, into a swing
+  // about the slow wheel. Both set-points are scaled by the share the slower wheel has reached,
+  // plus a lead, and the ramp restarts from the scaled speed so that it cannot run ahead (it
+  // would then plan its stops from a speed the base does not have).
+  const double share = wheelSyncShare(desired, in.measured, kSyncLeadRadS);
+  desired.left_rad_s *= share;
+  desired.right_rad_s *= share;
+  speed_m_s_ *= share;
   // PI on each wheel's measured speed: a wheel that lags gets a larger command until it has
   // caught up, so both follow the desired speeds at the same pace whatever their time constants.
   // The integrators are clamped so the loop cannot wind up while a wheel is at its limits.

@@ -53,6 +53,9 @@ def test_a_seed_replays_its_episode_and_another_differs(env):
     other = play(env, 6, [1.0, 3.0], steps=60)[0]
     for key in ("wheel_angles_rad", "compass_yaw_rad", "lidar_ranges_m", "odometry"):
         assert all(np.array_equal(a[key], b[key]) for a, b in zip(first, again)), key
+    # The wheels follow the same commands the same way under every seed (this scenario's encoders
+    # are noise-free), and so does the odometry integrated from them; the noisy sensors differ.
+    for key in ("compass_yaw_rad", "lidar_ranges_m"):
         assert any(not np.array_equal(a[key], b[key]) for a, b in zip(first, other)), key
 
 
