@@ -24,27 +24,33 @@ struct OdometryParams {
   double right_gain = 1.0;
 };
 
-// The autonomous mission's lidar safety layer (core/stack/safety_layer.hpp). Driving forward
-// towards a lidar return in the footprint's path (within sector_half_angle_rad of straight
-// ahead), the commanded speed is capped at (gap - margin_m) / reaction_s; inside margin_m the
-// base stops, after stop_s reverses at backoff_speed_rad_s until backoff_m are driven (or
-// backoff_timeout_s), comes to rest and the mission plans again from there; the
+// The autonomous mission's lidar safety layer (core/stack/safety_layer.hpp). It checks the
+// round footprint against the returns of the newest sweep and of the last memory_s (within
+// memory_range_m; the sector behind the base is blind to the lidar), along the motions both the
+// commanded and the measured wheel speeds make, straight or on an arc, forward or back
+// (returns whose bearing from the base is within sector_half_angle_rad count). Towards a return
+// the speed is capped at (gap - margin_m) / reaction_s; travel faster than that which the
+// command does not stop (a lagging wheel's run-on, its travel while the base turns on the
+// spot) is braked: both wheels commanded against it, brake_gain times the excess. Driving on
+// inside margin_m of a return the base stops, after stop_s reverses at backoff_speed_rad_s
+// until backoff_m are driven (or backoff_timeout_s, or a remembered return behind comes
+// within the margin), comes to rest and the mission plans again from there; the
 // stops_per_leg-th stop before a leg reaches its goal abandons the leg (its block counts a
-// failed attempt). reaction_s covers the sweep interval and the lagging wheel's run-on.
-// Off by default: at the shipped sensor rates the mission collides less without it (0.00 vs
-// 2.50 per episode over the default run's 8 episodes: in one, its stops and back-offs lead the
-// drifted base into shelf corners from the side, which the forward sector does not see); with
-// the camera at 1 Hz and the lidar at 5 Hz it brings collisions from 1.28 to 0.00 per episode.
+// failed attempt). reaction_s covers the braked run-on; the memory keeps returns in place
+// between sweeps, so the sweep interval needs no allowance.
 struct SafetyParams {
-  bool enabled = false;
+  bool enabled = true;
   double margin_m = 0.06;
-  double reaction_s = 1.5;
-  double sector_half_angle_rad = 1.0;
+  double reaction_s = 0.6;
+  double sector_half_angle_rad = 3.14159;
   double stop_s = 0.5;
   double backoff_m = 0.15;
   double backoff_speed_rad_s = 1.0;
   double backoff_timeout_s = 4.0;
   int stops_per_leg = 2;
+  double memory_s = 3.0;
+  double memory_range_m = 1.2;
+  double brake_gain = 2.0;
 };
 
 struct ControlParams {

@@ -116,12 +116,15 @@ Table scenarioFields(Scenario& s) {
       realField("control.safety.margin_m", c.safety.margin_m, nonneg),
       realField("control.safety.reaction_s", c.safety.reaction_s, nonneg),
       realField("control.safety.sector_half_angle_rad", c.safety.sector_half_angle_rad,
-                closed(0.0, 1.6)),
+                closed(0.0, 3.15)),
       realField("control.safety.stop_s", c.safety.stop_s, nonneg),
       realField("control.safety.backoff_m", c.safety.backoff_m, nonneg),
       realField("control.safety.backoff_speed_rad_s", c.safety.backoff_speed_rad_s, pos),
       realField("control.safety.backoff_timeout_s", c.safety.backoff_timeout_s, pos),
       intField("control.safety.stops_per_leg", c.safety.stops_per_leg, closed(1, 1000)),
+      realField("control.safety.memory_s", c.safety.memory_s, nonneg),
+      realField("control.safety.memory_range_m", c.safety.memory_range_m, pos),
+      realField("control.safety.brake_gain", c.safety.brake_gain, nonneg),
 
       textField("mission.strategy", m.strategy),  // a registered name, checked after parsing
       componentParamsField("mission.params", m.params),

@@ -25,7 +25,7 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
              random.seed("ik")),
       model_(knowledge, random.seed("particle_filter"), components),
       safety_(knowledge.control.safety, knowledge.robot.footprint_radius_m,
-              knowledge.robot.odometry.wheel_radius_m) {
+              knowledge.robot.odometry.wheel_radius_m, knowledge.robot.odometry.track_m) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception, components);
   if (protocol_.explores) {
@@ -122,7 +122,8 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     if (safety_.takeReplan()) mission_->replan(view, events);
     MissionOutput out = mission_->step(view, events);
     std::string stop;
-    applied_ = safety_.filter(out.wheels, scan, view.measured, knowledge_.control_step_s, &stop);
+    applied_ = safety_.filter(out.wheels, scan, view.measured, odometry_.pose(),
+                              knowledge_.control_step_s, &stop);
     if (!stop.empty()) events.push_back(std::move(stop));
     cmd.head = out.head;
     if (out.head) head_pan_rad_ = out.head->pan_rad;

@@ -1,15 +1,21 @@
-// The lidar safety layer between the autonomous mission and the wheels: driving forward towards
-// an obstacle the newest sweep shows in the footprint's path, it caps the speed so that the gap
-// beyond a margin would take reaction_s to cover; inside the margin it stops, backs off a short
-// way and asks the mission to plan again from there. It reads only lidar sweeps and the
-// measured wheel speeds.
+// The lidar safety layer between the autonomous mission and the wheels. It checks the whole
+// round footprint against the lidar returns (the newest sweep's and a short memory of earlier
+// ones, kept in the odometry frame so that they stay put while the base moves between sweeps)
+// along the motion the commanded and the measured wheel speeds make: driving towards a return
+// it caps the speed so that the gap beyond a margin would take reaction_s to cover; inside the
+// margin it stops, backs off a short way (only as far as the way behind is clear) and asks the
+// mission to plan again from there; a wheel's lag that makes the base travel while it turns on
+// the spot is braked. It reads only lidar sweeps, the measured wheel speeds and odometry.
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "core/geom/pose2.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/readings.hpp"
 #include "core/robot/stack_params.hpp"
+#include "core/stack/safety_sweep.hpp"
 
 namespace ab {
 
@@ -20,27 +26,46 @@ double frontGap_m(const LidarScan& scan, double radius_m, double half_angle_rad)
 
 class SafetyLayer {
  public:
-  SafetyLayer(const SafetyParams& params, double footprint_radius_m, double wheel_radius_m);
+  SafetyLayer(const SafetyParams& params, double footprint_radius_m, double wheel_radius_m,
+              double track_m);
 
   // One control step: the mission's wanted command, the newest sweep (nullptr when none came
-  // this step) and the measured wheel speeds in; the command to apply out. Appends an event
-  // when it stops the base.
+  // this step), the measured wheel speeds and the odometry pose in; the command to apply out.
+  // Appends an event when it stops the base.
   WheelCommand filter(const WheelCommand& wanted, const LidarScan* scan,
-                      const WheelSpeeds& measured, double dt_s, std::string* event);
+                      const WheelSpeeds& measured, const Pose2& odom_pose, double dt_s,
+                      std::string* event);
   // True once per finished back-off: the mission should plan again from where the base is.
   bool takeReplan();
   bool active() const { return phase_ != Phase::Clear; }
   int stops() const { return stops_; }
+  // The free travel (m) the last step found along the motion checked, forward or backward.
+  double lastGap_m() const { return gap_m_; }
 
  private:
   enum class Phase { Clear, Backing, Settling };
+  // Forward speed (m/s) and curvature (1/m, 0 when not travelling) of a pair of wheel speeds.
+  void motion(double left_rad_s, double right_rad_s, double* v_m_s, double* k_1_m) const;
+  // The least free travel in `direction` along the arcs of the wanted and measured motions that
+  // go that way (+infinity when neither does).
+  double gapAlong(double direction, double v_wanted, double k_wanted, double v_measured,
+                  double k_measured) const;
+  // Both wheels commanded against the measured travel in `direction` (+1 forward), times
+  // brake_gain: the faster wheel cancels the lagging one's travel, the turn is left to coast.
+  WheelCommand brake(const WheelSpeeds& measured, double direction) const;
+  void startStop(double gap_m, double v_m_s, std::string* event);
+
   SafetyParams params_;
   double radius_m_;
   double wheel_radius_m_;
+  double track_m_;
+  ReturnMemory memory_;
+  std::vector<Point2d> points_;  // the memory in the current base frame (scratch)
   Phase phase_ = Phase::Clear;
-  double gap_m_ = 1e300;  // from the newest sweep
+  double gap_m_ = 1e300;
   double backed_m_ = 0.0;
   double phase_s_ = 0.0;
+  double brake_direction_ = 1.0;  // the travel a stop brakes: forward, or back once reversing
   bool replan_ = false;
   int stops_ = 0;
 };
