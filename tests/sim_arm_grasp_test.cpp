@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/sim/arm_sim.hpp"
 #include "core/arm/grasp_machine.hpp"
+#include "core/sim/arm_sim.hpp"
 
 namespace ab {
 namespace {
@@ -75,8 +75,7 @@ TEST(ArmGrasp, PresetSequenceAndTiming) {
                                                 "arm_to_basket", "drop", "move"}));
   // Stop needs two encoder readings to see zero speed: arm_out follows one step later.
   EXPECT_DOUBLE_EQ(eventTime(m, "arm_out"), kDt);
-  const JointVector v = model.velocity(),
-                    a = accelerationLimits(model, physics.accel_time_s);
+  const JointVector v = model.velocity(), a = accelerationLimits(model, physics.accel_time_s);
   const double t_out =
       ArmTrajectory(preset(params.basket), preset(params.arm_out), v, a).duration_s();
   const double t_up =
@@ -187,6 +186,44 @@ TEST(ArmGrasp, UnreachableBlockIsReportedAndTheArmStowed) {
                                                 "drop", "move"}));
   EXPECT_EQ(m.attempts(), 0);
   EXPECT_TRUE(sim.graspOutcomes().empty());
+}
+
+// A block on the low board 0.19 m behind the front, 0.64 m to the left: out of the arm's reach
+// with the torso at full lift, and a swing from arm_out to the pre-grasp point that crosses
+// the board for many IK solutions. Given the store's solids and a free torso, every seed's
+// plan keeps clear and the grasp succeeds; without the solids some seed's swing hits.
+TEST(ArmGrasp, IkPlanKeepsClearOfTheBoardsGivenTheSolids) {
+  int hit_without = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (bool given : {true, false}) {
+      ShelfScene s(0.575);
+      s.world.blocks[0].center_m[1] = 0.64;
+      GraspRequest req = s.request();
+      req.move_torso = true;
+      if (given) {
+        StorePlan plan;
+        plan.shelves = s.world.shelves;
+        const Eigen::Isometry3d to_base(Eigen::Translation3d(0.0, 0.0, -s.model.base_height_m));
+        for (const SolidBox& b : worldSolids(plan, 0.03))
+          req.obstacles_base.push_back(
+              makeSolidBox(to_base * b.pose, b.half_m + Eigen::Vector3d(0.015, 0.015, 0.0)));
+      }
+      const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
+      ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
+      GraspMachine m(s.model, s.params, hold, seed);
+      runGrasp(m, sim, req, s.base);
+      ASSERT_FALSE(sim.graspOutcomes().empty())
+          << "seed " << seed << " given " << given << " " << names(m)[2];
+      if (given) {
+        EXPECT_TRUE(sim.graspOutcomes()[0].success)
+            << "seed " << seed << ": " << sim.graspOutcomes()[0].reason;
+        EXPECT_EQ(sim.collisions(), 0) << "seed " << seed << ": " << sim.lastCollisionLink();
+      } else {
+        hit_without += sim.graspOutcomes()[0].reason == "collision";
+      }
+    }
+  }
+  EXPECT_GT(hit_without, 0);
 }
 
 }  // namespace

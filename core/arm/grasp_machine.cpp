@@ -1,6 +1,7 @@
 // The grasp state machine; see grasp_machine.hpp.
 #include "core/arm/grasp_machine.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/rng/rng.hpp"
@@ -71,10 +72,31 @@ void GraspMachine::abort(double t_s, const char* why) {
   enter(GraspState::ArmToBasket, t_s);
 }
 
+bool GraspMachine::pathClear(const std::vector<JointVector>& path) const {
+  // The moves are straight lines in joint space (ArmTrajectory): sampled every kStepRad of the
+  // largest joint's travel (a finger can dip into a board for a few hundredths of a radian at
+  // the end of a swing), each sample's capsules tested against the solids.
+  constexpr double kStepRad = 0.01;
+  JointVector from = toJointVector(cmd_.joints);
+  for (const JointVector& to : path) {
+    const double dq = (to - from).cwiseAbs().maxCoeff();
+    const int n = std::max(1, static_cast<int>(std::ceil(dq / kStepRad)));
+    for (int k = 1; k <= n; ++k) {
+      const JointVector q = from + (to - from) * (static_cast<double>(k) / n);
+      const std::vector<Capsule> caps =
+          armCapsules(model_, forwardKinematics(model_, q), params_.finger_open_m,
+                      Eigen::Isometry3d::Identity());
+      if (firstCollision(caps, request_.obstacles_base)) return false;
+    }
+    from = to;
+  }
+  return true;
+}
+
 // IK waypoints for a horizontal approach along request_.approach_base: the pre-grasp point
-// pre_grasp_offset_m back from the block, approach_steps points on the line to the block, and
-// a retreat to the pre-grasp point lifted by lift_m, then to arm_out. Each solve is seeded from the
-// previous solution so the arm stays in one IK branch.
+// pre_grasp_offset_m back from the block (further when solids must be cleared), approach_steps
+// points on the line to the block, and a retreat to the pre-grasp point lifted by lift_m, then to
+// arm_out. Each solve is seeded from the previous solution so the arm stays in one IK branch.
 bool GraspMachine::planIk(double) {
   Eigen::Vector3d a = request_.approach_base;
   a.z() = 0.0;
@@ -84,6 +106,7 @@ bool GraspMachine::planIk(double) {
   const Eigen::Vector3d block = request_.block_base_m;
   IkOptions options;
   options.restarts = params_.ik_restarts;
+  options.move_torso = request_.move_torso;
   int calls = 0;
   auto solve = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& finger,
                    const JointVector& seed) {
@@ -92,28 +115,45 @@ bool GraspMachine::planIk(double) {
     return solveIk(model_, t, seed, s, options);
   };
   const JointVector start = toJointVector(cmd_.joints);
-  // Fingers close horizontally; either sign of the closing axis will do.
-  Eigen::Vector3d finger = up.cross(a).normalized();
-  IkResult pre = solve(block - params_.pre_grasp_offset_m * a, finger, start);
-  if (!pre.reachable) {
-    finger = -finger;
-    pre = solve(block - params_.pre_grasp_offset_m * a, finger, start);
+  const bool check = !request_.obstacles_base.empty();
+  // Each try draws new IK restarts (the seed counts the calls): another arm configuration for
+  // the same gripper poses, whose swing from arm_out may clear the board the last one crossed.
+  // With solids to clear, the first half of the tries start the approach kClearExtra_m further
+  // out: a swing ending just outside the front edge (a deep block's pre-grasp point) often
+  // dips a finger into the board it ends above, one ending further out rarely does.
+  for (int attempt = 0; attempt < (check ? kCollisionFreeTries : 1); ++attempt) {
+    const double offset = params_.pre_grasp_offset_m +
+                          (check && attempt < kCollisionFreeTries / 2 ? kClearExtra_m : 0.0);
+    // The approach's IK points at the spacing of the standard approach (or closer).
+    const int steps = static_cast<int>(
+        std::ceil(params_.approach_steps * offset / params_.pre_grasp_offset_m - 1e-9));
+    // Fingers close horizontally; either sign of the closing axis will do.
+    Eigen::Vector3d finger = up.cross(a).normalized();
+    if (attempt % 2 == 1) finger = -finger;
+    IkResult pre = solve(block - offset * a, finger, start);
+    if (!pre.reachable) {
+      finger = -finger;
+      pre = solve(block - offset * a, finger, start);
+    }
+    if (!pre.reachable) continue;
+    std::vector<JointVector> path = {pre.q};
+    bool reachable = true;
+    for (int k = 1; k <= steps && reachable; ++k) {
+      const double back = offset * (1.0 - double(k) / steps);
+      const IkResult r = solve(block - back * a, finger, path.back());
+      reachable = r.reachable;
+      if (reachable) path.push_back(r.q);
+    }
+    if (!reachable || (check && !pathClear(path))) continue;
+    path_ = std::move(path);
+    const IkResult lift = solve(block - offset * a + params_.lift_m * up, finger, pre.q);
+    JointVector out = start;
+    for (int i = 0; i < 7; ++i) out[i + 1] = params_.arm_out[i];
+    retreat_ = {lift.reachable ? lift.q : pre.q, out};
+    ++plans_;
+    return true;
   }
-  if (!pre.reachable) return false;
-  path_ = {pre.q};
-  for (int k = 1; k <= params_.approach_steps; ++k) {
-    const double back = params_.pre_grasp_offset_m * (1.0 - double(k) / params_.approach_steps);
-    const IkResult r = solve(block - back * a, finger, path_.back());
-    if (!r.reachable) return false;
-    path_.push_back(r.q);
-  }
-  const IkResult lift =
-      solve(block - params_.pre_grasp_offset_m * a + params_.lift_m * up, finger, pre.q);
-  JointVector out = start;
-  for (int i = 0; i < 7; ++i) out[i + 1] = params_.arm_out[i];
-  retreat_ = {lift.reachable ? lift.q : pre.q, out};
-  ++plans_;
-  return true;
+  return false;
 }
 
 void GraspMachine::startGrab(double t_s) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/arm/arm_collision.hpp"
 #include "core/arm/arm_ik.hpp"
 #include "core/io/arm_io.hpp"
 #include "core/io/readings.hpp"
@@ -39,6 +40,13 @@ struct GraspRequest {
   // shelf (the gripper approaches along it; its fingers close horizontally).
   Eigen::Vector3d block_base_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d approach_base = Eigen::Vector3d::UnitY();
+  // ik: the store's solids near the block in base_link (as the robot believes them). When given,
+  // only a plan whose every move (the swing from arm_out to the pre-grasp point, the approach)
+  // keeps the arm clear of them is taken, from up to kCollisionFreeTries IK solutions (the first
+  // half with a longer approach); none clear is "unreachable". Empty: no check (the first IK
+  // solution is taken, as before).
+  std::vector<SolidBox> obstacles_base;
+  bool move_torso = false;  // ik: the torso lift may move (reaches lower boards from further out)
 };
 
 // A transition (state = the new state's name) or a note ("unreachable", "timeout").
@@ -49,6 +57,11 @@ struct GraspEvent {
 
 class GraspMachine {
  public:
+  // IK solutions tried for a plan clear of GraspRequest::obstacles_base.
+  static constexpr int kCollisionFreeTries = 8;
+  // The longer approach of the first half of those tries: this much beyond pre_grasp_offset_m.
+  static constexpr double kClearExtra_m = 0.15;
+
   // `hold` is the arm command in force while the base moves (e.g. the basket preset);
   // `ik_seed` seeds the IK restarts (the lead derives it from the episode's Stack stream).
   GraspMachine(const ArmModel& model, const ArmParams& params, const ArmCommand& hold,
@@ -73,6 +86,9 @@ class GraspMachine {
   void targetJoints(const JointVector& q);
   bool reached(const ArmReading& arm) const;
   bool planIk(double t_s);
+  // Whether the straight joint moves through `path` (from the arm's commanded joints) keep the
+  // arm clear of request_.obstacles_base.
+  bool pathClear(const std::vector<JointVector>& path) const;
   void abort(double t_s, const char* why);
   void startGrab(double t_s);
 
