@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/mapping/true_map.hpp"
+#include "core/stack/arm_obstacles.hpp"
 #include "core/stack/pregrasp.hpp"
 #include "core/stack/sensing_schedule.hpp"
 
@@ -22,6 +23,13 @@ constexpr double kCameraZ_m = 1.42;
 constexpr int kConfirmSightings = 5;
 // A close-look sighting is the target when it lies this near the target's mapped position.
 constexpr double kLookGate_m = 0.3;
+// The shelves' boards and panels as the robot assumes them for its arm's collision checks: the
+// plan gives each board's top height, not its thickness; 3 cm is a store shelf's, with margin.
+constexpr double kBoardThickness_m = 0.03;
+// Solids farther than this from the base (horizontally) are out of the arm's reach; those
+// within are grown by kSolidMargin_m for the error of the believed pose.
+constexpr double kArmReach_m = 1.5;
+constexpr double kSolidMargin_m = 0.015;
 // Returns to earlier exploration goals when no frontier is reachable (see explore()).
 constexpr int kMaxRecoveries = 3;
 
@@ -47,6 +55,7 @@ AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double bas
       plan_(knowledge.store),
       base_height_m_(base_height_m),
       rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
+      solids_(worldSolids(plan_, kBoardThickness_m)),
       planner_(knowledge, plan_seed, keep_plans, components),
       explorer_(knowledge.exploration, explore_seed),
       follower_(knowledge.control, knowledge.robot.odometry, components),
@@ -74,7 +83,7 @@ double AutonomousMission::coverage(const OccupancyGrid& map) const {
 
 bool AutonomousMission::frameCanInform(const Pose2& pose, double pan_rad,
                                        const BlockMap& map) const {
-  if (phase_ == Phase::Look) return true;
+  if (phase_ == Phase::Look || phase_ == Phase::Glance) return true;
   if (view_.wouldSee(pose, pan_rad)) return true;
   return blockToConfirmInView(map, pose, pan_rad, knowledge_.robot.camera.hfov_rad,
                               knowledge_.perception.max_range_m,
@@ -203,11 +212,13 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
 }
 
 void AutonomousMission::decide(const MissionView& view, std::vector<std::string>& events) {
+  glance_at_.reset();
   const bool collect = !exploring_ || view.t_s - start_s_ >= params_.explore_first_s;
   if (collect && goForBlock(view, events)) return;
   if (explore(view, events)) return;
-  // Exploration is over: the remaining targets, then the end.
+  // Exploration is over: the remaining targets, the shelf fronts not seen yet, then the end.
   if (goForBlock(view, events)) return;
+  if (lookAtUnseen(view, events)) return;
   phase_ = Phase::Finished;
   events.push_back("mission over: " + std::to_string(targets_.collected()) +
                    " blocks believed collected");
@@ -234,6 +245,11 @@ std::optional<GraspRequest> AutonomousMission::closeLook(const MissionView& view
   const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
   const Eigen::Vector2d into = -target_normal_;  // the approach points into the shelf
   r.approach_base = {c * into.x() + s * into.y(), -s * into.x() + c * into.y(), 0.0};
+  // The store's solids within the arm's reach, in base_link at that pose: the grasp machine
+  // takes only an arm motion that keeps clear of them (a swing from arm_out can cross the board
+  // under the block), and may lower the torso for a low board out of reach at full lift.
+  r.obstacles_base = solidsNearBase(solids_, at, base_height_m_, kArmReach_m, kSolidMargin_m);
+  r.move_torso = true;
   return r;
 }
 
@@ -314,7 +330,11 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       if (!event.empty()) events.push_back(std::move(event));
       if (follower_.done()) {
         safety_stops_ = 0;
-        if (target_ < 0) {
+        if (glance_at_) {
+          phase_ = Phase::Glance;
+          glance_start_s_ = view.t_s;
+          out.head = lookAt(view.pose, *glance_at_);
+        } else if (target_ < 0) {
           phase_ = Phase::Decide;
         } else {
           phase_ = Phase::Look;
@@ -369,6 +389,9 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       }
       break;
     }
+    case Phase::Glance:
+      glance(view, out);
+      break;
     case Phase::Finished:
       break;
   }
