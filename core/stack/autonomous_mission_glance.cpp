@@ -13,7 +13,7 @@ namespace {
 // At most this many legs, to a point this far out along the front's normal (tried in order);
 // an unseen cell within kViewSkip_m of one already driven to is passed over (a glance from there
 // sees over a metre of front either side), and at most kViewPlans plans per decision.
-constexpr int kMaxViewLegs = 6;
+constexpr int kMaxViewLegs = 3;
 constexpr double kViewDistances_m[] = {1.2, 0.9, 1.6};
 constexpr double kViewSkip_m = 1.0;
 constexpr int kViewPlans = 3;
