@@ -31,7 +31,7 @@ TEST(E2eAutonomous, OneEpisodeCollectsBlocksWithScoredPlans) {
   auto num = [&](const char* name) { return std::stod(row[t.requireColumn(name)]); };
   EXPECT_EQ(row[t.requireColumn("status")], "ok");
   // Seed-fixed, so these are exact for this build; the bounds leave room for behaviour changes
-  // that keep the mission working. Over the shipped 50 seeds the mission collects 7.76 of the 8
+  // that keep the mission working. Over the shipped 50 seeds the mission collects 7.92 of the 8
   // reachable blocks on average, median 8 (this episode: 8); 7 is the lowest typical episode.
   EXPECT_GE(num("blocks_collected"), 7.0);
   EXPECT_EQ(num("blocks_total"), 10.0);
@@ -46,7 +46,7 @@ TEST(E2eAutonomous, OneEpisodeCollectsBlocksWithScoredPlans) {
   EXPECT_EQ(num("plans_below_optimal"), 0.0);
   EXPECT_GE(num("path_ratio"), 1.0 - 1e-6);
   // The mean over plans of path length / optimal length: over the shipped 50 seeds its median
-  // is 1.38 and its maximum 2.4 (this episode 2.14; a third of the episodes are above 1.5).
+  // is 1.37 and its maximum 2.02 (this episode 2.00; 18 of the 50 episodes are above 1.5).
   EXPECT_LT(num("path_ratio"), 2.5);
   EXPECT_GT(num("path_min_clearance_m"), 0.272);  // the footprint never overlaps an obstacle
   // The OMPL log: one run per plan under the planner's OMPL class.

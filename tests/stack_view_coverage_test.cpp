@@ -74,31 +74,5 @@ TEST(ViewCoverage, UnseenStripIsAFrontier) {
   EXPECT_TRUE(frontierClusters(v.explorationMap(lidar), 8).empty());
 }
 
-TEST(ViewCoverage, NearestUnseenSkipsSeenCellsAndTheSkipList) {
-  Scene s;
-  ViewCoverage v(s.plan, s.g, s.camera, 2.5);
-  // Nothing seen: the strip cell nearest to a point west of the unit is at its west end, on the
-  // face's side (normal -y).
-  const auto first = v.nearestUnseen({2.0, 2.0}, {}, 1.0);
-  ASSERT_TRUE(first);
-  EXPECT_NEAR(first->center_m.x(), 3.025, 1e-9);
-  EXPECT_NEAR(first->center_m.y(), 2.775, 1e-9);
-  EXPECT_NEAR(first->normal.y(), -1.0, 1e-12);
-  // The west half seen (a frame facing it from x = 4): the nearest unseen cell moves east of
-  // what that frame covered.
-  v.observe({4.0, 1.5, kPi / 2}, 0.0);
-  const auto after = v.nearestUnseen({2.0, 2.0}, {}, 1.0);
-  ASSERT_TRUE(after);
-  EXPECT_GT(after->center_m.x(), 4.0 + 1.0);
-  // Cells within 1 m of a skipped point are passed over.
-  const auto skipped = v.nearestUnseen({2.0, 2.0}, {after->center_m}, 1.0);
-  ASSERT_TRUE(skipped);
-  EXPECT_GT((skipped->center_m - after->center_m).norm(), 1.0);
-  // Everything seen: none left.
-  for (double x = 3.0; x <= 7.0; x += 0.5) v.observe({x, 1.5, kPi / 2}, 0.0);
-  EXPECT_DOUBLE_EQ(v.coverage(), 1.0);
-  EXPECT_FALSE(v.nearestUnseen({2.0, 2.0}, {}, 1.0));
-}
-
 }  // namespace
 }  // namespace ab

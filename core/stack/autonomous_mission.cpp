@@ -83,7 +83,7 @@ double AutonomousMission::coverage(const OccupancyGrid& map) const {
 
 bool AutonomousMission::frameCanInform(const Pose2& pose, double pan_rad,
                                        const BlockMap& map) const {
-  if (phase_ == Phase::Look || phase_ == Phase::Glance) return true;
+  if (phase_ == Phase::Look) return true;
   if (view_.wouldSee(pose, pan_rad)) return true;
   return blockToConfirmInView(map, pose, pan_rad, knowledge_.robot.camera.hfov_rad,
                               knowledge_.perception.max_range_m,
@@ -212,13 +212,11 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
 }
 
 void AutonomousMission::decide(const MissionView& view, std::vector<std::string>& events) {
-  glance_at_.reset();
   const bool collect = !exploring_ || view.t_s - start_s_ >= params_.explore_first_s;
   if (collect && goForBlock(view, events)) return;
   if (explore(view, events)) return;
-  // Exploration is over: the remaining targets, the shelf fronts not seen yet, then the end.
+  // Exploration is over: the remaining targets, then the end.
   if (goForBlock(view, events)) return;
-  if (lookAtUnseen(view, events)) return;
   phase_ = Phase::Finished;
   events.push_back("mission over: " + std::to_string(targets_.collected()) +
                    " blocks believed collected");
@@ -330,11 +328,7 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       if (!event.empty()) events.push_back(std::move(event));
       if (follower_.done()) {
         safety_stops_ = 0;
-        if (glance_at_) {
-          phase_ = Phase::Glance;
-          glance_start_s_ = view.t_s;
-          out.head = lookAt(view.pose, *glance_at_);
-        } else if (target_ < 0) {
+        if (target_ < 0) {
           phase_ = Phase::Decide;
         } else {
           phase_ = Phase::Look;
@@ -389,9 +383,6 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       }
       break;
     }
-    case Phase::Glance:
-      glance(view, out);
-      break;
     case Phase::Finished:
       break;
   }

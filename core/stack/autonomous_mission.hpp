@@ -74,17 +74,11 @@ class AutonomousMission {
   const std::vector<Eigen::Vector2d>& drivenPaths() const { return driven_; }
 
  private:
-  // Glance: at the end of a leg to an unseen shelf front, the head turned to it for a frame.
-  enum class Phase { Decide, Drive, Look, Grasp, Stow, Glance, Finished };
+  enum class Phase { Decide, Drive, Look, Grasp, Stow, Finished };
 
   void decide(const MissionView& view, std::vector<std::string>& events);
   bool goForBlock(const MissionView& view, std::vector<std::string>& events);
   bool explore(const MissionView& view, std::vector<std::string>& events);
-  // Exploration is over and no target is left, but shelf fronts the camera has not seen remain
-  // (behind frontiers the explorer never offered): drive beside the nearest one and glance at
-  // it (autonomous_mission_glance.cpp).
-  bool lookAtUnseen(const MissionView& view, std::vector<std::string>& events);
-  void glance(const MissionView& view, MissionOutput& out);
   // A path to a pre-grasp pose whose last segment runs along the shelf front (through the
   // approach point, autonomy.approach_m), or nullopt.
   std::optional<std::vector<Eigen::Vector2d>> planToPregrasp(const MissionView& view,
@@ -120,10 +114,6 @@ class AutonomousMission {
   bool exploring_ = true;
   int safety_stops_ = 0;  // since a leg last ended at its goal
   int recoveries_ = 0;
-  int view_legs_ = 0;                         // legs driven by lookAtUnseen
-  std::vector<Eigen::Vector2d> view_skips_;   // unseen fronts already driven to (or given up)
-  std::optional<Eigen::Vector3d> glance_at_;  // the front the current leg goes to look at
-  double glance_start_s_ = 0.0;
   double start_s_ = -1.0;
   Phase phase_ = Phase::Decide;
   int target_ = -1;  // block map entry of the current trip, -1 while exploring

@@ -91,26 +91,6 @@ CellMap ViewCoverage::explorationMap(const CellMap& lidar) const {
   return m;
 }
 
-std::optional<ViewCoverage::UnseenFront> ViewCoverage::nearestUnseen(
-    const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& skip, double exclude_m) const {
-  const StripCell* best = nullptr;
-  double best_d2 = 0.0;
-  for (const std::size_t i : unseen_) {
-    const StripCell& c = cells_[i];
-    const bool skipped = std::any_of(skip.begin(), skip.end(), [&](const Eigen::Vector2d& p) {
-      return (p - c.center_m).squaredNorm() <= exclude_m * exclude_m;
-    });
-    if (skipped) continue;
-    const double d2 = (c.center_m - from).squaredNorm();
-    if (!best || d2 < best_d2) {
-      best = &c;
-      best_d2 = d2;
-    }
-  }
-  if (!best) return std::nullopt;
-  return UnseenFront{best->center_m, best->normal};
-}
-
 double ViewCoverage::coverage() const {
   return cells_.empty() ? 1.0
                         : static_cast<double>(cells_.size() - unseen_.size()) /

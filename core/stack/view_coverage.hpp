@@ -6,7 +6,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 #include "core/geom/grid_map.hpp"
@@ -35,17 +34,6 @@ class ViewCoverage {
   // them as it finds the edge of the unmapped floor.
   CellMap explorationMap(const CellMap& lidar) const;
   double coverage() const;  // seen strip cells / strip cells (1 without shelves)
-
-  // An unseen strip cell and its face's outward normal.
-  struct UnseenFront {
-    Eigen::Vector2d center_m;
-    Eigen::Vector2d normal;
-  };
-  // The unseen strip cell nearest to `from` (straight line) that lies farther than `exclude_m`
-  // from every point of `skip`, or nullopt: where to look next once no frontier is left.
-  std::optional<UnseenFront> nearestUnseen(const Eigen::Vector2d& from,
-                                           const std::vector<Eigen::Vector2d>& skip,
-                                           double exclude_m) const;
 
  private:
   struct StripCell {
