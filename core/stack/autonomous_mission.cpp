@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/mapping/true_map.hpp"
+#include "core/stack/arm_obstacles.hpp"
 #include "core/stack/pregrasp.hpp"
 #include "core/stack/sensing_schedule.hpp"
 
@@ -22,6 +23,13 @@ constexpr double kCameraZ_m = 1.42;
 constexpr int kConfirmSightings = 5;
 // A close-look sighting is the target when it lies this near the target's mapped position.
 constexpr double kLookGate_m = 0.3;
+// The shelves' boards and panels as the robot assumes them for its arm's collision checks: the
+// plan gives each board's top height, not its thickness; 3 cm is a store shelf's, with margin.
+constexpr double kBoardThickness_m = 0.03;
+// Solids farther than this from the base (horizontally) are out of the arm's reach; those
+// within are grown by kSolidMargin_m for the error of the believed pose.
+constexpr double kArmReach_m = 1.5;
+constexpr double kSolidMargin_m = 0.015;
 // Returns to earlier exploration goals when no frontier is reachable (see explore()).
 constexpr int kMaxRecoveries = 3;
 
@@ -47,6 +55,7 @@ AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double bas
       plan_(knowledge.store),
       base_height_m_(base_height_m),
       rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
+      solids_(worldSolids(plan_, kBoardThickness_m)),
       planner_(knowledge, plan_seed, keep_plans, components),
       explorer_(knowledge.exploration, explore_seed),
       follower_(knowledge.control, knowledge.robot.odometry, components),
@@ -234,6 +243,11 @@ std::optional<GraspRequest> AutonomousMission::closeLook(const MissionView& view
   const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
   const Eigen::Vector2d into = -target_normal_;  // the approach points into the shelf
   r.approach_base = {c * into.x() + s * into.y(), -s * into.x() + c * into.y(), 0.0};
+  // The store's solids within the arm's reach, in base_link at that pose: the grasp machine
+  // takes only an arm motion that keeps clear of them (a swing from arm_out can cross the board
+  // under the block), and may lower the torso for a low board out of reach at full lift.
+  r.obstacles_base = solidsNearBase(solids_, at, base_height_m_, kArmReach_m, kSolidMargin_m);
+  r.move_torso = true;
   return r;
 }
 

@@ -99,6 +99,7 @@ class AutonomousMission {
   StorePlan plan_;
   double base_height_m_;
   HeadCommand rest_head_;
+  std::vector<SolidBox> solids_;  // the plan's boards, panels, tables and walls (world frame)
   ArmCommand tuck_;
   double stow_start_s_ = 0.0;
   std::optional<Pose2> repose_;  // after the stow: drive here for the next attempt
