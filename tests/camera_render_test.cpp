@@ -6,6 +6,7 @@
 
 #include "core/camera/block_visibility.hpp"
 #include "core/camera/camera_renderer.hpp"
+#include "core/camera/head_camera.hpp"
 #include "core/camera/head_kinematics.hpp"
 #include "core/camera/llvmpipe_settings.hpp"
 #include "core/scenario/load.hpp"
@@ -96,6 +97,63 @@ TEST_F(CameraRenderTest, SameBytesFromTwoRenderersInTwoThreads) {
   tb.join();
   EXPECT_EQ(a.rgba, serial.rgba);
   EXPECT_EQ(b.rgba, serial.rgba);
+}
+
+// A frame keeps its image after later renders (the renderer hands storage over instead of
+// copying), even with another renderer of the same thread in between, and a reused frame gets
+// the same bytes as a fresh one.
+TEST_F(CameraRenderTest, FramesKeepTheirBytesAcrossLaterRenders) {
+  const Scenario s = scenario();
+  const PinholeIntrinsics k = PinholeIntrinsics::fromParams(s.robot.camera);
+  const Eigen::Isometry3d cam_a = cameraInWorld(kAislePose, kJoints);
+  const Eigen::Isometry3d cam_b = cameraInWorld(Pose2{1.0, 2.4, -1.5707963267948966}, kJoints);
+  CameraRenderer r(k.width_px, k.height_px), other(k.width_px, k.height_px);
+  r.loadScene(s.world, s.world.blocks);
+  other.loadScene(s.world, {});
+  RenderedFrame fa, fb, again, scratch;
+  r.render(k, cam_a, fa);
+  const std::vector<std::uint8_t> fa_bytes = fa.rgba;
+  other.render(k, cam_a, scratch);  // no blocks: block 0's ids are absent
+  r.render(k, cam_b, fb);
+  r.render(k, cam_a, again);
+  for (int i = 0; i < 3; ++i) r.render(k, cam_b, scratch);  // frames trade storage back and forth
+  EXPECT_EQ(fa.rgba, fa_bytes);
+  EXPECT_EQ(again.rgba, fa_bytes);
+  EXPECT_NE(fb.rgba, fa_bytes);
+  EXPECT_EQ(scratch.rgba, fb.rgba);
+  ASSERT_EQ(fa.rgba.size(), static_cast<std::size_t>(4 * k.width_px * k.height_px));
+
+  CameraRenderer fresh(k.width_px, k.height_px);
+  fresh.loadScene(s.world, s.world.blocks);
+  RenderedFrame ref;
+  fresh.render(k, cam_b, ref);
+  EXPECT_EQ(ref.rgba, fb.rgba);
+}
+
+// Capturing into a kept image gives the bytes of the by-value capture, with and without noise.
+TEST_F(CameraRenderTest, CaptureIntoAKeptImageEqualsAFreshOne) {
+  const Scenario s = scenario();
+  const PinholeIntrinsics k = PinholeIntrinsics::fromParams(s.robot.camera);
+  CameraRenderer r(k.width_px, k.height_px);
+  r.loadScene(s.world, s.world.blocks);
+  CameraSim params = s.robot.camera;
+  params.pixel_noise_std = 4.0;
+  params.exposure_gain = 1.1;
+  for (const bool noise : {false, true}) {
+    HeadCamera camera(r, params, noise);
+    Rng rng_fresh(7), rng_kept(7);
+    CameraImage kept;
+    for (const Pose2& p : {kAislePose, Pose2{1.0, 2.4, -1.5707963267948966}, kAislePose}) {
+      std::vector<BlockView> seen_fresh, seen_kept;
+      const CameraImage fresh = camera.capture(p, 1.5, kJoints, rng_fresh, &seen_fresh);
+      camera.capture(p, 1.5, kJoints, rng_kept, kept, &seen_kept);
+      EXPECT_EQ(kept.rgb, fresh.rgb) << "noise " << noise;
+      EXPECT_EQ(kept.width_px, fresh.width_px);
+      EXPECT_EQ(kept.height_px, fresh.height_px);
+      EXPECT_EQ(kept.t_s, 1.5);
+      EXPECT_EQ(seen_kept.size(), seen_fresh.size());
+    }
+  }
 }
 
 TEST_F(CameraRenderTest, RefusesToRunWithoutTheSettings) {

@@ -88,10 +88,12 @@ CameraRenderer::~CameraRenderer() {
 }
 
 void CameraRenderer::makeCurrent() {
-  // A thread may hold several renderers (tests do); binding is cheap when already current.
-  if (OSMesaGetCurrentContext() == ctx(context_)) return;
+  // A thread may hold several renderers (tests do); binding is skipped when this context is
+  // current and already writes into buffer_ (render() hands buffers over, so the storage moves).
+  if (OSMesaGetCurrentContext() == ctx(context_) && bound_ == buffer_.data()) return;
   if (!OSMesaMakeCurrent(ctx(context_), buffer_.data(), GL_UNSIGNED_BYTE, width_px_, height_px_))
     throw std::runtime_error("CameraRenderer: OSMesaMakeCurrent failed");
+  bound_ = buffer_.data();
 }
 
 void CameraRenderer::loadScene(const World& world, const std::vector<Block>& blocks) {
@@ -130,10 +132,15 @@ void CameraRenderer::render(const PinholeIntrinsics& k, const Eigen::Isometry3d&
   glLoadMatrixd(view.data());
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   drawParts(k, world_camera, proj * view);
-  glFinish();
+  glFinish();  // OSMesa writes the whole finished image into buffer_ here
   out.width_px = width_px_;
   out.height_px = height_px_;
-  out.rgba = buffer_;
+  // The frame takes the image's storage instead of a copy of it; the renderer keeps the frame's
+  // old storage (sized on first use) and rebinds the context to it, so GL only ever writes into
+  // memory the renderer owns. Every byte is overwritten by the next glFinish.
+  out.rgba.swap(buffer_);
+  buffer_.resize(out.rgba.size());
+  makeCurrent();
 }
 
 void CameraRenderer::drawParts(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,

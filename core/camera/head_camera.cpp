@@ -22,14 +22,20 @@ HeadCamera::HeadCamera(CameraRenderer& renderer, const CameraSim& params, bool n
 
 CameraImage HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJoints& joints,
                                 Rng& rng, std::vector<BlockView>* truth) {
+  CameraImage image;
+  capture(true_base, t_s, joints, rng, image, truth);
+  return image;
+}
+
+void HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJoints& joints, Rng& rng,
+                         CameraImage& image, std::vector<BlockView>* truth) {
   renderer_.render(k_, cameraInWorld(true_base, joints), frame_);
   if (truth) *truth = visibleBlocks(frame_);
-  CameraImage image;
   image.t_s = t_s;
   image.width_px = frame_.width_px;
   image.height_px = frame_.height_px;
   const std::size_t n = static_cast<std::size_t>(image.width_px) * image.height_px;
-  image.rgb.resize(3 * n);
+  image.rgb.resize(3 * n);  // no fill when the storage already has this size: all 3n are written
   const bool noisy = noise_std_ > 0.0;
   // Local pointers and copies: byte stores may alias the members, which the compiler would
   // otherwise reload for every byte.
@@ -40,7 +46,7 @@ CameraImage HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJo
     const cv::Mat rgba(image.height_px, image.width_px, CV_8UC4, const_cast<std::uint8_t*>(src));
     cv::Mat rgb(image.height_px, image.width_px, CV_8UC3, dst);
     cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
-    return image;
+    return;
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t c = 0; c < 3; ++c) {
@@ -49,7 +55,6 @@ CameraImage HeadCamera::capture(const Pose2& true_base, double t_s, const HeadJo
       dst[3 * i + c] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
     }
   }
-  return image;
 }
 
 }  // namespace ab

@@ -26,6 +26,11 @@ class HeadCamera {
   // the blocks visible in the noise-free render.
   CameraImage capture(const Pose2& true_base, double t_s, const HeadJoints& joints, Rng& rng,
                       std::vector<BlockView>* truth = nullptr);
+  // The same frame written into `out`, whose pixel storage is reused when it already has the
+  // camera's size (a caller that keeps one image saves an allocation and a fill per frame).
+  // Every field of `out` that capture sets is overwritten; the bytes equal the by-value form's.
+  void capture(const Pose2& true_base, double t_s, const HeadJoints& joints, Rng& rng,
+               CameraImage& out, std::vector<BlockView>* truth = nullptr);
 
   const PinholeIntrinsics& intrinsics() const { return k_; }
 
