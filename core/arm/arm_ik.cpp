@@ -21,19 +21,17 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-// At most 9 task rows (position, approach, finger axis): sized at run time as before, but
-// stored inline, so an iteration allocates nothing.
-constexpr int kMaxTaskRows = 9;
-using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxTaskRows, 1>;
-using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, kArmJointCount, 0, kMaxTaskRows,
-                                   kArmJointCount>;
-using TaskSquare =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskRows, kMaxTaskRows>;
+// The stacked task has 9 rows (position, approach, finger axis) in fixed-size storage; a
+// constraint the target leaves out keeps its rows zero, which adds nothing to JᵀJ or Jᵀe.
+constexpr int kTaskRows = 9;
+using TaskVector = Eigen::Matrix<double, kTaskRows, 1>;
+using TaskJacobian = Eigen::Matrix<double, kTaskRows, kArmJointCount>;
+using JointSquare = Eigen::Matrix<double, kArmJointCount, kArmJointCount>;
 
 // The stacked task: position rows, then three rows per direction constraint.
 struct Task {
-  TaskVector error;
-  TaskJacobian jac;
+  TaskVector error = TaskVector::Zero();
+  TaskJacobian jac = TaskJacobian::Zero();
   double position_error_m = 0.0;
   double angle_error_rad = 0.0;
 };
@@ -41,8 +39,7 @@ struct Task {
 Task evaluate(const ArmModel& model, const IkTarget& target, const JointVector& q, double w) {
   const ArmFrames f = forwardKinematics(model, q);
   const GraspJacobian j = graspJacobian(model, f);
-  const int rows = 3 + (target.approach ? 3 : 0) + (target.finger_axis ? 3 : 0);
-  Task t{TaskVector(rows), TaskJacobian(rows, kArmJointCount)};
+  Task t;
   t.error.head<3>() = target.position_m - f.grasp.translation();
   t.jac.topRows<3>() = j.topRows<3>();
   t.position_error_m = t.error.head<3>().norm();
@@ -50,7 +47,7 @@ Task evaluate(const ArmModel& model, const IkTarget& target, const JointVector& 
   // A body-fixed unit vector u turns as du/dt = ω × u = −[u]× ω.
   auto add = [&](const Eigen::Vector3d& current, const Eigen::Vector3d& wanted) {
     t.error.segment<3>(r) = w * (wanted - current);
-    t.jac.middleRows<3>(r) = -w * skew(current) * j.bottomRows<3>();
+    t.jac.middleRows<3>(r).noalias() = (-w * skew(current)).lazyProduct(j.bottomRows<3>());
     t.angle_error_rad = std::max(t.angle_error_rad, angleBetween(current, wanted));
     r += 3;
   };
@@ -59,17 +56,28 @@ Task evaluate(const ArmModel& model, const IkTarget& target, const JointVector& 
   return t;
 }
 
-// One DLS step restricted to the joints not pinned at a limit they are pushed against.
+// One damped least squares step restricted to the joints not pinned at a limit they are pushed
+// against. Solved in joint space, dq = (JᵀJ + λ²I)⁻¹ Jᵀe, which equals Jᵀ(JJᵀ + λ²I)⁻¹ e: a 7×7
+// Cholesky for the 9 task rows. A pinned joint is a zero column of J, i.e. a zero row and column
+// of JᵀJ and a zero entry of Jᵀe, so the products are formed once per step and each active-set
+// pass only masks them; the pinned joint's step comes out exactly zero.
 JointVector step(const Task& t, const JointVector& q, const JointVector& lo, const JointVector& hi,
                  std::array<bool, kArmJointCount> free, const IkOptions& o) {
+  const JointSquare jtj = t.jac.transpose().lazyProduct(t.jac);
+  const JointVector jte = t.jac.transpose().lazyProduct(t.error);
+  const double damping_sq = o.damping * o.damping;
   JointVector dq = JointVector::Zero();
   for (int pass = 0; pass < kArmJointCount; ++pass) {
-    TaskJacobian j = t.jac;
+    JointSquare a = jtj;
+    JointVector b = jte;
     for (int i = 0; i < kArmJointCount; ++i)
-      if (!free[i]) j.col(i).setZero();
-    const TaskSquare a =
-        j * j.transpose() + o.damping * o.damping * TaskSquare::Identity(j.rows(), j.rows());
-    dq = j.transpose() * a.ldlt().solve(t.error);
+      if (!free[i]) {
+        a.row(i).setZero();
+        a.col(i).setZero();
+        b[i] = 0.0;
+      }
+    a.diagonal().array() += damping_sq;
+    dq = a.llt().solve(b);
     bool changed = false;
     for (int i = 0; i < kArmJointCount; ++i) {
       const bool out = (q[i] <= lo[i] && dq[i] < 0) || (q[i] >= hi[i] && dq[i] > 0);
