@@ -57,10 +57,10 @@ Task evaluate(const ArmModel& model, const IkTarget& target, const JointVector& 
 }
 
 // One damped least squares step restricted to the joints not pinned at a limit they are pushed
-// against. Solved in joint space, dq = (JᵀJ + λ²I)⁻¹ Jᵀe, which equals Jᵀ(JJᵀ + λ²I)⁻¹ e: a 7×7
-// Cholesky for the 9 task rows. A pinned joint is a zero column of J, i.e. a zero row and column
-// of JᵀJ and a zero entry of Jᵀe, so the products are formed once per step and each active-set
-// pass only masks them; the pinned joint's step comes out exactly zero.
+// against. Solved in joint space, dq = (JᵀJ + λ²I)⁻¹ Jᵀe, which equals Jᵀ(JJᵀ + λ²I)⁻¹ e: an 8×8
+// Cholesky (torso and 7 arm joints) for the 9 task rows. A pinned joint is a zero column of J, i.e.
+// a zero row and column of JᵀJ and a zero entry of Jᵀe, so the products are formed once per step
+// and each active-set pass only masks them; the pinned joint's step comes out exactly zero.
 JointVector step(const Task& t, const JointVector& q, const JointVector& lo, const JointVector& hi,
                  std::array<bool, kArmJointCount> free, const IkOptions& o) {
   const JointSquare jtj = t.jac.transpose().lazyProduct(t.jac);

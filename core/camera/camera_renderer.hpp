@@ -60,10 +60,10 @@ class CameraRenderer {
 
   int width_px_;
   int height_px_;
-  void* context_ = nullptr;  // OSMesaContext, kept opaque so users need no GL headers
-  std::vector<std::uint8_t> buffer_;  // where the context writes its image (OSMesa's colour buffer)
-  const void* bound_ = nullptr;       // the buffer the context was last bound to
-  unsigned vbo_ = 0;     // the scene's positions, then its colours
+  void* context_ = nullptr;           // OSMesaContext, kept opaque so users need no GL headers
+  std::vector<std::uint8_t> buffer_;  // where OSMesa writes the image
+  const void* bound_ = nullptr;       // the storage the context was last bound to
+  unsigned vbo_ = 0;                  // the scene's positions, then its colours
   unsigned stream_ = 0;  // the same layout, refilled per frame with the culled runs' vertices
   SceneMesh mesh_;       // kept: culled runs are rebuilt from it
   bool culling_ = true;
