@@ -127,7 +127,7 @@ const CameraImage* EpisodeWorld::camera() {
   if (t + 1e-9 < next_frame_s_) return nullptr;
   next_frame_s_ = t + frame_interval_s_;
   reloadSceneIfBlocksMoved();
-  frame_ = camera_->capture(base_.truth().pose, t, head_, camera_rng_, &frame_truth_);
+  camera_->capture(base_.truth().pose, t, head_, camera_rng_, frame_, &frame_truth_);
   frame_.head_pan_rad = head_.pan_rad;
   frame_.head_tilt_rad = head_.tilt_rad;
   for (BlockView& v : frame_truth_) v.block = scene_blocks_[static_cast<std::size_t>(v.block)];

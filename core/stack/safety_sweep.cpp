@@ -76,13 +76,18 @@ std::int64_t ReturnMemory::cellOf(double x_m, double y_m) const {
 void ReturnMemory::add(const LidarScan& scan, const Pose2& odom_pose, double half_angle_rad) {
   const double c = std::cos(odom_pose.yaw_rad), s = std::sin(odom_pose.yaw_rad);
   const double keep2 = keep_range_m_ * keep_range_m_;
+  // A return farther from the lidar than this is farther than keep_range_m_ from the base
+  // (the triangle inequality): most returns are, and they are skipped before any trigonometry.
+  const double reach_m = keep_range_m_ + std::hypot(scan.mount_x_m, scan.mount_y_m);
+  const bool whole_sweep = half_angle_rad >= std::numbers::pi;
   std::vector<Kept> fresh;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
-    if (!std::isfinite(r)) continue;
+    if (!std::isfinite(r) || r > reach_m) continue;
     const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const double bx = scan.mount_x_m + r * std::cos(a), by = scan.mount_y_m + r * std::sin(a);
-    if (bx * bx + by * by > keep2 || std::abs(std::atan2(by, bx)) > half_angle_rad) continue;
+    if (bx * bx + by * by > keep2 || (!whole_sweep && std::abs(std::atan2(by, bx)) > half_angle_rad))
+      continue;
     const double x = odom_pose.x_m + c * bx - s * by, y = odom_pose.y_m + s * bx + c * by;
     fresh.push_back({x, y, scan.t_s, cellOf(x, y)});
   }
