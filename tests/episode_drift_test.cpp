@@ -104,10 +104,11 @@ TEST(EpisodeControl, SixfoldWheelLagBendsTheSeedControllerAndThePursuitControlle
   const LagRun plain = lagRun("bearing", false, true);
   const LagRun matched = lagRun("bearing", true, true);
   const LagRun pursuit = lagRun("pure_pursuit", false, true);
-  std::printf("cross-track / time: equal %.3f m %.1f s, plain %.3f m %.1f s, matched %.3f m %.1f s, "
-              "pursuit %.3f m %.1f s\n",
-              equal.cross_track_m, equal.time_s, plain.cross_track_m, plain.time_s,
-              matched.cross_track_m, matched.time_s, pursuit.cross_track_m, pursuit.time_s);
+  std::printf(
+      "cross-track / time: equal %.3f m %.1f s, plain %.3f m %.1f s, matched %.3f m %.1f s, "
+      "pursuit %.3f m %.1f s\n",
+      equal.cross_track_m, equal.time_s, plain.cross_track_m, plain.time_s, matched.cross_track_m,
+      matched.time_s, pursuit.cross_track_m, pursuit.time_s);
   // The lag visibly bends the reference controller's path off the straight line ...
   EXPECT_GT(plain.cross_track_m, 3.0 * equal.cross_track_m);
   // ... the PI wheel loops of the pursuit controller take the lag out ...

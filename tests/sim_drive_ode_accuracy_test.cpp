@@ -100,19 +100,23 @@ double maxError(const std::vector<double>& a, const std::vector<double>& b) {
   return worst;
 }
 
-// The documented bounds: 6e-4 rad/s, 2e-4 rad of wheel angle, 0.2 mm of sway (measured now:
-// 7.2e-5 rad/s, 1.4e-4 rad, 0.18 mm).
-TEST(SimDriveOdeAccuracy, DefaultsStayWithinTheDocumentedErrors) {
-  const std::vector<StepInputs> seq = hardInputs();
-  const Trajectory ref = integrate(seq, referenceSettings());
-  const Trajectory tr = integrate(seq, DriveOdeSettings{});
+// The worst speed, angle and sway errors of `tr` against `ref`, checked against the documented
+// bounds (6e-4 rad/s, 2e-4 rad of wheel angle, 0.2 mm of sway) and printed under `name`.
+void expectWithinDocumentedErrors(const Trajectory& tr, const Trajectory& ref, const char* name) {
   const double speed = maxError(tr.speed_rad_s, ref.speed_rad_s);
   const double angle = maxError(tr.angle_rad, ref.angle_rad);
   const double sway = maxError(tr.sway_m, ref.sway_m);
-  EXPECT_LT(speed, 6e-4);
-  EXPECT_LT(angle, 2e-4);
-  EXPECT_LT(sway, 2e-4);
-  std::printf("cvode: %.2e rad/s, %.2e rad, %.2e m\n", speed, angle, sway);
+  EXPECT_LT(speed, 6e-4) << name;
+  EXPECT_LT(angle, 2e-4) << name;
+  EXPECT_LT(sway, 2e-4) << name;
+  std::printf("%s: %.2e rad/s, %.2e rad, %.2e m\n", name, speed, angle, sway);
+}
+
+// Measured now: 7.2e-5 rad/s, 1.4e-4 rad, 0.18 mm.
+TEST(SimDriveOdeAccuracy, DefaultsStayWithinTheDocumentedErrors) {
+  const std::vector<StepInputs> seq = hardInputs();
+  expectWithinDocumentedErrors(integrate(seq, DriveOdeSettings{}),
+                               integrate(seq, referenceSettings()), "cvode");
 }
 
 // Stepping the Adams history across the kinks instead of restarting there loses accuracy in
@@ -155,12 +159,7 @@ TEST(SimDriveOdeAccuracy, ArkodeErk3StaysWithinTheDocumentedErrors) {
   erk.integrator = DriveIntegrator::ArkodeErk3;
   erk.rel_tol = 1e-6;  // at CVODE's 1e-5 the wheel angles miss their bound (3.0e-4 rad)
   const Trajectory tr = integrate(seq, erk);
-  const double speed = maxError(tr.speed_rad_s, ref.speed_rad_s);
-  const double angle = maxError(tr.angle_rad, ref.angle_rad);
-  const double sway = maxError(tr.sway_m, ref.sway_m);
-  EXPECT_LT(speed, 6e-4);
-  EXPECT_LT(angle, 2e-4);
-  EXPECT_LT(sway, 2e-4);
+  expectWithinDocumentedErrors(tr, ref, "erk3");
   const long jumps =
       std::count_if(seq.begin(), seq.end(), [](const StepInputs& s) { return s.jump; });
   EXPECT_EQ(tr.stats.reinits, jumps);
@@ -168,8 +167,7 @@ TEST(SimDriveOdeAccuracy, ArkodeErk3StaysWithinTheDocumentedErrors) {
   const double n = static_cast<double>(seq.size());
   EXPECT_GE(static_cast<double>(tr.stats.steps) / n, 1.0);  // never more than one stop time
   EXPECT_LT(static_cast<double>(tr.stats.steps) / n, 3.0);
-  std::printf("erk3: %.2e rad/s, %.2e rad, %.2e m; %.2f steps per physics step\n", speed, angle,
-              sway, static_cast<double>(tr.stats.steps) / n);
+  std::printf("erk3: %.2f steps per physics step\n", static_cast<double>(tr.stats.steps) / n);
 }
 
 }  // namespace

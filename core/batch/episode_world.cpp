@@ -116,7 +116,8 @@ const LidarScan* EpisodeWorld::lidar() {
     return last_scan_ = nullptr;  // disabled: no sweep is computed
   last_scan_ = base_.lidar();
   if (last_scan_)
-    for (const double r : last_scan_->ranges_m) lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
+    for (const double r : last_scan_->ranges_m)
+      lidar_min_range_m_ = std::min(lidar_min_range_m_, r);
   return last_scan_;
 }
 

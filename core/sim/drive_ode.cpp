@@ -194,7 +194,8 @@ void DriveOde::derivatives(const double* y, double* ydot) const {
     // fixed-point iteration every time a wheel reverses.
     const double along = accel >= 0.0 ? y[kOmegaL + w] : -y[kOmegaL + w];
     const double braking = std::clamp(-along / kLimitBlendRadS, 0.0, 1.0);
-    const double limit = max_accel_rad_s2_[w] + braking * (max_brake_rad_s2_ - max_accel_rad_s2_[w]);
+    const double limit =
+        max_accel_rad_s2_[w] + braking * (max_brake_rad_s2_ - max_accel_rad_s2_[w]);
     ydot[kOmegaL + w] = std::clamp(accel, -limit, limit);
     ydot[kThetaL + w] = y[kOmegaL + w];
   }

@@ -86,7 +86,8 @@ void ReturnMemory::add(const LidarScan& scan, const Pose2& odom_pose, double hal
     if (!std::isfinite(r) || r > reach_m) continue;
     const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const double bx = scan.mount_x_m + r * std::cos(a), by = scan.mount_y_m + r * std::sin(a);
-    if (bx * bx + by * by > keep2 || (!whole_sweep && std::abs(std::atan2(by, bx)) > half_angle_rad))
+    if (bx * bx + by * by > keep2 ||
+        (!whole_sweep && std::abs(std::atan2(by, bx)) > half_angle_rad))
       continue;
     const double x = odom_pose.x_m + c * bx - s * by, y = odom_pose.y_m + s * bx + c * by;
     fresh.push_back({x, y, scan.t_s, cellOf(x, y)});
