@@ -27,6 +27,10 @@ sim:
 control:
   controller: bearing
   stop_position_tolerance_m: 0
+  # The reference project re-computed the bearing every step and turned whenever it was off by
+  # more than its 0.05 rad. With a looser re-turn threshold (0.3) its wheel-speed matching lets
+  # each drive bend towards the north shelves until the base touches them on the long leg.
+  bearing_retry_rad: 0.05
 arm:
   strategy: preset
 planner:

@@ -24,6 +24,10 @@ arm:
   strategy: preset
 control:
   stop_position_tolerance_m: 0
+  # The reference project re-computed the bearing every step and turned whenever it was off by
+  # more than its 0.05 rad ("constant adjustments while driving"), as in
+  # reference-waypoints.yaml; pure pursuit does not use this.
+  bearing_retry_rad: 0.05
 planner:
   margin_m: 0.05
 exploration:

@@ -113,11 +113,12 @@ TEST(EpisodeControl, SixfoldWheelLagBendsTheSeedControllerAndThePursuitControlle
   EXPECT_GT(plain.cross_track_m, 3.0 * equal.cross_track_m);
   // ... the PI wheel loops of the pursuit controller take the lag out ...
   EXPECT_LT(pursuit.cross_track_m, 1.5 * equal.cross_track_m);
-  // ... and the reference project's matching fix stops the re-turning on the spot the bending
-  // causes, but within its 0.5 rad/s tolerance the faster wheel still leads, so it does not
-  // straighten it.
-  EXPECT_LT(matched.time_s, 0.6 * plain.time_s);
-  EXPECT_GT(matched.cross_track_m, 0.5 * plain.cross_track_m);
+  // ... and the reference project's matching fix, as its report codes it, keeps the robot on the
+  // line (at least twice as close as without it) but takes a while: the faster wheel waits for
+  // the weak one every time the drive starts, so the drive takes well over twice as long as with
+  // equal motors.
+  EXPECT_LT(matched.cross_track_m, 0.5 * plain.cross_track_m);
+  EXPECT_GT(matched.time_s, 2.0 * equal.time_s);
 }
 
 }  // namespace

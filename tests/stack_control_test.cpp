@@ -37,29 +37,36 @@ TEST(BearingController, TurnsTowardsTheTargetThenDrives) {
   EXPECT_GT(cmd.right_rad_s, 0.0);
 }
 
-TEST(VelocityMatching, FasterWheelIsCommandedTheSlowerOnesSpeed) {
+TEST(VelocityMatching, RightWheelIsCommandedTheSlowerWheelsAbsoluteSpeedAsTheReportCodesIt) {
   ControlParams c;
   const WheelCommand equal{5.0, 5.0};
-  WheelCommand out = matchWheelSpeeds(equal, {1.0, 4.0}, c);  // right is faster
+  WheelCommand out = matchWheelSpeeds(equal, {1.0, 4.0}, c);  // right is faster: it waits
   EXPECT_EQ(out.left_rad_s, 5.0);
   EXPECT_DOUBLE_EQ(out.right_rad_s, 1.1);
+  // Left faster: the report's second branch repeats the first one's test, so it is the right
+  // (slower) wheel again that gets the slower speed plus the offset; the left keeps the command.
   out = matchWheelSpeeds(equal, {4.0, 1.0}, c);
-  EXPECT_DOUBLE_EQ(out.left_rad_s, 1.1);
+  EXPECT_EQ(out.left_rad_s, 5.0);
+  EXPECT_DOUBLE_EQ(out.right_rad_s, 1.1);
   out = matchWheelSpeeds(equal, {3.0, 3.3}, c);  // within the 0.5 rad/s tolerance: unchanged
   EXPECT_EQ(out.left_rad_s, 5.0);
   EXPECT_EQ(out.right_rad_s, 5.0);
   out = matchWheelSpeeds({-2.0, 2.0}, {0.0, 2.0}, c);  // turning: not applied
   EXPECT_EQ(out.left_rad_s, -2.0);
-  // A wheel still turning backwards after a spin has made no progress: the other waits at the
-  // offset instead of being sent backwards too.
-  out = matchWheelSpeeds(equal, {-1.5, 1.5}, c);
+  EXPECT_EQ(out.right_rad_s, 2.0);
+  out = matchWheelSpeeds({0.0, 0.0}, {0.0, 2.0}, c);  // stopped: not applied
+  EXPECT_EQ(out.right_rad_s, 0.0);
+  // Right after a spin the wheels turn opposite ways: the speeds compare by absolute value,
+  // so the right wheel gets 1.5 + 0.1, not the backward wheel's -1.5.
+  out = matchWheelSpeeds(equal, {-1.5, 2.0}, c);
   EXPECT_EQ(out.left_rad_s, 5.0);
-  EXPECT_DOUBLE_EQ(out.right_rad_s, 0.1);
-  // Near the commanded speed the offset must not push the faster wheel past the command.
+  EXPECT_DOUBLE_EQ(out.right_rad_s, 1.6);
+  // The tolerance and the offset are the scenario's.
   ControlParams tight = c;
   tight.matching_tolerance_rad_s = 0.01;
-  out = matchWheelSpeeds(equal, {4.95, 5.0}, tight);
-  EXPECT_EQ(out.right_rad_s, 5.0);
+  tight.matching_offset_rad_s = 0.2;
+  out = matchWheelSpeeds(equal, {4.9, 5.0}, tight);
+  EXPECT_DOUBLE_EQ(out.right_rad_s, 5.1);
 }
 
 // Ideal unicycle with wheels that follow the command at once: checks the route logic and the

@@ -27,26 +27,24 @@ WheelCommand BearingController::step(const ControlInput& in) {
 
 WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measured,
                               const ControlParams& control) {
-  // The reference project applied this only to straight driving (equal, non-zero commands). Its
-  // code tested the same condition twice and so only ever slowed the right wheel; this does what
-  // the report describes: the faster wheel waits for the slower one.
+  // The reference project's code, as it ran:
+  //   if (vL == vR and vL != 0):
+  //       if (abs(lin_velL - lin_velR) > TOLERANCE): vR = min(abs(lin_velL), abs(lin_velR)) + 0.1
+  //       elif (abs(lin_velR - lin_velL) > TOLERANCE): vL = ...   (the same test: never taken)
+  // Only straight driving (equal, non-zero commands) is matched, and only the right wheel is
+  // ever commanded: the slower wheel's absolute measured speed plus the offset, whichever
+  // wheel is slower. In the store the left wheel is the weak one, so mostly this holds the
+  // right wheel back to the left's speed ("sent the faster wheel the true speed of the slower
+  // wheel"); right after a turn it also holds the right wheel near whichever of the two is
+  // nearer rest, which keeps the turn going a little (a wheel spinning backwards counts by its
+  // absolute speed). That overshoot after each turn is part of the fix's behaviour: the path
+  // swings to both sides of the line instead of bending to one.
   if (cmd.left_rad_s != cmd.right_rad_s || cmd.left_rad_s == 0.0) return cmd;
-  // Progress of each wheel in the commanded direction. The reference project compared absolute
-  // speeds, which counts a wheel still spinning backwards after a turn as "fast"; a wheel going the
-  // wrong way has made no progress, so it is taken as 0.
-  const double sign = cmd.left_rad_s > 0.0 ? 1.0 : -1.0;
-  const double left = std::max(0.0, sign * measured.left_rad_s);
-  const double right = std::max(0.0, sign * measured.right_rad_s);
-  if (std::abs(left - right) <= control.matching_tolerance_rad_s) return cmd;
-  // Never more than the command itself: the offset lets the faster wheel lead the slower one
-  // by a little, not run faster than it was asked to (which would turn the robot for good).
-  const double lead = std::min(left, right) + control.matching_offset_rad_s;
-  const double matched = sign * std::min(std::abs(cmd.left_rad_s), lead);
+  if (std::abs(measured.left_rad_s - measured.right_rad_s) <= control.matching_tolerance_rad_s)
+    return cmd;
   WheelCommand out = cmd;
-  if (left > right)
-    out.left_rad_s = matched;
-  else
-    out.right_rad_s = matched;
+  out.right_rad_s = std::min(std::abs(measured.left_rad_s), std::abs(measured.right_rad_s)) +
+                    control.matching_offset_rad_s;
   return out;
 }
 

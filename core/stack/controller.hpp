@@ -7,10 +7,11 @@
 
 namespace ab {
 
-// Wheel commands that turn the reference project's equal-speed command into matched speeds: while
-// the two measured wheel speeds differ by more than the tolerance, the faster wheel is commanded
-// the slower one's measured speed plus the offset (the reference project's report, "Autonomous IK
-// with Waypoints").
+// The reference project's wheel-speed matching fix, as its report codes it ("Autonomous IK with
+// Waypoints"): for an equal, non-zero command, while the two measured wheel speeds differ by
+// more than the tolerance, the right wheel is commanded the smaller absolute measured speed plus
+// the offset (its second branch, for the left wheel, repeats the first one's test and never
+// runs). Any other command is returned unchanged.
 WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measured,
                               const ControlParams& control);
 

@@ -3,8 +3,9 @@
 Their Webots controller turned on the spot until the bearing to the next waypoint was within a
 tolerance, then drove straight, turning again when the error grew (the "angle_check" picked the
 nearer of e and e +- 2 pi). Its fix for TIAGo's unequal wheel lag: while driving straight, when
-the wheels' measured speeds differ by more than TOLERANCE (0.5 rad/s), the faster wheel is sent
-the slower wheel's speed + 0.1, so the slower one catches up.
+the wheels' measured speeds differ by more than TOLERANCE (0.5 rad/s), the right wheel is sent
+the smaller absolute measured speed + 0.1 (the team's code; in their robot the left wheel was the
+slow one, so the faster wheel waits for the slower).
 
 Registered as ``py_seed_bearing``; name it in a scenario (``control: {controller:
 py_seed_bearing}``) or with ``--set control.controller=py_seed_bearing``, and load this file with
@@ -61,15 +62,12 @@ class SeedBearing(aislebench.Controller):
         return aislebench.WheelCommand(*self.match(v, inp.measured))
 
     def match(self, v, measured):
-        """The wheel-speed matching fix: the faster wheel waits for the slower one. A wheel
-        still turning backwards after a turn has made no progress (0); the faster wheel never
-        gets more than the command."""
+        """The wheel-speed matching fix as the team coded it: while the measured speeds differ
+        by more than TOLERANCE, vR = min(abs(lin_velL), abs(lin_velR)) + 0.1. Its elif branch
+        for vL repeated the same test, so only the right wheel is ever changed."""
         if v == 0.0:
             return v, v
-        sign = 1.0 if v > 0.0 else -1.0
-        left = max(0.0, sign * measured.left_rad_s)
-        right = max(0.0, sign * measured.right_rad_s)
-        if abs(left - right) <= self.matching_tolerance:
-            return v, v
-        matched = sign * min(abs(v), min(left, right) + self.matching_offset)
-        return (matched, v) if left > right else (v, matched)
+        left, right = measured.left_rad_s, measured.right_rad_s
+        if abs(left - right) > self.matching_tolerance:
+            return v, min(abs(left), abs(right)) + self.matching_offset
+        return v, v

@@ -26,14 +26,12 @@ class PluginBearing final : public ab::Controller {
     const double v = drive_gain_ * c_.drive_speed_rad_s;
     ab::WheelCommand out{v, v};
     if (!c_.velocity_matching) return out;
-    // The wheel-speed matching fix: the faster wheel waits for the slower one.
-    const double sign = v > 0.0 ? 1.0 : -1.0;
-    const double left = std::max(0.0, sign * in.measured.left_rad_s);
-    const double right = std::max(0.0, sign * in.measured.right_rad_s);
-    if (std::abs(left - right) <= c_.matching_tolerance_rad_s) return out;
-    const double matched =
-        sign * std::min(std::abs(v), std::min(left, right) + c_.matching_offset_rad_s);
-    (left > right ? out.left_rad_s : out.right_rad_s) = matched;
+    // The wheel-speed matching fix as the reference project coded it: the right wheel gets the
+    // smaller absolute measured speed + the offset while the two differ by more than the
+    // tolerance.
+    const double l = in.measured.left_rad_s, r = in.measured.right_rad_s;
+    if (std::abs(l - r) > c_.matching_tolerance_rad_s)
+      out.right_rad_s = std::min(std::abs(l), std::abs(r)) + c_.matching_offset_rad_s;
     return out;
   }
   void beginSegment() override { driving_ = false; }
