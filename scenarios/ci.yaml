@@ -24,6 +24,8 @@ robot:
 # watchdog.
 sim:
   max_time_s: 900
+odometry:
+  heading: encoders  # the reference project's odometry
 control:
   controller: bearing
   stop_position_tolerance_m: 0

@@ -235,6 +235,11 @@ robot:
     track_scale: 1.0           # true track / nominal (UMBmark E_b)
     max_wheel_speed_rad_s: 10.1523
     max_wheel_accel_rad_s2: 5.0762
+    # The rubber tyres: 10 N more load shrinks a wheel's rolling radius by 0.1 mm (0.1 %). Load
+    # moves to the outer wheel in every turn, through the base's centre of mass (com_height_m)
+    # and the torso's, which the lift raises: the odometry, counting radians, drifts.
+    com_height_m: 0.15
+    rolling_radius_stiffness_n_per_m: 1.0e5
   # The reference project's worst problem: "one [wheel] would take nearly six times as long as the
   # other to reach said speed ... even as both started from 0". Here the left motor is the weak one:
   # six times the right's lag and a sixth of its acceleration while speeding up (its gearbox's
@@ -249,10 +254,15 @@ robot:
     tau_right_s: 0.1
     accel_share_left: 0.16667
     accel_share_right: 1.0
-  # The torso lifted to 0.35 m sways and pushes the base without turning the wheels.
+  # The torso lifted to 0.35 m sways and pushes the base without turning the wheels. Its
+  # centre of mass stands com_height_m above the floor with the lift down, plus the lift: the
+  # higher it stands, the more load its lean and its pull move between the wheels, and the more
+  # the base's path differs from what the encoders count ("marginally changes the
+  # speed/trajectory of the robot without impacting the wheel speed").
   sway:
     enabled: true
     mass_kg: 15.0
+    com_height_m: 0.85
     frequency_hz: 1.5
     damping_ratio: 0.08
     forcing_std_n: 2.0
@@ -273,7 +283,9 @@ sim:
 
 odometry:
   source: encoders  # the reference project's final version; `commands` is its first, drifting one
-  heading: encoders
+  # The built-in stack takes its heading from the compass: the encoders' heading (the reference
+  # project's, scenarios/reference-waypoints.yaml) drifts with every turn's load transfer.
+  heading: compass
 
 # The main job: the autonomous pick mission (core/stack/autonomous_mission.hpp). The robot is
 # given the store plan (walls, shelves, table) but not the blocks. It explores with frontier

@@ -38,6 +38,7 @@ exploration:
 # that is the frame the reference project's waypoints were tuned in.
 odometry:
   source: encoders
+  heading: encoders  # theta += (dR - dL) / AXLE_LENGTH
   wheel_radius_m: 0.090429
   track_m: 0.4044
 

@@ -20,6 +20,8 @@ mapping:
   enabled: false
 sim:
   max_time_s: 900
+odometry:
+  heading: encoders  # the reference project's odometry
 arm:
   strategy: preset
 control:

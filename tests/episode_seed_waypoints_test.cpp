@@ -63,9 +63,12 @@ TEST(SeedWaypointsEpisode, EveryGrabStopEndsOnItsPoseWithinTheTolerances) {
 }
 
 TEST(SeedWaypointsEpisode, TightStopsTakeAllSixBlocks) {
+  // The grab poses themselves, with rigid tyres: the odometry's drift from the load moving
+  // between the wheels in the turns (a few cm over the route) is not the route's error.
   const EpisodeOutput out =
       runEpisode(seedScenario({{"control.stop_position_tolerance_m", "0.005"},
-                               {"control.stop_heading_tolerance_rad", "0.003"}}),
+                               {"control.stop_heading_tolerance_rad", "0.003"},
+                               {"robot.base.rolling_radius_stiffness_n_per_m", "0"}}),
                  0, 0, false);
   ASSERT_EQ(out.row.status, EpisodeStatus::Ok) << out.row.message;
   EXPECT_EQ(metric(out, "blocks_collected"), 6.0);

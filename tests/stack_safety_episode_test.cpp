@@ -1,6 +1,7 @@
 // The lidar safety layer in whole episodes: in the built-in store with odometry 5 % wrong (the
-// true wheels 5 % larger than the robot believes), the autonomous mission's drifted base runs
-// into the shelves within its first 40 s without the layer and never touches one with it.
+// true right wheel 5 % larger than the left, which the robot believes equal, and the heading from
+// the encoders, which then drifts), the autonomous mission's drifted base runs into the shelves
+// within its first 40 s without the layer and never touches one with it.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,6 +18,7 @@ EpisodeOutput run(bool safety, int episode) {
   const std::string text = std::string("base: ") + AB_SOURCE_DIR +
                            "/scenarios/grocery.yaml\n"
                            "robot: {base: {wheel_diameter_ratio: 1.05}}\n"
+                           "odometry: {heading: encoders}\n"
                            "sim: {max_time_s: 40}\n"
                            "control: {safety: {enabled: " +
                            (safety ? "true" : "false") + "}}\n";

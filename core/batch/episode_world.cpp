@@ -46,6 +46,7 @@ void EpisodeWorld::command(const RobotCommand& cmd) {
 
 void EpisodeWorld::step() {
   const double t0 = base_.time_s();
+  base_.setTorsoLift(arm_.joints()[0]);  // joint 0 is the torso lift
   base_.step();
   arm_.step(t0, base_.time_s() - t0, base_.truth().pose);
 }

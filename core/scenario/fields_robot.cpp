@@ -34,6 +34,9 @@ Table robotFields(RobotParams& r) {
       realField("robot.base.friction_mu", b.friction_mu, nonneg, D),
       realField("robot.base.slip_stiffness_n_per_m_s", b.slip_stiffness_n_per_m_s, pos, D),
       realField("robot.base.normal_force_share", b.normal_force_share, share, D),
+      realField("robot.base.com_height_m", b.com_height_m, nonneg, D),
+      realField("robot.base.rolling_radius_stiffness_n_per_m", b.rolling_radius_stiffness_n_per_m,
+                nonneg, D),
 
       realField("robot.wheels.tau_left_s", w.tau_left_s, pos, D),
       realField("robot.wheels.tau_right_s", w.tau_right_s, pos, D),
@@ -43,6 +46,7 @@ Table robotFields(RobotParams& r) {
       boolField("robot.sway.enabled", s.enabled),
       realField("robot.sway.mass_kg", s.mass_kg, pos, D),
       realField("robot.sway.offset_x_m", s.offset_x_m, any, D),
+      realField("robot.sway.com_height_m", s.com_height_m, nonneg, D),
       realField("robot.sway.frequency_hz", s.frequency_hz, pos, D),
       realField("robot.sway.damping_ratio", s.damping_ratio, nonneg, D),
       realField("robot.sway.forcing_std_n", s.forcing_std_n, nonneg, D),

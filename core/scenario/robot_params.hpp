@@ -20,6 +20,10 @@ struct BaseParams {
   double friction_mu = 0.8;                 // wheel/floor Coulomb coefficient
   double slip_stiffness_n_per_m_s = 2.0e4;  // linear creep force per m/s of slip, per wheel
   double normal_force_share = 0.5;          // share of the weight on the two drive wheels
+  double com_height_m = 0.15;               // the base's own centre of mass above the floor
+  // Normal load per metre a wheel's effective rolling radius shrinks by; 0 = rigid wheels. A
+  // heavier-loaded wheel rolls a little less far per radian than its encoder counts.
+  double rolling_radius_stiffness_n_per_m = 0.0;
 };
 
 // Each wheel's motor: a first-order lag from command to wheel speed, and the share of
@@ -39,6 +43,9 @@ struct SwayParams {
   bool enabled = true;
   double mass_kg = 15.0;       // swaying mass
   double offset_x_m = -0.054;  // torso attachment in the base frame
+  // The swaying mass's centre of mass above the floor with the lift down (the lift raises it):
+  // the lever of its roll moment, which moves normal load between the wheels.
+  double com_height_m = 0.85;
   double frequency_hz = 1.5;   // undamped natural frequency
   double damping_ratio = 0.08;
   double forcing_std_n = 2.0;  // random forcing, piecewise constant per forcing interval

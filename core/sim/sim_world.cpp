@@ -10,8 +10,10 @@
 #include <stdexcept>
 
 #include "core/rng/rng.hpp"
+#include "core/sim/contact_counter.hpp"
 #include "core/sim/drive_ode.hpp"
 #include "core/sim/lidar_model.hpp"
+#include "core/sim/load_transfer.hpp"
 #include "core/sim/ray_caster.hpp"
 #include "core/sim/static_geometry.hpp"
 #include "core/sim/traction.hpp"
@@ -22,8 +24,9 @@
 //   1. CVODE advances the wheel motors and the torso sway over [t, t+h] with the inputs held:
 //      the wheel commands and the base acceleration measured over the PREVIOUS Box2D step.
 //   2. The traction solve takes the wheels' mean surface speed over the step (r * dtheta / h,
-//      so the body moves exactly as far as the encoders turn when it rolls) and the sway
-//      reaction force from the step START, and finds the creep forces implicitly.
+//      so the body moves exactly as far as the encoders turn when it rolls, r being each
+//      wheel's rolling radius under its load at the step START) and the sway reaction force
+//      from the step START, and finds the creep forces implicitly.
 //   3. Box2D advances the base under traction + sway reaction, with the static store.
 // The coupling through the sway is explicit in both directions (a one-step lag each way). It is
 // stable because (a) the sway frequency (~1.5 Hz) is far below the step rate (62.5 Hz), so
@@ -50,26 +53,16 @@ constexpr double kScheduleSlack = 1e-9;
 constexpr double kFreeMotionTolerance_m = 1e-4;
 constexpr double kFreeMotionTolerance_rad = 1e-5;
 
-// Counts the base starting to touch a static body.
-class ContactCounter final : public b2ContactListener {
- public:
-  b2Body* base = nullptr;
-  int count = 0;
-  void BeginContact(b2Contact* contact) override {
-    const b2Body* a = contact->GetFixtureA()->GetBody();
-    const b2Body* b = contact->GetFixtureB()->GetBody();
-    if ((a == base && b->GetType() == b2_staticBody) ||
-        (b == base && a->GetType() == b2_staticBody))
-      ++count;
-  }
-};
-
 }  // namespace
 
 struct SimWorld::Impl {
   Impl(const Scenario& scenario, const EpisodeSetup& setup);
 
   void step();
+  // Each wheel's rolling radius under its load now, from the roll moment of the base's last
+  // lateral acceleration and of the torso (swaying, with `sway_fy` its force on the base; or
+  // rigid, riding on the base).
+  void rollingRadii(double sway_fy, double out_m[2]) const;
   void syncPose();
   Pose2 pose() const;
 
@@ -89,6 +82,7 @@ struct SimWorld::Impl {
   double half_track_m;
   double body_mass_kg, body_inertia_kg_m2;
   double max_traction_n;  // mu * N per wheel
+  double static_load_n;   // N per drive wheel at rest
   bool sway_on;
   bool noise;
 
@@ -106,6 +100,8 @@ struct SimWorld::Impl {
   double forcing_x_n = 0.0, forcing_y_n = 0.0;
   long long next_forcing_index = 0;
   double accel_x_m_s2 = 0.0, accel_y_m_s2 = 0.0;  // torso point, body frame, last step
+  double base_accel_y_m_s2 = 0.0;                 // axle centre, body frame, last step
+  double torso_lift_m = 0.0;
   double slip_m_s[2] = {0.0, 0.0};
 };
 
@@ -138,8 +134,9 @@ SimWorld::Impl::Impl(const Scenario& scenario, const EpisodeSetup& setup)
   body_mass_kg = b.mass_kg + (sway_on ? 0.0 : torso_kg);
   body_inertia_kg_m2 = b.yaw_inertia_kg_m2 +
                        (sway_on ? 0.0 : torso_kg * robot.sway.offset_x_m * robot.sway.offset_x_m);
-  max_traction_n =
-      b.friction_mu * (b.mass_kg + torso_kg) * kGravity_m_s2 * b.normal_force_share / 2.0;
+  static_load_n = (b.mass_kg + torso_kg) * kGravity_m_s2 * b.normal_force_share / 2.0;
+  max_traction_n = b.friction_mu * static_load_n;
+  torso_lift_m = scenario.arm.torso_m;
 
   world.SetAllowSleeping(false);
   b2BodyDef def;
@@ -212,6 +209,17 @@ void SimWorld::Impl::syncPose() {
                                  static_cast<float>(s1 * vbx + c1 * vby)));
 }
 
+void SimWorld::Impl::rollingRadii(double sway_fy, double out_m[2]) const {
+  LoadTransferInput in = loadTransferInput(robot, 2.0 * half_track_m, static_load_n, torso_lift_m);
+  in.base_accel_y_m_s2 = base_accel_y_m_s2;
+  in.torso_offset_y_m = sway_on ? ode.swayY() : 0.0;
+  in.torso_force_on_base_y_n = sway_on ? sway_fy : -robot.sway.mass_kg * accel_y_m_s2;
+  const WheelLoads loads = wheelLoads(in);
+  const double k = robot.base.rolling_radius_stiffness_n_per_m;
+  out_m[0] = rollingRadius_m(radius_m[0], loads.left_n, static_load_n, k);
+  out_m[1] = rollingRadius_m(radius_m[1], loads.right_n, static_load_n, k);
+}
+
 void SimWorld::Impl::step() {
   const double t0 = static_cast<double>(steps) * step_s;
   const double t1 = static_cast<double>(steps + 1) * step_s;
@@ -247,8 +255,10 @@ void SimWorld::Impl::step() {
   ode.setInputs(in, jump);
   const double theta0[2] = {ode.wheelAngle(0), ode.wheelAngle(1)};
   ode.advance(t1);
+  double rolling_m[2] = {radius_m[0], radius_m[1]};
+  if (noise && robot.base.rolling_radius_stiffness_n_per_m > 0.0) rollingRadii(sway_fy, rolling_m);
   double wheel_m_s[2];
-  for (int w = 0; w < 2; ++w) wheel_m_s[w] = radius_m[w] * (ode.wheelAngle(w) - theta0[w]) / step_s;
+  for (int w = 0; w < 2; ++w) wheel_m_s[w] = rolling_m[w] * (ode.wheelAngle(w) - theta0[w]) / step_s;
 
   // 2. Traction, implicit in the creep.
   const b2Rot q0 = base->GetTransform().q;
@@ -296,6 +306,7 @@ void SimWorld::Impl::step() {
   const double ax = (pvx1 - pvx0) / step_s, ay = (pvy1 - pvy0) / step_s;
   accel_x_m_s2 = c1 * ax + s1 * ay;
   accel_y_m_s2 = -s1 * ax + c1 * ay;
+  base_accel_y_m_s2 = (-s1 * (v1w.x - v0w.x) + c1 * (v1w.y - v0w.y)) / step_s;
   const double vx1 = c1 * v1w.x + s1 * v1w.y;
   slip_m_s[0] = vx1 - w1 * half_track_m - wheel_m_s[0];
   slip_m_s[1] = vx1 + w1 * half_track_m - wheel_m_s[1];
@@ -349,7 +360,7 @@ void SimWorld::placeRobot(const Pose2& pose) {
   m.ode.stopAt(time_s());
   m.cmd = WheelCommand{};  // stopped wheels stay stopped until the stack commands again
   m.cmd_changed = true;
-  m.accel_x_m_s2 = m.accel_y_m_s2 = 0.0;
+  m.accel_x_m_s2 = m.accel_y_m_s2 = m.base_accel_y_m_s2 = 0.0;
   m.slip_m_s[0] = m.slip_m_s[1] = 0.0;
 }
 
@@ -386,6 +397,8 @@ CompassReading SimWorld::compass() {
   }
   return r;
 }
+
+void SimWorld::setTorsoLift(double lift_m) { impl_->torso_lift_m = lift_m; }
 
 void SimWorld::setLidarRate(double rate_hz) { impl_->lidar.setRate(rate_hz, time_s()); }
 

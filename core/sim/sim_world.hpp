@@ -49,6 +49,10 @@ class SimWorld final : public SensorPort {
   // Encoder counts continue from where they were, as on a real robot that is carried.
   void placeRobot(const Pose2& pose);
 
+  // The torso lift from now on (m above its lowest; the scenario's arm.torso_m until the first
+  // call): it raises the swaying mass and so the lever of its roll moment.
+  void setTorsoLift(double lift_m);
+
   // The lidar's sweep rate from now on (at most its datasheet rate, robot.sensors.lidar.rate_hz).
   void setLidarRate(double rate_hz);
 
