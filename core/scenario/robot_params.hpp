@@ -85,7 +85,9 @@ struct CameraSim : CameraParams {
 
 struct RobotParams {
   Pose2 start;                // true start pose in the world
-  bool noise_enabled = true;  // master switch: false turns off every injected noise source
+  // Master switch: false turns off every injected noise source, the sway and the wheels' load-
+  // dependent rolling radius (an exact robot on rigid wheels).
+  bool noise_enabled = true;
   BaseParams base;
   WheelLagParams wheels;
   SwayParams sway;
