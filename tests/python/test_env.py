@@ -87,11 +87,12 @@ def seed_bearing_policy():
             state["driving"] = False
         if not state["driving"]:
             return (-2.0, 2.0) if e > 0.0 else (2.0, -2.0)
-        left, right = (max(0.0, m) for m in o["measured_rad_s"])
+        # The reference project's matching fix as its code ran: only the right wheel is sent the
+        # smaller absolute measured speed + 0.1 while the two differ by more than 0.5 rad/s.
+        left, right = o["measured_rad_s"]
         if abs(left - right) <= 0.5:
             return (5.0, 5.0)
-        matched = min(5.0, min(left, right) + 0.1)
-        return (matched, 5.0) if left > right else (5.0, matched)
+        return (5.0, min(abs(left), abs(right)) + 0.1)
     return act
 
 
