@@ -69,14 +69,12 @@ BENCHMARK(BM_PhysicsStepConstantCommand);
 // DriveOde alone on episode-like inputs: the wavy command (a restart every control step), the
 // torso forcing redrawn every 0.1 s (another restart), a base acceleration that moves every
 // step. The counters are the integrator's work per physics step (DriveOdeStats). Argument 0:
-// CVODE Adams (the simulator's), 1: ARKODE ERKStep, third order.
+// CVODE Adams, 1: ARKODE ERKStep, third order (the simulator's default), each at the tolerance
+// it needs for the documented error bounds.
 void BM_DriveOdeStep(benchmark::State& state) {
   const RobotParams robot = benchScenario().robot;
-  DriveOdeSettings settings;
-  if (state.range(0) == 1) {
-    settings.integrator = DriveIntegrator::ArkodeErk3;
-    settings.rel_tol = 1e-6;  // what it needs for the documented error bounds
-  }
+  const DriveOdeSettings settings = driveOdeSettings(
+      state.range(0) == 1 ? DriveIntegrator::ArkodeErk3 : DriveIntegrator::CvodeAdams);
   DriveOde ode(robot, settings);
   Rng rng(7);
   DriveInputs in;

@@ -144,12 +144,13 @@ TEST_F(E2e, SingleEpisodeWritesTheBatchRows) {
 }
 
 // A wheel lag of 1 ns passes the schema (it is positive) but makes the wheel ODE so stiff that
-// CVODE runs out of steps within a physics step: every row is status=error with CVODE's flag in
-// the message, and the tool exits 3.
+// CVODE (sim.drive_integrator: cvode_adams) runs out of steps within a physics step: every row
+// is status=error with the solver's flag in the message, and the tool exits 3.
 TEST_F(E2e, SolverFailureBecomesAnErrorRow) {
   const fs::path out = dir_ / "stiff.csv";
   const Result r =
-      tool({"run", ci(), "-n", "1", "--set", "robot.wheels.tau_left_s=1e-9", "-o", out.string()});
+      tool({"run", ci(), "-n", "1", "--set", "robot.wheels.tau_left_s=1e-9", "--set",
+            "sim.drive_integrator=cvode_adams", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const ab::CsvTable table = ab::parseCsv(readFile(out), "stiff.csv");
   ASSERT_FALSE(table.rows.empty());

@@ -83,8 +83,10 @@ Trajectory integrate(const std::vector<StepInputs>& seq, const DriveOdeSettings&
   return tr;
 }
 
+// CVODE's Adams method far tighter than either integrator runs (the explicit ERKStep cannot reach
+// 1e-11: its steps shrink to the minimum).
 DriveOdeSettings referenceSettings() {
-  DriveOdeSettings s;
+  DriveOdeSettings s = driveOdeSettings(DriveIntegrator::CvodeAdams);
   s.rel_tol = 1e-11;
   s.abs_tol_speed_rad_s = 1e-11;
   s.abs_tol_angle_rad = 1e-12;
@@ -112,10 +114,10 @@ void expectWithinDocumentedErrors(const Trajectory& tr, const Trajectory& ref, c
   std::printf("%s: %.2e rad/s, %.2e rad, %.2e m\n", name, speed, angle, sway);
 }
 
-// Measured now: 7.2e-5 rad/s, 1.4e-4 rad, 0.18 mm.
-TEST(SimDriveOdeAccuracy, DefaultsStayWithinTheDocumentedErrors) {
+// CVODE's Adams method at its rel_tol 1e-5. Measured now: 7.2e-5 rad/s, 1.4e-4 rad, 0.18 mm.
+TEST(SimDriveOdeAccuracy, CvodeAdamsStaysWithinTheDocumentedErrors) {
   const std::vector<StepInputs> seq = hardInputs();
-  expectWithinDocumentedErrors(integrate(seq, DriveOdeSettings{}),
+  expectWithinDocumentedErrors(integrate(seq, driveOdeSettings(DriveIntegrator::CvodeAdams)),
                                integrate(seq, referenceSettings()), "cvode");
 }
 
@@ -124,9 +126,10 @@ TEST(SimDriveOdeAccuracy, DefaultsStayWithinTheDocumentedErrors) {
 TEST(SimDriveOdeAccuracy, RestartingAtJumpsKeepsTheWheelAnglesAccurate) {
   const std::vector<StepInputs> seq = hardInputs();
   const Trajectory ref = integrate(seq, referenceSettings());
-  DriveOdeSettings no_restart;
+  const DriveOdeSettings adams = driveOdeSettings(DriveIntegrator::CvodeAdams);
+  DriveOdeSettings no_restart = adams;
   no_restart.restart_on_jumps = false;
-  const double with = maxError(integrate(seq, DriveOdeSettings{}).angle_rad, ref.angle_rad);
+  const double with = maxError(integrate(seq, adams).angle_rad, ref.angle_rad);
   const double without = maxError(integrate(seq, no_restart).angle_rad, ref.angle_rad);
   EXPECT_GT(without, 3.0 * with) << "with " << with << " without " << without;
 }
@@ -136,7 +139,7 @@ TEST(SimDriveOdeAccuracy, RestartingAtJumpsKeepsTheWheelAnglesAccurate) {
 // more than 8 would mean restarts or failures where there should be none.
 TEST(SimDriveOdeAccuracy, CostMatchesTheRestartSchedule) {
   const std::vector<StepInputs> seq = hardInputs();
-  const DriveOdeStats st = integrate(seq, DriveOdeSettings{}).stats;
+  const DriveOdeStats st = integrate(seq, driveOdeSettings(DriveIntegrator::CvodeAdams)).stats;
   const long jumps =
       std::count_if(seq.begin(), seq.end(), [](const StepInputs& s) { return s.jump; });
   EXPECT_EQ(st.reinits, jumps);
@@ -148,16 +151,17 @@ TEST(SimDriveOdeAccuracy, CostMatchesTheRestartSchedule) {
   EXPECT_EQ(st.nonlin_conv_fails, 0);  // the system is not stiff at this step size
 }
 
-// ARKODE's explicit third-order pair with a relative tolerance of 1e-6 stays within the same
-// documented bounds (measured: 4.6e-5 rad/s, 1.2e-4 rad, 0.03 mm), restarting (ERKStepReset)
-// exactly where CVODE does, at ~2.6 internal steps per physics step on these inputs (1.0 on the
-// benchmark's): a one-step method has no order to ramp up after a restart.
-TEST(SimDriveOdeAccuracy, ArkodeErk3StaysWithinTheDocumentedErrors) {
+// The default, ARKODE's explicit third-order pair with a relative tolerance of 1e-6 (at CVODE's
+// 1e-5 the wheel angles miss their bound: 3.0e-4 rad), stays within the same documented bounds
+// (measured: 4.6e-5 rad/s, 1.2e-4 rad, 0.03 mm), restarting (ERKStepReset) exactly where CVODE
+// does, at ~2.6 internal steps per physics step on these inputs (1.0 on the benchmark's): a
+// one-step method has no order to ramp up after a restart.
+TEST(SimDriveOdeAccuracy, DefaultArkodeErk3StaysWithinTheDocumentedErrors) {
   const std::vector<StepInputs> seq = hardInputs();
   const Trajectory ref = integrate(seq, referenceSettings());
-  DriveOdeSettings erk;
-  erk.integrator = DriveIntegrator::ArkodeErk3;
-  erk.rel_tol = 1e-6;  // at CVODE's 1e-5 the wheel angles miss their bound (3.0e-4 rad)
+  const DriveOdeSettings erk;
+  ASSERT_EQ(erk.integrator, DriveIntegrator::ArkodeErk3);
+  EXPECT_EQ(driveOdeSettings(DriveIntegrator::ArkodeErk3).rel_tol, erk.rel_tol);
   const Trajectory tr = integrate(seq, erk);
   expectWithinDocumentedErrors(tr, ref, "erk3");
   const long jumps =

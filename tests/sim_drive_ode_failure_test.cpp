@@ -34,7 +34,7 @@ RobotParams quietRobot() {
 // One internal step allowed: reaching a stop time 1 s away from rest needs more, so CVode
 // returns CV_TOO_MUCH_WORK (-1) and says that mxstep steps were taken.
 TEST(SimDriveOdeFailure, TooManyStepsNamesCVodeAndItsFlag) {
-  DriveOdeSettings settings;
+  DriveOdeSettings settings = driveOdeSettings(DriveIntegrator::CvodeAdams);
   settings.max_steps = 1;
   DriveOde ode(quietRobot(), settings);
   ode.setInputs({.cmd_left_rad_s = 5.0, .cmd_right_rad_s = 5.0}, true);
@@ -45,8 +45,7 @@ TEST(SimDriveOdeFailure, TooManyStepsNamesCVodeAndItsFlag) {
 
 // ARKODE's ERKStep reports the same way, under its own names.
 TEST(SimDriveOdeFailure, ArkodeTooManyStepsNamesErkStepAndItsFlag) {
-  DriveOdeSettings settings;
-  settings.integrator = DriveIntegrator::ArkodeErk3;
+  DriveOdeSettings settings;  // the default integrator
   settings.max_steps = 1;
   DriveOde ode(quietRobot(), settings);
   ode.setInputs({.cmd_left_rad_s = 5.0, .cmd_right_rad_s = 5.0}, true);
@@ -63,41 +62,64 @@ TEST(SimDriveOdeFailure, DefaultStepLimitReachesTheStopTime) {
   EXPECT_GT(ode.wheelSpeed(0), 0.0);
 }
 
-// A NaN command makes the right-hand side non-finite at CVODE's first call after the restart:
-// CV_FIRST_RHSFUNC_ERR (-9) instead of NaN wheel speeds.
+// A NaN command makes the right-hand side non-finite at the first call after the restart:
+// CV_FIRST_RHSFUNC_ERR (-9) / ARK_FIRST_RHSFUNC_ERR instead of NaN wheel speeds.
 TEST(SimDriveOdeFailure, NonFiniteCommandIsARightHandSideFailure) {
-  DriveOde ode(quietRobot());
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  ode.setInputs({.cmd_left_rad_s = nan, .cmd_right_rad_s = 1.0}, true);
-  const std::string text = errorText([&] { ode.advance(0.016); });
+  DriveOde cvode(quietRobot(), driveOdeSettings(DriveIntegrator::CvodeAdams));
+  cvode.setInputs({.cmd_left_rad_s = nan, .cmd_right_rad_s = 1.0}, true);
+  const std::string text = errorText([&] { cvode.advance(0.016); });
   EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_FIRST_RHSFUNC_ERR (-9)", 0), 0u) << text;
+  DriveOde erk(quietRobot());
+  erk.setInputs({.cmd_left_rad_s = nan, .cmd_right_rad_s = 1.0}, true);
+  const std::string erk_text = errorText([&] { erk.advance(0.016); });
+  // An explicit method cannot retry a failed right-hand side with a smaller step: ARKODE calls it
+  // unrecoverable.
+  EXPECT_EQ(erk_text.rfind("ARKODE: ERKStepEvolve failed with ARK_RHSFUNC_FAIL (-8)", 0), 0u)
+      << erk_text;
 }
 
-// A stop time behind the current time is refused by CVodeSetStopTime (CV_ILL_INPUT, -22) once
-// the integrator has stepped.
+// A stop time behind the current time is refused (CV_ILL_INPUT / ARK_ILL_INPUT, -22) once the
+// integrator has stepped.
 TEST(SimDriveOdeFailure, StopTimeInThePastIsIllegalInput) {
-  DriveOde ode(quietRobot());
-  ode.setInputs({.cmd_left_rad_s = 1.0, .cmd_right_rad_s = 1.0}, true);
-  ode.advance(0.016);
-  const std::string text = errorText([&] { ode.advance(0.008); });
+  DriveOde cvode(quietRobot(), driveOdeSettings(DriveIntegrator::CvodeAdams));
+  cvode.setInputs({.cmd_left_rad_s = 1.0, .cmd_right_rad_s = 1.0}, true);
+  cvode.advance(0.016);
+  const std::string text = errorText([&] { cvode.advance(0.008); });
   EXPECT_EQ(text.rfind("CVODE: CVodeSetStopTime failed with CV_ILL_INPUT (-22)", 0), 0u) << text;
+  DriveOde erk(quietRobot());
+  erk.setInputs({.cmd_left_rad_s = 1.0, .cmd_right_rad_s = 1.0}, true);
+  erk.advance(0.016);
+  const std::string erk_text = errorText([&] { erk.advance(0.008); });
+  EXPECT_EQ(erk_text.rfind("ARKODE: ERKStep", 0), 0u) << erk_text;
+  EXPECT_NE(erk_text.find("ARK_ILL_INPUT (-22)"), std::string::npos) << erk_text;
 }
 
 // From a scenario: a wheel lag of 1 ns (valid to the schema: it is positive) makes the wheel
-// equation so stiff that Adams with fixed-point iteration converges only for steps of ~tau: the
-// 20000 steps allowed cover ~1e-5 s, not a 16 ms physics step, so CVode runs out of steps (it
-// shrinks the step on each convergence failure, so the failure is the step count). The
-// simulator throws instead of going on.
-TEST(SimDriveOdeFailure, AbsurdWheelLagStopsTheSimulatorWithACvodeError) {
-  Scenario s = seedStoreScenario();
-  s.robot.noise_enabled = false;
-  s.robot.wheels.tau_left_s = 1e-9;
-  SimWorld sim(s, fixtureSetup(s, 1));
-  sim.command({0.5, 0.5});
-  const std::string text = errorText([&] {
-    for (int i = 0; i < 60; ++i) sim.step();  // ~1 s
-  });
-  EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_TOO_MUCH_WORK (-1): ", 0), 0u) << text;
+// equation so stiff that CVODE's Adams with fixed-point iteration converges only for steps of
+// ~tau: the 20000 steps allowed cover ~1e-5 s, not a 16 ms physics step, so CVode runs out of
+// steps (it shrinks the step on each convergence failure, so the failure is the step count), and
+// the simulator throws instead of going on. The default ERKStep crosses it: the acceleration
+// limit bounds the wheel's derivative, and within tau x limit of the command the explicit
+// steps' overshoot is far below the tolerance, so the wheel simply follows its limit.
+TEST(SimDriveOdeFailure, AbsurdWheelLagStopsCvodeWithItsErrorAndNotErkStep) {
+  for (const DriveIntegrator integrator : {DriveIntegrator::CvodeAdams, DriveIntegrator::ArkodeErk3}) {
+    Scenario s = seedStoreScenario();
+    s.robot.noise_enabled = false;
+    s.robot.wheels.tau_left_s = 1e-9;
+    s.sim.drive_integrator = integrator;
+    SimWorld sim(s, fixtureSetup(s, 1));
+    sim.command({0.5, 0.5});
+    const std::string text = errorText([&] {
+      for (int i = 0; i < 60; ++i) sim.step();  // ~1 s
+    });
+    if (integrator == DriveIntegrator::CvodeAdams) {
+      EXPECT_EQ(text.rfind("CVODE: CVode failed with CV_TOO_MUCH_WORK (-1): ", 0), 0u) << text;
+    } else {
+      EXPECT_EQ(text, "");
+      EXPECT_NEAR(sim.truth().wheel_left_rad_s, 0.5, 1e-4);  // the tolerances allow ~1e-5
+    }
+  }
 }
 
 }  // namespace

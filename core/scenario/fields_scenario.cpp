@@ -78,6 +78,9 @@ Table scenarioFields(Scenario& s) {
       realField("sim.physics_step_s", sim.physics_step_s, {0.0, 1.0, true, false}),
       realField("sim.control_step_s", sim.control_step_s, pos),
       realField("sim.max_time_s", sim.max_time_s, pos),
+      enumField("sim.drive_integrator", sim.drive_integrator,
+                {{"arkode_erk3", DriveIntegrator::ArkodeErk3},
+                 {"cvode_adams", DriveIntegrator::CvodeAdams}}),
 
       enumField("odometry.source", o.source,
                 {{"encoders", OdometrySource::Encoders}, {"commands", OdometrySource::Commands}}),

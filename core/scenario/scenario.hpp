@@ -37,10 +37,15 @@ struct Randomization {
   std::vector<ParamDraw> params;
 };
 
+// The integrator of the wheel motors and torso sway (both SUNDIALS): ARKODE's explicit third-order
+// Runge-Kutta pair (ERKStep, Bogacki-Shampine 3(2)), or CVODE's variable-order Adams method.
+enum class DriveIntegrator { ArkodeErk3, CvodeAdams };
+
 struct SimParams {
   double physics_step_s = 0.016;
   double control_step_s = 0.032;  // must be a whole multiple of physics_step_s
   double max_time_s = 900.0;      // the watchdog: an episode ends here whatever it is doing
+  DriveIntegrator drive_integrator = DriveIntegrator::ArkodeErk3;
 };
 
 struct ScoreParams {

@@ -17,7 +17,8 @@
 
 namespace ab {
 
-// Integrator choice. The system is small (8 states) and not stiff: the fastest modes are the
+// Integrator choice. CVODE's Adams method is described first, then ARKODE's ERKStep, the default.
+// The system is small (8 states) and not stiff: the fastest modes are the
 // wheel lags (1/tau ~ 20 1/s for tau = 50 ms) and the sway (~9 rad/s), against a 16 ms step, so
 // h*lambda < 1. Adams-Moulton with fixed-point iteration needs no Jacobian and no linear solve,
 // which makes each internal step a handful of vector operations. The inputs are piecewise
@@ -55,9 +56,12 @@ namespace ab {
 // stays within the bounds above (2.2e-5 rad/s, 1.0e-4 rad, 0.03 mm) and costs 1.0 us per
 // physics step against CVODE's 4.0 us on BM_DriveOdeStep's episode-like inputs (one core):
 // 1.0 internal step and 3.6 RHS calls per physics step. Orders 2, 4 and 5 measured slower.
-// It is not the simulator's default: on scenarios/autonomous.yaml's 50 seeds it kept the means
-// of blocks and map accuracy, but two episodes collided (10 and 37 contacts, one timed out,
-// drift 3.3 m and 16.8 m) where CVODE's had none, a cause not yet found.
+// It is the simulator's default (sim.drive_integrator: arkode_erk3). On scenarios/autonomous.yaml's
+// 50 seeds (the weak left motor, pure pursuit's wheel synchronisation and the safety layer on) it
+// takes 13.5 % less CPU time for the whole run than CVODE (71.4 against 82.5 s), and `compare`
+// finds no change in blocks (7.72 against 7.74), collisions (0 both), map accuracy or drift.
+// (Before the wheel synchronisation and the safety layer, two of those episodes collided under
+// ERKStep where CVODE's did not, a cause never found; with both in place neither collides.)
 namespace {
 // The integrated wheel angles are folded into an offset at each restart and whenever they
 // exceed this, so the relative tolerance never loosens with the distance driven.
@@ -106,6 +110,13 @@ struct DriveOde::Cvode {
     if (ctx != nullptr) SUNContext_Free(&ctx);
   }
 };
+
+DriveOdeSettings driveOdeSettings(DriveIntegrator integrator) {
+  DriveOdeSettings s;
+  s.integrator = integrator;
+  if (integrator == DriveIntegrator::CvodeAdams) s.rel_tol = 1e-5;
+  return s;
+}
 
 DriveOde::DriveOde(const RobotParams& robot, const DriveOdeSettings& settings)
     : restart_on_jumps_(settings.restart_on_jumps),

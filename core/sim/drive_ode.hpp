@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/scenario/robot_params.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace ab {
 
@@ -30,15 +31,12 @@ struct DriveOdeStats {
   long reinits = 0;
 };
 
-// CVODE's variable-order Adams method (the simulator's), or ARKODE's third-order explicit
-// Runge-Kutta pair (ERKStep, Bogacki-Shampine 3(2)), a one-step method: a restart costs it no
-// order ramp (drive_ode.cpp has the measurements).
-enum class DriveIntegrator { CvodeAdams, ArkodeErk3 };
-
-// Integrator settings; the defaults are what the simulator uses (see drive_ode.cpp for why).
+// Integrator settings; the defaults are what the simulator uses: ARKODE's ERKStep, a one-step
+// method to which a restart costs no order ramp (drive_ode.cpp has the measurements). The
+// tolerances keep either integrator within the same documented error bounds.
 struct DriveOdeSettings {
-  DriveIntegrator integrator = DriveIntegrator::CvodeAdams;
-  double rel_tol = 1e-5;
+  DriveIntegrator integrator = DriveIntegrator::ArkodeErk3;
+  double rel_tol = 1e-6;
   double abs_tol_speed_rad_s = 1e-5;
   double abs_tol_angle_rad = 1e-6;
   double abs_tol_sway_m = 1e-6;
@@ -49,6 +47,9 @@ struct DriveOdeSettings {
   // became stiff or ill-posed (e.g. an absurdly small wheel lag) and advance() throws.
   long max_steps = 20000;
 };
+
+// The settings for `integrator`: CVODE's Adams method meets the bounds at rel_tol 1e-5.
+DriveOdeSettings driveOdeSettings(DriveIntegrator integrator);
 
 class DriveOde {
  public:

@@ -1,4 +1,4 @@
-// The simulated robot of one episode: Box2D base and store, CVODE wheel/sway dynamics, implicit
+// The simulated robot of one episode: Box2D base and store, SUNDIALS wheel/sway dynamics, implicit
 // wheel traction, and the sensors read through SensorPort; see sim_world.hpp.
 #include "core/sim/sim_world.hpp"
 
@@ -21,8 +21,9 @@
 // How the two integrators are coupled, and why that is stable and deterministic.
 //
 // Each physics step of h = 16 ms runs, in this order:
-//   1. CVODE advances the wheel motors and the torso sway over [t, t+h] with the inputs held:
-//      the wheel commands and the base acceleration measured over the PREVIOUS Box2D step.
+//   1. SUNDIALS (ARKODE's ERKStep, or CVODE) advances the wheel motors and the torso sway over
+//      [t, t+h] with the inputs held: the wheel commands and the base acceleration measured
+//      over the PREVIOUS Box2D step.
 //   2. The traction solve takes the wheels' mean surface speed over the step (r * dtheta / h,
 //      so the body moves exactly as far as the encoders turn when it rolls, r being each
 //      wheel's rolling radius under its load at the step START) and the sway reaction force
@@ -36,7 +37,7 @@
 // is small: the loop gain per step is << 1); (c) the stiff part, the creep (time constant
 // m / (2C) ~ 1.5 ms << h), is solved implicitly (backward Euler), so it is stable at any C.
 // It is deterministic because every step performs the same sequence of floating-point
-// operations for the same inputs: a fixed step, a serial N_Vector, CVODE's error control
+// operations for the same inputs: a fixed step, a serial N_Vector, the integrator's error control
 // working on simulated time only, no threads, no wall-clock logic, and random numbers only from
 // this episode's own streams.
 
@@ -110,7 +111,7 @@ SimWorld::Impl::Impl(const Scenario& scenario, const EpisodeSetup& setup)
       step_s(scenario.sim.physics_step_s),
       geometry_built((addStaticGeometry(world, scenario.world), true)),
       caster(world),
-      ode(setup.robot),
+      ode(setup.robot, driveOdeSettings(scenario.sim.drive_integrator)),
       lidar(setup.robot.lidar, setup.robot.noise_enabled, setup.seed),
       encoder_rng(setup.seed, Stream::Encoders),
       compass_rng(setup.seed, Stream::Compass),
@@ -297,7 +298,7 @@ void SimWorld::Impl::step() {
   ++steps;
   syncPose();
 
-  // Base acceleration at the torso point over the step, in the new body frame (for CVODE).
+  // Base acceleration at the torso point over the step, in the new body frame (for the drive ODE).
   const b2Rot q1 = base->GetTransform().q;
   const double c1 = q1.c, s1 = q1.s;
   const b2Vec2 v1w = base->GetLinearVelocity();
