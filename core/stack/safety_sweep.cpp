@@ -56,10 +56,44 @@ double freeTravel_m(const Point2d& p_in, double radius_m, double direction, doub
 
 double freeTravel_m(const std::vector<Point2d>& points, double radius_m, double direction,
                     double curvature_1_m) {
+  // Two bounds skip most points before the exact test's square roots and trigonometry. Both
+  // hold with a slack far wider than the exact test's rounding, so a point they skip is one
+  // whose exact result could not lower the minimum: the minimum is the exact test's over all
+  // points, to the bit.
+  const double r2 = radius_m * radius_m;
+  const bool arc = std::abs(curvature_1_m) >= kStraight_1_m;
+  const double rho = arc ? 1.0 / std::abs(curvature_1_m) : 0.0;
+  const double centre_y = arc ? 1.0 / curvature_1_m : 0.0;  // as the exact test computes it
+  // (1) On an arc the disc's track is the annulus rho +- radius_m about the centre of
+  // rotation: a point outside it is never touched.
+  const double track_slack_m = 1e-6 * (1.0 + rho * rho);
+  const double outer_m = rho + radius_m + track_slack_m;
+  const double inner_m = rho - radius_m - track_slack_m;
+  const double outer2 = outer_m * outer_m;
+  const double inner2 = inner_m > 0.0 ? inner_m * inner_m : -1.0;
+  // (2) The centre travels at least as far as the chord, so a point p is not reached before
+  // |p| - radius_m: one farther than the best travel so far cannot lower it.
+  const double travel_slack_m = 1e-6 * (1.0 + rho);
   double best = kInf;
+  double reach2 = kInf;
   for (const Point2d& p : points) {
-    best = std::min(best, freeTravel_m(p, radius_m, direction, curvature_1_m));
-    if (best <= 0.0) break;
+    const double x = direction < 0.0 ? -p.x_m : p.x_m, y = p.y_m;
+    const double d2 = x * x + y * y;
+    if (d2 >= r2 || x <= 0.0) {  // else the exact test's immediate 0
+      if (d2 > reach2) continue;
+      if (arc) {
+        const double qy = y - centre_y;
+        const double dq2 = x * x + qy * qy;
+        if (dq2 >= outer2 || dq2 <= inner2) continue;
+      }
+    }
+    const double travel_m = freeTravel_m(p, radius_m, direction, curvature_1_m);
+    if (travel_m < best) {
+      best = travel_m;
+      if (best <= 0.0) break;
+      const double reach_m = best + radius_m + travel_slack_m;
+      reach2 = reach_m * reach_m;
+    }
   }
   return best;
 }
@@ -73,42 +107,65 @@ std::int64_t ReturnMemory::cellOf(double x_m, double y_m) const {
   return ix * (std::int64_t{1} << 32) + (iy & 0xffffffff);
 }
 
+void ReturnMemory::cacheFan(const LidarScan& scan) {
+  if (fan_cos_.size() == scan.ranges_m.size() && fan_angle_min_rad_ == scan.angle_min_rad &&
+      fan_increment_rad_ == scan.angle_increment_rad)
+    return;
+  fan_angle_min_rad_ = scan.angle_min_rad;
+  fan_increment_rad_ = scan.angle_increment_rad;
+  fan_cos_.resize(scan.ranges_m.size());
+  fan_sin_.resize(scan.ranges_m.size());
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+    fan_cos_[i] = std::cos(a);
+    fan_sin_[i] = std::sin(a);
+  }
+}
+
 void ReturnMemory::add(const LidarScan& scan, const Pose2& odom_pose, double half_angle_rad) {
+  cacheFan(scan);
   const double c = std::cos(odom_pose.yaw_rad), s = std::sin(odom_pose.yaw_rad);
   const double keep2 = keep_range_m_ * keep_range_m_;
   // A return farther from the lidar than this is farther than keep_range_m_ from the base
   // (the triangle inequality): most returns are, and they are skipped before any trigonometry.
   const double reach_m = keep_range_m_ + std::hypot(scan.mount_x_m, scan.mount_y_m);
   const bool whole_sweep = half_angle_rad >= std::numbers::pi;
-  std::vector<Kept> fresh;
+  // A return ahead of the base's axle has a bearing within +-pi/2 (atan2 rounds pi/2 to the
+  // same double): a sector at least that wide keeps it without computing the bearing.
+  const bool ahead_kept = half_angle_rad >= 0.5 * std::numbers::pi;
+  fresh_.clear();
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
     if (!std::isfinite(r) || r > reach_m) continue;
-    const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
-    const double bx = scan.mount_x_m + r * std::cos(a), by = scan.mount_y_m + r * std::sin(a);
-    if (bx * bx + by * by > keep2 ||
-        (!whole_sweep && std::abs(std::atan2(by, bx)) > half_angle_rad))
+    const double bx = scan.mount_x_m + r * fan_cos_[i], by = scan.mount_y_m + r * fan_sin_[i];
+    if (bx * bx + by * by > keep2) continue;
+    if (!whole_sweep && !(ahead_kept && bx > 0.0) && std::abs(std::atan2(by, bx)) > half_angle_rad)
       continue;
     const double x = odom_pose.x_m + c * bx - s * by, y = odom_pose.y_m + s * bx + c * by;
-    fresh.push_back({x, y, scan.t_s, cellOf(x, y)});
+    fresh_.push_back({x, y, scan.t_s, cellOf(x, y)});
   }
-  // One return per cell, the newest sweep's first.
-  std::stable_sort(fresh.begin(), fresh.end(),
-                   [](const Kept& a, const Kept& b) { return a.cell < b.cell; });
-  fresh.erase(std::unique(fresh.begin(), fresh.end(),
-                          [](const Kept& a, const Kept& b) { return a.cell == b.cell; }),
-              fresh.end());
-  std::vector<std::int64_t> cells;
-  cells.reserve(fresh.size());
-  for (const Kept& k : fresh) cells.push_back(k.cell);
+  // One return per cell, the newest sweep's first (the first in sweep order when one sweep
+  // has several in a cell), sorted by cell.
+  order_.clear();
+  for (std::size_t i = 0; i < fresh_.size(); ++i)
+    order_.emplace_back(fresh_[i].cell, static_cast<int>(i));
+  std::sort(order_.begin(), order_.end());
+  cells_.clear();
+  std::vector<Kept>& next = next_;
+  next.clear();
+  for (const auto& [cell, index] : order_) {
+    if (!cells_.empty() && cells_.back() == cell) continue;
+    cells_.push_back(cell);
+    next.push_back(fresh_[static_cast<std::size_t>(index)]);
+  }
   for (const Kept& k : points_) {
     const double dx = k.x_m - odom_pose.x_m, dy = k.y_m - odom_pose.y_m;
     if (k.t_s < scan.t_s - memory_s_ || dx * dx + dy * dy > keep2 ||
-        std::binary_search(cells.begin(), cells.end(), k.cell))
+        std::binary_search(cells_.begin(), cells_.end(), k.cell))
       continue;
-    fresh.push_back(k);
+    next.push_back(k);
   }
-  points_ = std::move(fresh);
+  points_.swap(next);
 }
 
 void ReturnMemory::inBaseFrame(const Pose2& odom_pose, std::vector<Point2d>* out) const {

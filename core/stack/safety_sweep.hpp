@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/geom/pose2.hpp"
@@ -49,8 +50,18 @@ class ReturnMemory {
     std::int64_t cell;
   };
   std::int64_t cellOf(double x_m, double y_m) const;
+  // The cosine and sine of each ray's angle in the sensor frame: every sweep of a lidar has
+  // the same fan, so they are computed once per fan geometry, not once per return.
+  void cacheFan(const LidarScan& scan);
   double memory_s_, keep_range_m_, cell_m_;
   std::vector<Kept> points_;
+  // Scratch reused from sweep to sweep (no allocation per sweep).
+  std::vector<Kept> fresh_;        // this sweep's returns in sweep order
+  std::vector<Kept> next_;         // the next memory, swapped with points_
+  std::vector<std::pair<std::int64_t, int>> order_;  // (cell, index into fresh_)
+  std::vector<std::int64_t> cells_;
+  double fan_angle_min_rad_ = 0.0, fan_increment_rad_ = 0.0;
+  std::vector<double> fan_cos_, fan_sin_;
 };
 
 }  // namespace ab
