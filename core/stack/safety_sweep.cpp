@@ -142,29 +142,35 @@ void ReturnMemory::add(const LidarScan& scan, const Pose2& odom_pose, double hal
     if (!whole_sweep && !(ahead_kept && bx > 0.0) && std::abs(std::atan2(by, bx)) > half_angle_rad)
       continue;
     const double x = odom_pose.x_m + c * bx - s * by, y = odom_pose.y_m + s * bx + c * by;
-    fresh_.push_back({x, y, scan.t_s, cellOf(x, y)});
+    const std::int64_t cell = cellOf(x, y);
+    // Neighbouring rays often hit one cell: only the first of such a run can be kept.
+    if (!fresh_.empty() && fresh_.back().cell == cell) continue;
+    fresh_.push_back({x, y, scan.t_s, cell});
   }
   // One return per cell, the newest sweep's first (the first in sweep order when one sweep
-  // has several in a cell), sorted by cell.
+  // has several in a cell). The memory is kept sorted by cell (its order changes no result:
+  // the layer takes the least travel over it), so the old returns merge in one pass.
   order_.clear();
   for (std::size_t i = 0; i < fresh_.size(); ++i)
     order_.emplace_back(fresh_[i].cell, static_cast<int>(i));
   std::sort(order_.begin(), order_.end());
-  cells_.clear();
+  const auto still_kept = [&](const Kept& k) {
+    const double dx = k.x_m - odom_pose.x_m, dy = k.y_m - odom_pose.y_m;
+    return !(k.t_s < scan.t_s - memory_s_ || dx * dx + dy * dy > keep2);
+  };
   std::vector<Kept>& next = next_;
   next.clear();
-  for (const auto& [cell, index] : order_) {
-    if (!cells_.empty() && cells_.back() == cell) continue;
-    cells_.push_back(cell);
-    next.push_back(fresh_[static_cast<std::size_t>(index)]);
+  auto old = points_.cbegin();
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const std::int64_t cell = order_[i].first;
+    if (i > 0 && order_[i - 1].first == cell) continue;
+    for (; old != points_.cend() && old->cell < cell; ++old)
+      if (still_kept(*old)) next.push_back(*old);
+    if (old != points_.cend() && old->cell == cell) ++old;  // the new return replaces it
+    next.push_back(fresh_[static_cast<std::size_t>(order_[i].second)]);
   }
-  for (const Kept& k : points_) {
-    const double dx = k.x_m - odom_pose.x_m, dy = k.y_m - odom_pose.y_m;
-    if (k.t_s < scan.t_s - memory_s_ || dx * dx + dy * dy > keep2 ||
-        std::binary_search(cells_.begin(), cells_.end(), k.cell))
-      continue;
-    next.push_back(k);
-  }
+  for (; old != points_.cend(); ++old)
+    if (still_kept(*old)) next.push_back(*old);
   points_.swap(next);
 }
 

@@ -54,12 +54,11 @@ class ReturnMemory {
   // the same fan, so they are computed once per fan geometry, not once per return.
   void cacheFan(const LidarScan& scan);
   double memory_s_, keep_range_m_, cell_m_;
-  std::vector<Kept> points_;
+  std::vector<Kept> points_;  // sorted by cell, one per cell
   // Scratch reused from sweep to sweep (no allocation per sweep).
   std::vector<Kept> fresh_;        // this sweep's returns in sweep order
   std::vector<Kept> next_;         // the next memory, swapped with points_
   std::vector<std::pair<std::int64_t, int>> order_;  // (cell, index into fresh_)
-  std::vector<std::int64_t> cells_;
   double fan_angle_min_rad_ = 0.0, fan_increment_rad_ = 0.0;
   std::vector<double> fan_cos_, fan_sin_;
 };
