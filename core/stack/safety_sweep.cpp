@@ -19,6 +19,13 @@ double positiveAngle(double a_rad) {
   return a_rad < 0.0 ? a_rad + two_pi : a_rad;
 }
 
+// std::floor as an integer, without a library call: truncation towards zero, one less for a
+// negative non-integer (exact for every cell index the memory can hold).
+inline std::int64_t floorToInt(double v) {
+  const auto i = static_cast<std::int64_t>(v);
+  return static_cast<double>(i) > v ? i - 1 : i;
+}
+
 }  // namespace
 
 double freeTravel_m(const Point2d& p_in, double radius_m, double direction, double curvature_1_m) {
@@ -101,9 +108,8 @@ double freeTravel_m(const std::vector<Point2d>& points, double radius_m, double 
 ReturnMemory::ReturnMemory(double memory_s, double keep_range_m, double cell_m)
     : memory_s_(memory_s), keep_range_m_(keep_range_m), cell_m_(cell_m) {}
 
-std::int64_t ReturnMemory::cellOf(double x_m, double y_m) const {
-  const auto ix = static_cast<std::int64_t>(std::floor(x_m / cell_m_));
-  const auto iy = static_cast<std::int64_t>(std::floor(y_m / cell_m_));
+inline std::int64_t ReturnMemory::cellOf(double x_m, double y_m) const {
+  const std::int64_t ix = floorToInt(x_m / cell_m_), iy = floorToInt(y_m / cell_m_);
   return ix * (std::int64_t{1} << 32) + (iy & 0xffffffff);
 }
 
@@ -133,7 +139,9 @@ void ReturnMemory::add(const LidarScan& scan, const Pose2& odom_pose, double hal
   // A return ahead of the base's axle has a bearing within +-pi/2 (atan2 rounds pi/2 to the
   // same double): a sector at least that wide keeps it without computing the bearing.
   const bool ahead_kept = half_angle_rad >= 0.5 * std::numbers::pi;
-  fresh_.clear();
+  // Buffers written by index (sized once for the largest case): no capacity check per return.
+  fresh_.resize(scan.ranges_m.size());
+  std::size_t n = 0;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
     if (!std::isfinite(r) || r > reach_m) continue;
@@ -144,42 +152,44 @@ void ReturnMemory::add(const LidarScan& scan, const Pose2& odom_pose, double hal
     const double x = odom_pose.x_m + c * bx - s * by, y = odom_pose.y_m + s * bx + c * by;
     const std::int64_t cell = cellOf(x, y);
     // Neighbouring rays often hit one cell: only the first of such a run can be kept.
-    if (!fresh_.empty() && fresh_.back().cell == cell) continue;
-    fresh_.push_back({x, y, scan.t_s, cell});
+    if (n > 0 && fresh_[n - 1].cell == cell) continue;
+    fresh_[n++] = {x, y, scan.t_s, cell};
   }
   // One return per cell, the newest sweep's first (the first in sweep order when one sweep
   // has several in a cell). The memory is kept sorted by cell (its order changes no result:
   // the layer takes the least travel over it), so the old returns merge in one pass.
-  order_.clear();
-  for (std::size_t i = 0; i < fresh_.size(); ++i)
-    order_.emplace_back(fresh_[i].cell, static_cast<int>(i));
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = {fresh_[i].cell, static_cast<int>(i)};
   std::sort(order_.begin(), order_.end());
   const auto still_kept = [&](const Kept& k) {
     const double dx = k.x_m - odom_pose.x_m, dy = k.y_m - odom_pose.y_m;
     return !(k.t_s < scan.t_s - memory_s_ || dx * dx + dy * dy > keep2);
   };
-  std::vector<Kept>& next = next_;
-  next.clear();
+  if (next_.size() < n + points_.size()) next_.resize(n + points_.size());
+  Kept* next = next_.data();
+  std::size_t m = 0;
   auto old = points_.cbegin();
-  for (std::size_t i = 0; i < order_.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const std::int64_t cell = order_[i].first;
     if (i > 0 && order_[i - 1].first == cell) continue;
     for (; old != points_.cend() && old->cell < cell; ++old)
-      if (still_kept(*old)) next.push_back(*old);
+      if (still_kept(*old)) next[m++] = *old;
     if (old != points_.cend() && old->cell == cell) ++old;  // the new return replaces it
-    next.push_back(fresh_[static_cast<std::size_t>(order_[i].second)]);
+    next[m++] = fresh_[static_cast<std::size_t>(order_[i].second)];
   }
   for (; old != points_.cend(); ++old)
-    if (still_kept(*old)) next.push_back(*old);
-  points_.swap(next);
+    if (still_kept(*old)) next[m++] = *old;
+  // A copy, not a swap: both buffers keep their capacity.
+  points_.assign(next, next + m);
 }
 
 void ReturnMemory::inBaseFrame(const Pose2& odom_pose, std::vector<Point2d>* out) const {
-  out->clear();
+  out->resize(points_.size());
+  Point2d* o = out->data();
   const double c = std::cos(odom_pose.yaw_rad), s = std::sin(odom_pose.yaw_rad);
   for (const Kept& k : points_) {
     const double dx = k.x_m - odom_pose.x_m, dy = k.y_m - odom_pose.y_m;
-    out->push_back({c * dx + s * dy, -s * dx + c * dy});
+    *o++ = {c * dx + s * dy, -s * dx + c * dy};
   }
 }
 
