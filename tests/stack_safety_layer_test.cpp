@@ -3,13 +3,15 @@
 // request when a return is inside the margin ahead; a return beside the base stops an arc
 // towards it; a remembered return behind the blind sector ends the back-off; a lagging wheel's
 // travel during a turn on the spot is braked, on fast and slow wheels alike; nothing changes
-// for motions that stay clear.
+// for motions that stay clear; a sweep limited to the layer's range fills its memory as a full
+// one does.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "core/rng/rng.hpp"
 #include "core/stack/safety_layer.hpp"
@@ -274,6 +276,37 @@ TEST(SafetyLayer, SlowsDownTowardsAReturn) {
   EXPECT_NEAR(c.left_rad_s, cap_m_s / kWheel - p.brake_gain * excess_rad_s, 1e-9);
   EXPECT_EQ(c.left_rad_s, c.right_rad_s);
   EXPECT_EQ(layer.stops(), 0);
+}
+
+TEST(SafetyLayer, ASweepLimitedToItsRangeServesItAsAFullOne) {
+  // Returns all round near the edge of the memory's range; the same sweep cut at the layer's
+  // range keeps exactly the same returns in the memory.
+  LidarScan full = scanWithPoint(1.0, 0.0);
+  Rng rng(3);
+  for (double& r : full.ranges_m) r = rng.uniform(0.9, 1.6);
+  const SafetyParams p = shipped();
+  const SafetyLayer layer(p, kRadius, kWheel, kTrack);
+  const double range_m = layer.neededRange_m(full.mount_x_m, full.mount_y_m);
+  LidarScan cut = full;
+  int dropped = 0;
+  for (double& r : cut.ranges_m)
+    if (r > range_m) {
+      r = std::numeric_limits<double>::infinity();
+      ++dropped;
+    }
+  EXPECT_GT(dropped, 50);
+  ReturnMemory from_full(p.memory_s, p.memory_range_m), from_cut(p.memory_s, p.memory_range_m);
+  from_full.add(full, {}, p.sector_half_angle_rad);
+  from_cut.add(cut, {}, p.sector_half_angle_rad);
+  std::vector<Point2d> a, b;
+  from_full.inBaseFrame({}, &a);
+  from_cut.inBaseFrame({}, &b);
+  ASSERT_GT(a.size(), 100u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x_m, b[i].x_m);
+    EXPECT_EQ(a[i].y_m, b[i].y_m);
+  }
 }
 
 TEST(SafetyLayer, LeavesClearMotionsAlone) {

@@ -17,6 +17,9 @@ constexpr double kMeasuredMoving_m_s = 0.01;
 // A command whose arc is tighter than this radius turns on the spot: its small forward part
 // is the controller's push on a lagging wheel, not travel it asks for.
 constexpr double kSpotRadius_m = 0.1;
+// What a lidar's range noise may shorten a return by (a Hokuyo's is ~1 cm, one sigma): a
+// return this much beyond the layer's range may still read within it.
+constexpr double kRangeNoiseAllowance_m = 0.05;
 
 }  // namespace
 
@@ -40,6 +43,12 @@ SafetyLayer::SafetyLayer(const SafetyParams& params, double footprint_radius_m,
       wheel_radius_m_(wheel_radius_m),
       track_m_(track_m),
       memory_(params.memory_s, params.memory_range_m) {}
+
+double SafetyLayer::neededRange_m(double mount_x_m, double mount_y_m) const {
+  // The memory keeps returns within memory_range_m of the base: at most that plus the mount's
+  // offset from the lidar (the triangle inequality).
+  return params_.memory_range_m + std::hypot(mount_x_m, mount_y_m) + kRangeNoiseAllowance_m;
+}
 
 bool SafetyLayer::takeReplan() {
   const bool r = replan_;

@@ -39,6 +39,11 @@ class SafetyLayer {
   bool takeReplan();
   bool active() const { return phase_ != Phase::Clear; }
   int stops() const { return stops_; }
+  // The lidar range (m) the layer reads returns within, for a lidar mounted at (mount_x_m,
+  // mount_y_m) on the base: every return its memory can keep lies nearer (with a few
+  // centimetres to spare for range noise), so a sweep limited to it serves the layer as a full
+  // one does.
+  double neededRange_m(double mount_x_m, double mount_y_m) const;
   // The free travel (m) the last step found along the motion checked, forward or backward.
   double lastGap_m() const { return gap_m_; }
 
