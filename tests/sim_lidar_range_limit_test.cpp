@@ -21,8 +21,7 @@ constexpr double kLimit_m = 1.5;
 // Poses in the store's aisles, near shelves and far from them.
 std::vector<Pose2> poses() {
   std::vector<Pose2> p;
-  for (int i = 0; i < 24; ++i)
-    p.push_back({-12.0 + 1.0 * i, -1.0 + 0.35 * (i % 7), 0.4 * i});
+  for (int i = 0; i < 24; ++i) p.push_back({-12.0 + 1.0 * i, -1.0 + 0.35 * (i % 7), 0.4 * i});
   return p;
 }
 

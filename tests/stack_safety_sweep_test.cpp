@@ -19,16 +19,15 @@ constexpr double kRadius = 0.272;
 
 double leastOfEach(const std::vector<Point2d>& points, double direction, double kappa) {
   double best = std::numeric_limits<double>::infinity();
-  for (const Point2d& p : points)
-    best = std::min(best, freeTravel_m(p, kRadius, direction, kappa));
+  for (const Point2d& p : points) best = std::min(best, freeTravel_m(p, kRadius, direction, kappa));
   return best;
 }
 
 TEST(SafetySweep, ASetsTravelIsTheLeastOfItsPoints) {
   Rng rng(5);
   // Straight, gentle, tight and spot-turn arcs either way, and the straight threshold's edge.
-  const std::vector<double> curvatures = {0.0,  1e-7, -1e-7, 1e-6, -2e-6, 1e-3, -0.05, 0.3,
-                                          -1.0, 2.5,  -4.0,  9.0,  -30.0, 200.0};
+  const std::vector<double> curvatures = {0.0, 1e-7, -1e-7, 1e-6, -2e-6, 1e-3,  -0.05,
+                                          0.3, -1.0, 2.5,   -4.0, 9.0,   -30.0, 200.0};
   int finite = 0, zero = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const double kappa = curvatures[static_cast<std::size_t>(trial) % curvatures.size()];

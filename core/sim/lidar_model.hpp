@@ -39,8 +39,8 @@ class LidarModel {
   LidarParams p_;
   bool noise_;
   Rng rng_;
-  Rng limited_rng_;     // the noise of the limited sweeps
-  double limit_m_ = 0;  // 0: full range
+  Rng limited_rng_;                    // the noise of the limited sweeps
+  double limit_m_ = 0;                 // 0: full range
   std::int64_t next_index_ = 0;        // the next sweep is due at next_index_ / rate_hz
   std::vector<double> dir_x_, dir_y_;  // ray directions in the base frame
   std::vector<b2Vec2> ends_;

@@ -56,8 +56,8 @@ class ReturnMemory {
   double memory_s_, keep_range_m_, cell_m_;
   std::vector<Kept> points_;  // sorted by cell, one per cell
   // Scratch reused from sweep to sweep (no allocation per sweep).
-  std::vector<Kept> fresh_;        // this sweep's returns in sweep order
-  std::vector<Kept> next_;         // the next memory, swapped with points_
+  std::vector<Kept> fresh_;                          // this sweep's returns in sweep order
+  std::vector<Kept> next_;                           // the merged memory before points_ takes it
   std::vector<std::pair<std::int64_t, int>> order_;  // (cell, index into fresh_)
   double fan_angle_min_rad_ = 0.0, fan_increment_rad_ = 0.0;
   std::vector<double> fan_cos_, fan_sin_;
