@@ -67,6 +67,7 @@ class TimedPort final : public SensorPort {
   TimedPort(EpisodeWorld& world, EpisodeCosts& costs, double overhead_s)
       : world_(world), costs_(costs), overhead_s_(overhead_s) {}
   void enable(Sensor sensor, double period_s) override { world_.enable(sensor, period_s); }
+  void limitLidarRange(double range_m) override { world_.limitLidarRange(range_m); }
   double time_s() const override { return world_.time_s(); }
   EncoderReading encoders() override { return world_.encoders(); }
   CompassReading compass() override { return world_.compass(); }

@@ -1,6 +1,6 @@
 // The world model's map updates: a sweep is added to the occupancy grid only once the believed
 // pose has moved mapping.update_min_d_m or turned mapping.update_min_a_rad since the last sweep
-// added (the first sweep always is); 0 and 0 add every sweep.
+// added (the first sweep always is); 0 and 0 add every sweep; none once mapping is over.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,6 +66,21 @@ TEST_F(WorldModelUpdates, ZeroThresholdsAddEverySweep) {
   WorldModel model(k, 1);
   for (int k = 0; k < 3; ++k) model.update({}, &scan_);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), 3.0 * s.mapping.logodds.occ);
+}
+
+// Once nothing will read the map (the autonomous mission's exploration is over) the stack says
+// so and the map takes no sweep, not even a newsworthy one.
+TEST_F(WorldModelUpdates, NoSweepIsAddedWhenMappingIsOver) {
+  const Scenario s = mappingScenario("0", "0");
+  const RobotKnowledge k = knowledgeAt(s, start_);
+  WorldModel model(k, 1);
+  model.update({}, &scan_);
+  model.update({}, &scan_, false);
+  model.update({0.5, 0.0, 0.0}, &scan_, false);
+  EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), s.mapping.logodds.occ);
+  EXPECT_DOUBLE_EQ(logOdds(model, 1.5, -1.0), 0.0);
+  EXPECT_FALSE(model.map()->observed(model.map()->geometry().cellX(1.5),
+                                     model.map()->geometry().cellY(-1.0)));
 }
 
 TEST_F(WorldModelUpdates, MovingPastTheDistanceAddsTheSweep) {

@@ -47,6 +47,7 @@ class EpisodeWorld final : public SensorPort {
   EncoderReading encoders() override;
   CompassReading compass() override;
   const LidarScan* lidar() override;
+  void limitLidarRange(double range_m) override { base_.limitLidarRange(range_m); }
   // What the last lidar() call returned (nullptr: no new sweep then); valid until the next call.
   const LidarScan* lastLidar() const { return last_scan_; }
   // The shortest range of every sweep the robot read (+inf before the first).

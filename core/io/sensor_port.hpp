@@ -27,6 +27,10 @@ class SensorPort {
     (void)period_s;
   }
   void disable(Sensor sensor) { enable(sensor, 0.0); }
+  // From the next sweep on, the lidar need compute only the returns within range_m (0: its full
+  // range): a program whose consumers of a sweep read only near returns says so, and farther
+  // ones read +inf (the scan's range_max_m gives the limit). A port may ignore it.
+  virtual void limitLidarRange(double range_m) { (void)range_m; }
 
   // Simulated time now.
   virtual double time_s() const = 0;

@@ -403,6 +403,8 @@ void SimWorld::setTorsoLift(double lift_m) { impl_->torso_lift_m = lift_m; }
 
 void SimWorld::setLidarRate(double rate_hz) { impl_->lidar.setRate(rate_hz, time_s()); }
 
+void SimWorld::limitLidarRange(double range_m) { impl_->lidar.setRangeLimit(range_m); }
+
 const LidarScan* SimWorld::lidar() {
   Impl& m = *impl_;
   if (!m.robot.lidar.enabled) return nullptr;

@@ -55,6 +55,7 @@ class SimWorld final : public SensorPort {
 
   // The lidar's sweep rate from now on (at most its datasheet rate, robot.sensors.lidar.rate_hz).
   void setLidarRate(double rate_hz);
+  void limitLidarRange(double range_m) override;
 
   // SensorPort
   double time_s() const override;

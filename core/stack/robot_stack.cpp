@@ -91,17 +91,28 @@ void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& ev
 RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& events) {
   encoders_ = sensors.encoders();
   odometry_.update(encoders_, readCompass(sensors), applied_);
+  // Once the autonomous mission's exploration is over nothing reads the map again: it takes no
+  // more sweeps (a route's map is built all the way).
+  const bool mapping = !mission_ || mission_->exploring();
+  const bool map_wants_sweep = mapping && model_.wantsSweepAt(odometry_.pose());
   if (sensing_) {
-    // Once exploration is over nothing reads the map again: no sweep is wanted for it.
-    sensing_->beforeLidar(sensors, sensors.time_s(),
-                          mission_->exploring() && model_.wantsSweepAt(odometry_.pose()));
+    sensing_->beforeLidar(sensors, sensors.time_s(), map_wants_sweep);
     sensing_->beforeCamera(sensors, sensors.time_s(), [&] {
       return grasp_.idle() &&
              mission_->frameCanInform(worldPose(), head_pan_rad_, perception_->map());
     });
   }
+  if (sensing_ && knowledge_.robot.lidar.present) {
+    // A sweep that neither the map (it takes only sweeps from a pose it has moved on from) nor
+    // a localiser reads serves the safety layer alone: its near returns are enough.
+    const bool full = model_.localizing() || map_wants_sweep;
+    sensors.limitLidarRange(full || !knowledge_.control.safety.enabled
+                                ? 0.0
+                                : safety_.neededRange_m(knowledge_.robot.lidar.mount_x_m,
+                                                        knowledge_.robot.lidar.mount_y_m));
+  }
   const LidarScan* scan = knowledge_.robot.lidar.present ? sensors.lidar() : nullptr;
-  model_.update(odometry_.pose(), scan);
+  model_.update(odometry_.pose(), scan, mapping);
   // While the arm works the base stands still and the mission waits, so the head camera is not
   // read (as a controller disables a camera it does not need): a frame then would only repeat
   // the last view, and one costs more than the rest of a control step together.

@@ -21,13 +21,13 @@ WorldModel::WorldModel(const RobotKnowledge& knowledge, std::uint64_t seed,
     map_.emplace(floorGeometry(knowledge.store, knowledge.mapping.resolution_m), knowledge.mapping);
 }
 
-void WorldModel::update(const Pose2& odometry_pose, const LidarScan* scan) {
+void WorldModel::update(const Pose2& odometry_pose, const LidarScan* scan, bool mapping) {
   try {
     localizer_->update({odometry_pose, scan, map_ ? &*map_ : nullptr});
   } catch (const std::exception& e) {
     throw std::runtime_error("localizer '" + localizer_name_ + "': " + e.what());
   }
-  if (map_ && scan && sweepIsNews(pose())) {
+  if (mapping && map_ && scan && sweepIsNews(pose())) {
     last_mapped_ = pose();
     map_->grid.integrate(*scan, *last_mapped_);
     ++map_->sweeps;

@@ -23,8 +23,9 @@ class WorldModel {
   WorldModel(const RobotKnowledge& knowledge, std::uint64_t seed,
              const Components& components = builtinComponents());
 
-  // One control step: the odometry pose (odometry frame) and the newest sweep, if any.
-  void update(const Pose2& odometry_pose, const LidarScan* scan);
+  // One control step: the odometry pose (odometry frame) and the newest sweep, if any. With
+  // `mapping` false the map takes no sweep (nothing will read it again).
+  void update(const Pose2& odometry_pose, const LidarScan* scan, bool mapping = true);
 
   // The pose belief in the world frame.
   Pose2 pose() const { return localizer_->pose(); }

@@ -126,6 +126,7 @@ void bindProgramIo(py::module_& m) {
   py::class_<SensorPort>(m, "SensorPort")
       .def("enable", &SensorPort::enable, py::arg("sensor"), py::arg("period_s"))
       .def("disable", &SensorPort::disable, py::arg("sensor"))
+      .def("limit_lidar_range", &SensorPort::limitLidarRange, py::arg("range_m"))
       .def("time_s", &SensorPort::time_s)
       .def("encoders", &SensorPort::encoders)
       .def("compass", &SensorPort::compass)
