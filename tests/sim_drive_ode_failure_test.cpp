@@ -103,7 +103,8 @@ TEST(SimDriveOdeFailure, StopTimeInThePastIsIllegalInput) {
 // limit bounds the wheel's derivative, and within tau x limit of the command the explicit
 // steps' overshoot is far below the tolerance, so the wheel simply follows its limit.
 TEST(SimDriveOdeFailure, AbsurdWheelLagStopsCvodeWithItsErrorAndNotErkStep) {
-  for (const DriveIntegrator integrator : {DriveIntegrator::CvodeAdams, DriveIntegrator::ArkodeErk3}) {
+  for (const DriveIntegrator integrator :
+       {DriveIntegrator::CvodeAdams, DriveIntegrator::ArkodeErk3}) {
     Scenario s = seedStoreScenario();
     s.robot.noise_enabled = false;
     s.robot.wheels.tau_left_s = 1e-9;

@@ -1,4 +1,5 @@
-// CVODE integration of the wheel motors and torso sway; see drive_ode.hpp.
+// SUNDIALS integration (ARKODE ERKStep or CVODE) of the wheel motors and torso sway; see
+// drive_ode.hpp.
 #include "core/sim/drive_ode.hpp"
 
 #include <arkode/arkode_erkstep.h>

@@ -1,6 +1,6 @@
-// The robot's continuous internal dynamics as one ODE system integrated by SUNDIALS CVODE:
-// both wheel motors (lag, and acceleration limits speeding up and braking) with their angles,
-// and the torso sway oscillator.
+// The robot's continuous internal dynamics as one ODE system integrated by SUNDIALS (ARKODE or
+// CVODE): both wheel motors (lag, and acceleration limits speeding up and braking) with their
+// angles, and the torso sway oscillator.
 #pragma once
 
 #include <array>

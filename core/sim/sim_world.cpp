@@ -259,7 +259,8 @@ void SimWorld::Impl::step() {
   double rolling_m[2] = {radius_m[0], radius_m[1]};
   if (noise && robot.base.rolling_radius_stiffness_n_per_m > 0.0) rollingRadii(sway_fy, rolling_m);
   double wheel_m_s[2];
-  for (int w = 0; w < 2; ++w) wheel_m_s[w] = rolling_m[w] * (ode.wheelAngle(w) - theta0[w]) / step_s;
+  for (int w = 0; w < 2; ++w)
+    wheel_m_s[w] = rolling_m[w] * (ode.wheelAngle(w) - theta0[w]) / step_s;
 
   // 2. Traction, implicit in the creep.
   const b2Rot q0 = base->GetTransform().q;

@@ -1,6 +1,7 @@
 // The simulated robot in its store for one episode: Box2D rigid-body physics for the base and
-// the static world, SUNDIALS (ARKODE or CVODE) for wheel motors and torso sway, and the sensors. It owns all
-// mutable simulation state of the episode (MuJoCo's mjData); the Scenario is read-only.
+// the static world, SUNDIALS (ARKODE or CVODE) for wheel motors and torso sway, and the sensors.
+// It owns all mutable simulation state of the episode (MuJoCo's mjData); the Scenario is
+// read-only.
 #pragma once
 
 #include <memory>
