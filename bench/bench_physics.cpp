@@ -1,5 +1,5 @@
-// Speed of the simulated robot: one physics step (Box2D + traction + CVODE), the CVODE drive
-// dynamics alone, one lidar scan with the static ray caster and with Box2D's RayCast, and
+// Speed of the simulated robot: one physics step (Box2D + traction + the drive ODE), the drive
+// dynamics alone (ARKODE's ERKStep and CVODE), one lidar scan with the static ray caster and with Box2D's RayCast, and
 // sim-seconds per wall-second of a loop.
 #include <benchmark/benchmark.h>
 
