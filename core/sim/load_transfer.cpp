@@ -5,9 +5,6 @@
 #include <algorithm>
 
 namespace ab {
-namespace {
-constexpr double kGravity_m_s2 = 9.81;
-}  // namespace
 
 LoadTransferInput loadTransferInput(const RobotParams& robot, double track_m,
                                     double static_load_n, double torso_lift_m) {

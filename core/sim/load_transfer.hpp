@@ -8,6 +8,8 @@
 
 namespace ab {
 
+inline constexpr double kGravity_m_s2 = 9.81;
+
 // Body frame (x forward, y left); heights above the floor.
 struct LoadTransferInput {
   double track_m = 0.4;          // true distance between the wheel contacts

@@ -44,7 +44,6 @@
 namespace ab {
 namespace {
 
-constexpr double kGravity_m_s2 = 9.81;
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 constexpr double kScheduleSlack = 1e-9;
