@@ -26,6 +26,9 @@ foreach(module ${ab_modules})
   endif()
 endforeach()
 
+# Webots' controller API and its channel: the controller's library and the episode's host.
+add_subdirectory(webots)
+
 add_library(aislebench_core INTERFACE)
 list(REVERSE ab_present)
 target_link_libraries(aislebench_core INTERFACE ${ab_present})
