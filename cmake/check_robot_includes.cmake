@@ -5,9 +5,10 @@
 # renderer, batch, compare). Allowed: the robot's own modules, the robot API (core/io,
 # core/robot), plain geometry, seeded random numbers, pure scoring functions and the camera's
 # pinhole model and head kinematics (no renderer).
-set(robot_dirs arm perception mapping planning stack)
+set(robot_dirs arm perception mapping planning stack webots/host)
 set(allowed "^core/(arm|perception|mapping|planning|stack|io|robot|geom|rng|score)/[a-z0-9_]+\\.hpp$"
-            "^core/camera/(camera_model|head_kinematics)\\.hpp$")
+            "^core/camera/(camera_model|head_kinematics)\\.hpp$"
+            "^core/webots/(host/[a-z0-9_]+\\.hpp|channel/abwb_channel\\.h)$")
 set(violations "")
 foreach(dir ${robot_dirs})
   file(GLOB_RECURSE sources "${SOURCE_DIR}/core/${dir}/*.cpp" "${SOURCE_DIR}/core/${dir}/*.hpp")

@@ -28,6 +28,9 @@ endforeach()
 
 # Webots' controller API and its channel: the controller's library and the episode's host.
 add_subdirectory(webots)
+if(TARGET ab_webots_host)
+  list(APPEND ab_present ab_webots_host)
+endif()
 
 add_library(aislebench_core INTERFACE)
 list(REVERSE ab_present)
@@ -35,5 +38,5 @@ target_link_libraries(aislebench_core INTERFACE ${ab_present})
 set(ab_present ${ab_present} PARENT_SCOPE)  # installed by cmake/install.cmake
 
 include(${PROJECT_SOURCE_DIR}/cmake/robot_wall.cmake)
-ab_check_robot_wall(ROBOT ab_arm ab_perception ab_mapping ab_planning ab_stack
+ab_check_robot_wall(ROBOT ab_arm ab_perception ab_mapping ab_planning ab_stack ab_webots_host
                     FORBIDDEN ab_scenario ab_sim ab_camera ab_batch ab_compare)

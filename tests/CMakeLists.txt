@@ -7,7 +7,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # sanitizer build's suite (scripts/sanitize: ninja ab_unit_tests, ctest -LE tool).
 set(ab_tool_tests e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_webots_mission_test
                   compare_e2e_test cli_messages_test cli_reach_test report_cli_test
-                  plugin_loading_test)
+                  plugin_loading_test e2e_webots_controller_test)
 add_custom_target(ab_unit_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)

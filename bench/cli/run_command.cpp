@@ -16,6 +16,7 @@
 #include "bench/cli/commands.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
 #include "bench/cli/python_plugins.hpp"
+#include "bench/cli/webots_run.hpp"
 #include "bench/cli/run_summary.hpp"
 #include "bench/cli/scenario_name.hpp"
 #include "core/batch/batch_runner.hpp"
@@ -51,12 +52,17 @@ struct RunArgs {
   int episode = 0;
   bool resume = false;
   bool check_determinism = false;
+  std::string controller;  // a Webots controller to run as the robot's program
+  std::vector<std::string> controller_args;
+  double step_wall_limit_s = 0.0;
+  std::string keep_logs;  // where the controllers' logs and displays go
   // Which options were given (CLI11 fills the values only then).
   CLI::Option* episodes_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
   CLI::Option* jobs_opt = nullptr;
   CLI::Option* shard_opt = nullptr;
   CLI::Option* episode_opt = nullptr;
+  CLI::Option* step_wall_limit_opt = nullptr;
 };
 
 std::uint64_t parseSeed(const std::string& text) {
@@ -103,6 +109,18 @@ int resumeFinished(const RunArgs& args, const std::string& key) {
 
 int runCommand(const RunArgs& args, const Context& context) {
   LoadOptions load;
+  // A Webots world brings its controller; --controller names one for any scenario. Either is
+  // the scenario's program, ahead of the --set lines (which may still change its parameters).
+  const bool world = isWebotsWorld(args.scenario);
+  WorldRun world_run;
+  if (world) world_run = prepareWorldRun(args.scenario);
+  const std::string controller = !args.controller.empty() ? args.controller : world_run.controller;
+  if (!controller.empty())
+    for (Override& o : controllerOverrides(controller, args.controller_args))
+      load.overrides.push_back(std::move(o));
+  if (*args.step_wall_limit_opt)
+    load.overrides.push_back(
+        {"program.params.step_wall_limit_s", std::to_string(args.step_wall_limit_s)});
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   if (*args.seed_opt) load.seed = parseSeed(args.seed);
   if (*args.episodes_opt) load.episodes = args.episodes;
@@ -112,12 +130,20 @@ int runCommand(const RunArgs& args, const Context& context) {
   enablePythonPlugins(registry);
   for (const std::string& path : args.plugins) registry.load(path);
   registry.bind(load);
-  const std::string scenario = resolveScenario(args.scenario, scenarioDir());
-  if (!scenario.empty()) {
+  const std::string scenario = world ? args.scenario : resolveScenario(args.scenario, scenarioDir());
+  if (!scenario.empty() && !world) {
     // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
     (void)readTextFile(scenario);
   }
-  const ScenarioSet set = loadScenario(scenario, load);
+  ScenarioSet set = world ? loadScenarioText(world_run.yaml, scenario, load)
+                          : loadScenario(scenario, load);
+  // Every controller file is read now: a missing one is bad input before any episode runs.
+  const std::vector<LoadedPlugin> controllers = recordedControllers(set);
+  if (!args.keep_logs.empty()) {
+    std::filesystem::create_directories(args.keep_logs);
+    for (Scenario& config : set.configs)
+      config.program.log_dir = std::filesystem::absolute(args.keep_logs).string();
+  }
 
   BatchOptions options;
   options.jobs = *args.jobs_opt ? args.jobs : 0;
@@ -210,6 +236,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   manifest.rows = result.rows.size();
   manifest.batch_key = key;
   manifest.plugins = registry.loaded();
+  manifest.controllers = controllers;
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
   writeFileAtomically(timingPath(args.output),
                       timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));
@@ -298,6 +325,23 @@ Command addRunCommand(CLI::App& app, const Context& context) {
   sub->add_flag("--check-determinism", args->check_determinism,
                 "Run every episode a second time (other workers, reverse order) and exit 1 "
                 "naming the first episode and column that differ");
+  sub->add_option("--controller", args->controller,
+                  "Run this Webots controller (NAME.py, or an executable built against "
+                  "libController) unchanged as the robot's program: one process per episode, in "
+                  "lockstep with it")
+      ->type_name("FILE");
+  sub->add_option("--controller-args", args->controller_args,
+                  "Arguments handed to the controller (the values up to the next option)")
+      ->type_name("ARG...");
+  args->step_wall_limit_opt =
+      sub->add_option("--step-wall-limit", args->step_wall_limit_s,
+                      "Wall seconds a controller may take between two steps before its episode "
+                      "ends with an error (default 60)")
+          ->check(CLI::PositiveNumber);
+  sub->add_option("--keep-logs", args->keep_logs,
+                  "Keep each episode's controller output (c<config>_e<episode>.log) and display "
+                  "image (.png) in DIR")
+      ->type_name("DIR");
   sub->add_flag("--resume", args->resume,
                 "Continue an interrupted run of the same command from OUT.csv.journal: only "
                 "the missing rows run, and the CSV equals an uninterrupted run's");

@@ -26,14 +26,14 @@ namespace {
 class EpisodeLoop {
  public:
   EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, ArmHold hold,
-              bool keep_trace, WorkerResources* resources)
+              bool keep_trace, WorkerResources* resources, const std::string& label)
       : scenario_(scenario),
         arm_(tiagoSteelArm()),
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm, hold),
                cameraRenderer(setup.robot.camera, resources)),
         knowledge_(robotKnowledge(scenario)),
         random_(setup.seed),
-        program_(makeProgram(scenario, knowledge_, random_, keep_trace)),
+        program_(makeProgram(scenario, knowledge_, random_, keep_trace, label)),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));
@@ -129,11 +129,12 @@ class EpisodeLoop {
  private:
   static std::unique_ptr<RobotProgram> makeProgram(const Scenario& scenario,
                                                    const RobotKnowledge& knowledge,
-                                                   const RandomStreams& random, bool keep_trace) {
+                                                   const RandomStreams& random, bool keep_trace,
+                                                   const std::string& label) {
     const Components& components = *scenario.components;
-    return components.programs.make(
-        "robot program", scenario.program.name,
-        {knowledge, scenario.program.params, components, random, keep_trace});
+    return components.programs.make("robot program", scenario.program.name,
+                                    {knowledge, scenario.program.params, components, random,
+                                     keep_trace, scenario.program.log_dir, label});
   }
 
   // Runs a call into the program; what it throws names the program in the episode's error.
@@ -245,7 +246,9 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
     // Without a worker's resources (a single episode, a test) the episode makes its own.
     std::optional<WorkerResources> own;
     if (!resources) resources = &own.emplace();
-    EpisodeLoop loop(scenario, setup, protocol.hold, keep_trace, resources);
+    const std::string episode_label =
+        "c" + std::to_string(config_index) + "_e" + std::to_string(episode_index);
+    EpisodeLoop loop(scenario, setup, protocol.hold, keep_trace, resources, episode_label);
     loop.trace().replay.keep_camera = keep_trace && trace_options.camera_frames;
     EpisodeScoreInput in;
     std::vector<RunTrajectories>& runs = in.runs;
@@ -307,6 +310,11 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
     }
     row.status = finished ? EpisodeStatus::Ok : EpisodeStatus::Timeout;
     if (!finished) row.message = "mission unfinished at sim.max_time_s";
+    // A program that ended badly (its controller crashed, say) is scored as far as it got.
+    if (std::string failure = loop.program().failure(); !failure.empty()) {
+      row.status = EpisodeStatus::Error;
+      row.message = std::move(failure);
+    }
     if (keep_trace) out.trace = std::move(loop.trace());
   } catch (const std::exception& e) {
     row.status = EpisodeStatus::Error;

@@ -112,6 +112,17 @@ CompassReading EpisodeWorld::compass() {
   return compass_;
 }
 
+GpsReading EpisodeWorld::gps() {
+  if (sampleDue(Sensor::Gps, "the GPS was")) {
+    // The receiver sits on the base (the reference world's lidar slot), at the axle's height.
+    constexpr double kGpsHeight_m = 0.0985;
+    const TrueBaseState truth = base_.truth();
+    gps_ = {base_.time_s(), truth.pose.x_m, truth.pose.y_m, kGpsHeight_m,
+            std::hypot(truth.vx_m_s, truth.vy_m_s)};
+  }
+  return gps_;
+}
+
 const LidarScan* EpisodeWorld::lidar() {
   if (sampling_[static_cast<std::size_t>(Sensor::Lidar)].period_s == 0.0)
     return last_scan_ = nullptr;  // disabled: no sweep is computed

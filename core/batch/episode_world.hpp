@@ -56,6 +56,7 @@ class EpisodeWorld final : public SensorPort {
   // The newest frame captured for the program (nullptr before the first), for replays.
   const CameraImage* lastCameraFrame() const { return frame_.rgb.empty() ? nullptr : &frame_; }
   ArmReading arm() override { return arm_.reading(); }
+  GpsReading gps() override;
 
  private:
   void reloadSceneIfBlocksMoved();
@@ -84,11 +85,12 @@ class EpisodeWorld final : public SensorPort {
     double period_s = 0.0;
     double next_s = 0.0;
   };
-  std::array<Sampling, 4> sampling_{};
+  std::array<Sampling, 5> sampling_{};
   double control_step_s_;
   double lidar_max_rate_hz_;  // 0: the robot has no lidar
   EncoderReading encoders_;
   CompassReading compass_;
+  GpsReading gps_;
 };
 
 }  // namespace ab

@@ -65,8 +65,32 @@ std::string manifestText(const RunManifest& run, const ScenarioSet& set) {
                          {"components", p.components}});
     j["plugins"] = plugins;
   }
+  if (!run.controllers.empty()) {
+    nlohmann::json controllers = nlohmann::json::array();
+    for (const LoadedPlugin& c : run.controllers)
+      controllers.push_back({{"path", c.path}, {"sha256", c.sha256}, {"started_as", c.version}});
+    j["controllers"] = controllers;
+  }
   if (!run.batch_key.empty()) j["batch_key"] = run.batch_key;
   return j.dump(2) + "\n";
+}
+
+std::vector<LoadedPlugin> recordedControllers(const ScenarioSet& set) {
+  std::vector<LoadedPlugin> out;
+  for (const Scenario& config : set.configs) {
+    if (config.program.name != "webots") continue;
+    const std::string path = config.program.params.text("controller");
+    bool seen = false;
+    for (const LoadedPlugin& c : out) seen = seen || c.path == path;
+    if (seen || path.empty()) continue;
+    LoadedPlugin c;
+    c.path = path;
+    c.sha256 = fileSha256(path);
+    const bool python = path.size() > 3 && path.compare(path.size() - 3, 3, ".py") == 0;
+    c.version = python ? "python3" : "executable";
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 std::string manifestBatchKey(const std::string& manifest_text) {

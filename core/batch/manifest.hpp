@@ -30,7 +30,12 @@ struct RunManifest {
   std::size_t rows = 0;                   // rows written
   std::string batch_key;                  // row_journal.hpp's batchKey; empty = not recorded
   std::vector<LoadedPlugin> plugins;      // --plugin libraries, in load order
+  // The Webots controllers the configurations run (path, sha256; version: how it is started).
+  std::vector<LoadedPlugin> controllers;
 };
+
+// The Webots controllers `set`'s configurations run, each file once, with its sha256.
+std::vector<LoadedPlugin> recordedControllers(const ScenarioSet& set);
 
 // The manifest file name for a result CSV: OUT.csv -> OUT.csv.json.
 std::string manifestPath(const std::string& csv_path);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 namespace ab {
 
@@ -15,6 +16,11 @@ using ArmJointArray = std::array<double, kArmJointCount>;
 struct ArmCommand {
   ArmJointArray joints{};
   double finger_m = 0.0;
+  // Webots' motors instead of the timed profile: when given, each joint follows its own target
+  // on its own, at most at this speed (rad/s, m/s; within the joint's limit), under Webots'
+  // position controller (velocity = 10/s x error, capped at the speed).
+  std::optional<ArmJointArray> joint_speed;
+  double finger_speed_m_s = 0.0;  // > 0: the fingers' speed (within the model's); 0: the model's
 };
 
 // The arm's encoders and the gripper's finger position and effort flag, as a real TIAGo reports.

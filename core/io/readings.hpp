@@ -25,6 +25,16 @@ struct CompassReading {
   double yaw_rad = 0.0;
 };
 
+// Position from a GPS receiver in the world frame (Webots' GPS node with its default accuracy 0:
+// exact), and its speed over ground.
+struct GpsReading {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+  double speed_m_s = 0.0;
+};
+
 // One lidar sweep. Ray i points at angle_min_rad + i * angle_increment_rad in the robot frame
 // (counter-clockwise from the robot's forward axis); a ray that hits nothing within range, or
 // is masked as seeing the robot's own body, reads +infinity.

@@ -4,13 +4,15 @@
 // it costs nothing and draws nothing from its noise stream.
 #pragma once
 
+#include <stdexcept>
+
 #include "core/io/arm_io.hpp"
 #include "core/io/camera_image.hpp"
 #include "core/io/readings.hpp"
 
 namespace ab {
 
-enum class Sensor { Encoders, Compass, Lidar, Camera };
+enum class Sensor { Encoders, Compass, Lidar, Camera, Gps };
 
 class SensorPort {
  public:
@@ -44,6 +46,9 @@ class SensorPort {
   virtual const CameraImage* camera() { return nullptr; }
   // The arm's joint encoders and gripper. A robot without an arm reads all zeros.
   virtual ArmReading arm() { return {}; }
+  // The GPS receiver's newest sample (a robot that carries one: the Webots robots). Reading it
+  // while disabled is an error, as for the compass.
+  virtual GpsReading gps() { throw std::logic_error("this robot has no GPS"); }
 };
 
 }  // namespace ab

@@ -48,4 +48,32 @@ std::pair<std::string, std::string> checkParams(
   return {"", ""};
 }
 
+ComponentParams resolveParams(const std::vector<ParamSpec>& schema, const ComponentParams& given) {
+  std::vector<std::pair<std::string, double>> numbers;
+  for (const auto& [n, v] : given.values()) numbers.emplace_back(n, v);
+  ComponentParams out = resolveParams(schema, numbers);
+  for (const ParamSpec& p : schema)
+    if (p.text) out.setTexts(p.name, given.texts(p.name));
+  return out;
+}
+
+std::pair<std::string, std::string> checkParams(const std::vector<ParamSpec>& schema,
+                                                const ComponentParams& given) {
+  const auto spec = [&schema](const std::string& name) -> const ParamSpec* {
+    for (const ParamSpec& p : schema)
+      if (p.name == name) return &p;
+    return nullptr;
+  };
+  for (const auto& [name, value] : given.values())
+    if (const ParamSpec* p = spec(name); p && p->text)
+      return {name, "expected text (a string or a list of strings), got the number " +
+                        number(value)};
+  for (const auto& [name, values] : given.textValues()) {
+    const ParamSpec* p = spec(name);
+    if (!p) return checkParams(schema, {{name, 0.0}});  // the unknown-name message
+    if (!p->text) return {name, "expected a number" + (p->unit.empty() ? "" : " in " + p->unit)};
+  }
+  return checkParams(schema, given.values());
+}
+
 }  // namespace ab

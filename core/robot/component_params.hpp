@@ -12,7 +12,9 @@
 
 namespace ab {
 
-// One parameter of a component. Values are numbers; a flag is 0 or 1 with range [0, 1].
+// One parameter of a component. Values are numbers (a flag is 0 or 1 with range [0, 1]) or, for
+// a parameter declared `text`, a list of strings (a path, a program's arguments; a YAML scalar
+// is a list of one).
 struct ParamSpec {
   std::string name;  // e.g. "kp"; the scenario key is <section>.params.<name>
   std::string unit;  // e.g. "1/s", "m", "" for a pure number
@@ -20,6 +22,8 @@ struct ParamSpec {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   std::string meaning;
+  bool text = false;  // a list of strings; default_value, min and max do not apply
+  bool path = false;  // a text that names a file: relative to the scenario file that gives it
 };
 
 // The values of a component's parameters after loading: every parameter of its schema, the
@@ -39,8 +43,32 @@ class ComponentParams {
   }
   const std::vector<std::pair<std::string, double>>& values() const { return values_; }
 
+  // A text parameter's strings (empty when not given); `text` is the first or "".
+  const std::vector<std::string>& texts(std::string_view name) const {
+    for (const auto& [n, v] : texts_)
+      if (n == name) return v;
+    static const std::vector<std::string> none;
+    return none;
+  }
+  std::string text(std::string_view name) const {
+    const std::vector<std::string>& v = texts(name);
+    return v.empty() ? std::string() : v.front();
+  }
+  const std::vector<std::pair<std::string, std::vector<std::string>>>& textValues() const {
+    return texts_;
+  }
+  void setTexts(std::string name, std::vector<std::string> values) {
+    for (auto& [n, v] : texts_)
+      if (n == name) {
+        v = std::move(values);
+        return;
+      }
+    texts_.emplace_back(std::move(name), std::move(values));
+  }
+
  private:
   std::vector<std::pair<std::string, double>> values_;
+  std::vector<std::pair<std::string, std::vector<std::string>>> texts_;
 };
 
 // The values a scenario wrote, each with the key it was written under (for errors), resolved
@@ -48,10 +76,16 @@ class ComponentParams {
 // out-of-range values (see checkParams).
 ComponentParams resolveParams(const std::vector<ParamSpec>& schema,
                               const std::vector<std::pair<std::string, double>>& given);
+// The same with text parameters: numbers and texts as given, each checked against its kind.
+ComponentParams resolveParams(const std::vector<ParamSpec>& schema, const ComponentParams& given);
 
 // The first problem of `given` against `schema` as {name, message}, or {"", ""} when none:
 // an unknown name (the message lists the known ones) or a value outside its range.
 std::pair<std::string, std::string> checkParams(
     const std::vector<ParamSpec>& schema, const std::vector<std::pair<std::string, double>>& given);
+// The same with text parameters: a number given for a text parameter or a text for a number
+// is a problem too.
+std::pair<std::string, std::string> checkParams(const std::vector<ParamSpec>& schema,
+                                                const ComponentParams& given);
 
 }  // namespace ab

@@ -27,6 +27,9 @@ class RobotStack;
 struct ProgramSettings {
   std::string name = "builtin_stack";
   ComponentParams params;
+  // Where a program that runs other processes keeps their logs (`run --keep-logs DIR`; "":
+  // nowhere). A run option, not part of the scenario (nor of its digest).
+  std::string log_dir;
 };
 
 // Where the program's commands go. Wheel speeds hold until set again (Webots' setVelocity);
@@ -77,6 +80,9 @@ class RobotProgram {
   // Waypoints of the mission's route it has reached so far, when it follows that route
   // (negative: it does not say; the column stays empty).
   virtual int waypointsReached() const { return -1; }
+  // Why the program ended its run badly ("": it did not), e.g. the process it runs crashed:
+  // the episode's row is scored as far as it got and says status=error with this message.
+  virtual std::string failure() const { return {}; }
 
   // The built-in stack, for the scores only it reports (vision, map, plans); nullptr for any
   // other program.
@@ -92,6 +98,8 @@ struct ProgramContext {
   const Components& components;
   const RandomStreams& random;
   bool keep_trace = false;
+  std::string log_dir;        // ProgramSettings::log_dir
+  std::string episode_label;  // "c<config>_e<episode>": names the episode's log files
 };
 
 }  // namespace ab

@@ -1,6 +1,8 @@
 // Leaf field builders (numbers, ranges for per-episode draws, flags, texts) and table look-ups.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "core/scenario/fields.hpp"
 
@@ -24,6 +26,24 @@ std::pair<double, double> readUniform(const YAML::Node& n, const Reader& r, cons
   const std::vector<double> v = rr.reals(range, key + ".uniform", check, 2);
   if (v[0] > v[1]) rr.fail(range, key + ".uniform", "range [lo, hi] needs lo <= hi");
   return {v[0], v[1]};
+}
+
+// Whether a YAML scalar is meant as a number (a text parameter's value is anything else).
+bool looksNumeric(const std::string& text) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  return end && *end == '\0';
+}
+
+// A string in the canonical text behind the digest: quoted, so that lists cannot alias.
+std::string quotedText(const std::string& text) {
+  std::string s = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') s += '\\';
+    s += c;
+  }
+  return s + "\"";
 }
 
 }  // namespace
@@ -111,26 +131,43 @@ Field componentParamsField(std::string key, ComponentParams& ref) {
   f.key = key;
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
     std::vector<std::pair<std::string, double>> given;
+    std::vector<std::pair<std::string, std::vector<std::string>>> texts;
     if (!n.IsNull()) {
-      if (!n.IsMap()) r.fail(n, key, "expected a map of parameter names to numbers");
+      if (!n.IsMap()) r.fail(n, key, "expected a map of parameter names to values");
       for (const auto& kv : n) {
         const std::string name = kv.first.Scalar();
         const std::string k = key + "." + name;
         const Reader vr = r.child(kv.second);
         vr.record(k, kv.first);
-        const double v =
-            kv.second.IsScalar() && (kv.second.Scalar() == "true" || kv.second.Scalar() == "false")
-                ? (vr.boolean(kv.second, k) ? 1.0 : 0.0)
-                : vr.real(kv.second, k, anyValue());
-        given.emplace_back(name, v);
+        const YAML::Node& v = kv.second;
+        if (v.IsSequence()) {  // a list of strings (a program's arguments)
+          std::vector<std::string> list;
+          for (const YAML::Node& e : v) {
+            if (!e.IsScalar()) vr.fail(e, k, "expected a list of strings");
+            list.push_back(e.Scalar());
+          }
+          texts.emplace_back(name, std::move(list));
+        } else if (v.IsScalar() && (v.Scalar() == "true" || v.Scalar() == "false")) {
+          given.emplace_back(name, vr.boolean(v, k) ? 1.0 : 0.0);
+        } else if (v.IsScalar() && !looksNumeric(v.Scalar())) {
+          texts.emplace_back(name, std::vector<std::string>{v.Scalar()});
+        } else {
+          given.emplace_back(name, vr.real(v, k, anyValue()));
+        }
       }
     }
     ref = ComponentParams(std::move(given));
+    for (auto& [name, list] : texts) ref.setTexts(name, std::move(list));
   };
   f.text = [&ref] {
     std::string s = "{";
     for (const auto& [name, v] : ref.values())
       s += (s.size() > 1 ? "," : "") + name + ":" + numberText(v);
+    for (const auto& [name, list] : ref.textValues()) {
+      s += (s.size() > 1 ? "," : "") + name + ":[";
+      for (std::size_t i = 0; i < list.size(); ++i) s += (i ? "," : "") + quotedText(list[i]);
+      s += "]";
+    }
     return s + "}";
   };
   return f;

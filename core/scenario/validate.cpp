@@ -2,6 +2,7 @@
 #include "core/scenario/validate.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/robot/input_error.hpp"
 #include "core/scenario/shelf_slots.hpp"
@@ -112,15 +113,26 @@ void resolveComponents(Scenario& s, const ParseState& state) {
   };
   // A named component of `table` with its parameters: the name must be registered and the
   // parameters must fit the component's own schema (then they are resolved with its defaults).
-  const auto resolve = [&fail](const auto& table, const std::string& kind,
+  const auto resolve = [&fail, &state](const auto& table, const std::string& kind,
                                const std::string& name_key, const std::string& name,
                                const std::string& params_key, ComponentParams& params) {
     const auto* entry = table.find(name);
     if (!entry) fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names());
-    const auto [param, problem] = checkParams(entry->params, params.values());
+    const auto [param, problem] = checkParams(entry->params, params);
     if (!problem.empty())
       fail(params_key + "." + param, problem + " (" + kind + " '" + entry->name + "')");
-    params = resolveParams(entry->params, params.values());
+    params = resolveParams(entry->params, params);
+    // A file a parameter names is found from the scenario file that names it (as plugins: are).
+    for (const ParamSpec& spec : entry->params) {
+      if (!spec.path) continue;
+      const Location at = state.where(params_key + "." + spec.name);
+      if (at.file.empty() || at.file == "--set" || at.file.rfind('<', 0) == 0) continue;
+      std::vector<std::string> files = params.texts(spec.name);
+      for (std::string& f : files)
+        if (!f.empty() && std::filesystem::path(f).is_relative())
+          f = (std::filesystem::path(at.file).parent_path() / f).lexically_normal().string();
+      params.setTexts(spec.name, std::move(files));
+    }
   };
   resolve(s.components->missions, "mission", "mission.strategy", s.mission.strategy,
           "mission.params", s.mission.params);

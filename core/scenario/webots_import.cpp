@@ -127,6 +127,17 @@ class Importer : WbtFieldReader {
         out_.has_robot = true;
         out_.robot_type = type;
         robot_line_ = n.line;
+        out_.robot_line = n.line;
+        const auto text = [&n](const char* field) {
+          const WbtValue* v = n.field(field);
+          return v && !v->strings.empty() ? v->strings.front() : std::string();
+        };
+        out_.robot_controller = text("controller");
+        out_.robot_name = text("name");
+        out_.robot_custom_data = text("customData");
+        const WbtValue* supervisor = n.field("supervisor");
+        out_.robot_supervisor = supervisor && !supervisor->booleans.empty() &&
+                                supervisor->booleans.front();
         const Eigen::Matrix3d r = pose.linear();
         out_.robot_start = {pose.translation().x(), pose.translation().y(),
                             std::atan2(r(1, 0), r(0, 0))};

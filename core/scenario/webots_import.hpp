@@ -26,6 +26,13 @@ struct WebotsImport {
   bool has_robot = false;
   std::string robot_type;  // e.g. "TiagoSteel"
   Pose2 robot_start;
+  // The robot node's controller field (the folder name under PROJECT/controllers), name and
+  // customData, and where the node stands in the file (for errors).
+  std::string robot_controller;
+  std::string robot_name;
+  std::string robot_custom_data;
+  bool robot_supervisor = false;
+  int robot_line = 0;
   std::vector<UnreachableBlock> unreachable;
   // What was not imported, by type: node types the importer does not model, geometry it cannot
   // bound ("Mesh (in a boundingObject)", "IndexedFaceSet (visible shape of a Solid without

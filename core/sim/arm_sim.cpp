@@ -6,6 +6,12 @@
 #include <limits>
 
 namespace ab {
+namespace {
+
+// Webots' default position controller for a motor (its controlPID's P).
+constexpr double kWebotsPositionGain_1_s = 10.0;
+
+}  // namespace
 
 ArmSim::ArmSim(const ArmModel& model, const ArmPhysicsParams& physics, const World& world,
                const JointVector& q0, double finger0_m)
@@ -19,6 +25,7 @@ ArmSim::ArmSim(const ArmModel& model, const ArmPhysicsParams& physics, const Wor
       finger_m_(std::clamp(finger0_m, 0.0, model.finger_max_m)),
       finger_target_m_(finger_m_),
       fates_(world.blocks.size(), BlockFate::OnShelf) {
+  finger_speed_m_s_ = model.finger_speed_m_s;
   for (const Block& b : world.blocks)
     centers_.emplace_back(b.center_m[0], b.center_m[1], b.center_m[2]);
 }
@@ -26,10 +33,18 @@ ArmSim::ArmSim(const ArmModel& model, const ArmPhysicsParams& physics, const Wor
 void ArmSim::command(const ArmCommand& cmd, double t_s) {
   const JointVector target =
       toJointVector(cmd.joints).cwiseMax(model_.lower()).cwiseMin(model_.upper());
-  if (target != traj_.to()) {
+  tracking_ = cmd.joint_speed.has_value();
+  if (tracking_) {
+    track_target_ = target;
+    track_speed_ = toJointVector(*cmd.joint_speed).cwiseAbs().cwiseMin(model_.velocity());
+    traj_ = ArmTrajectory(q_, q_, model_.velocity(), accel_);  // at rest once tracking ends
+  } else if (target != traj_.to()) {
     traj_ = ArmTrajectory(q_, target, model_.velocity(), accel_);
     traj_start_s_ = t_s;
   }
+  finger_speed_m_s_ = cmd.finger_speed_m_s > 0.0
+                          ? std::min(cmd.finger_speed_m_s, model_.finger_speed_m_s)
+                          : model_.finger_speed_m_s;
   const double f = std::clamp(cmd.finger_m, 0.0, model_.finger_max_m);
   if (f > finger_target_m_) {
     // Opening: a held block will be let go and a new approach begins.
@@ -90,13 +105,22 @@ void ArmSim::step(double t_s, double dt_s, const Pose2& true_base) {
   for (int j = 0; j < static_cast<int>(solids_.size()); ++j)
     if (solids_[j].bounds.intersects(reach)) near.push_back(j);
 
-  const JointVector q_end = traj_.sample(t_s + dt_s - traj_start_s_);
+  // Tracking (Webots' motors): one step of the P controller, each joint capped at its speed.
+  const JointVector q_start = q_;
+  const JointVector q_end =
+      tracking_ ? JointVector(q_ + (kWebotsPositionGain_1_s * (track_target_ - q_))
+                                       .cwiseMax(-track_speed_)
+                                       .cwiseMin(track_speed_) *
+                                   dt_s)
+                : traj_.sample(t_s + dt_s - traj_start_s_);
   const double dq = (q_end - q_).cwiseAbs().maxCoeff();
   const int n = std::max(1, static_cast<int>(std::ceil(dq / physics_.collision_step_rad)));
   bool touched = false;
   for (int k = 1; k <= n; ++k) {
     const double t = t_s + dt_s * k / n;
-    const JointVector q = k == n ? q_end : traj_.sample(t - traj_start_s_);
+    const JointVector q = k == n    ? q_end
+                          : tracking_ ? JointVector(q_start + (q_end - q_start) * k / n)
+                                      : traj_.sample(t - traj_start_s_);
     touched = touched || touching(q, base, near);
   }
   q_ = q_end;
@@ -112,7 +136,7 @@ void ArmSim::moveFingers(double t_s, double dt_s, const Pose2& base) {
   if (held_ >= 0 && finger_target_m_ > finger_m_) release(base);
   if (finger_target_m_ < finger_m_ && !closing_checked_) startClosing(t_s, base);
   if (stalled_) return;  // closed on the block
-  const double step = model_.finger_speed_m_s * dt_s;
+  const double step = finger_speed_m_s_ * dt_s;
   finger_m_ += std::clamp(finger_target_m_ - finger_m_, -step, step);
   if (held_ >= 0) {
     // Closing onto the taken block: the fingers stop at its faces.
@@ -184,7 +208,8 @@ ArmReading ArmSim::reading() const {
   r.t_s = t_s_;
   r.joints = toJointArray(q_);
   r.finger_m = finger_m_;
-  r.moving = t_s_ - traj_start_s_ < traj_.duration_s();
+  r.moving = tracking_ ? (track_target_ - q_).cwiseAbs().maxCoeff() > 1e-4
+                       : t_s_ - traj_start_s_ < traj_.duration_s();
   r.gripper_stalled = stalled_;
   return r;
 }

@@ -77,6 +77,11 @@ class ArmSim {
   JointVector q_;
   ArmTrajectory traj_;
   double traj_start_s_ = 0.0;
+  // Webots' motors (ArmCommand::joint_speed): each joint tracks its own target.
+  bool tracking_ = false;
+  JointVector track_target_ = JointVector::Zero();
+  JointVector track_speed_ = JointVector::Zero();
+  double finger_speed_m_s_ = 0.0;
   double t_s_ = 0.0;
   Pose2 base_;  // the base's true pose at the last step
   double finger_m_ = 0.0;

@@ -1,4 +1,5 @@
 # core/stack: the robot's software (odometry, control, missions). Sees only core/io readings.
 # Globbed: one file per concept.
 file(GLOB stack_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ab_module(stack SOURCES ${stack_sources} DEPS ab_arm ab_planning ab_mapping ab_perception ab_camera_model ab_robot ab_io ab_geom)
+ab_module(stack SOURCES ${stack_sources} DEPS ab_arm ab_planning ab_mapping ab_perception ab_camera_model ab_robot ab_io ab_geom
+  ab_webots_host)

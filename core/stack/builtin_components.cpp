@@ -8,6 +8,7 @@
 #include "core/stack/builtin_program.hpp"
 #include "core/stack/localizers.hpp"
 #include "core/stack/pursuit_controller.hpp"
+#include "core/webots/host/webots_component.hpp"
 
 namespace ab {
 
@@ -19,6 +20,7 @@ Components componentsWithBuiltins() {
                   "planner, controller and grasp, as the mission and the other sections say",
                   {},
                   [](const ProgramContext& k) { return std::make_unique<BuiltinStackProgram>(k); }});
+  webots::addWebotsProgram(c.programs);
   c.controllers.add(
       {"bearing",
        "the reference project's turn-then-drive bearing controller "

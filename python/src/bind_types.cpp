@@ -150,7 +150,10 @@ void bindProgramIo(py::module_& m) {
       .def(
           "set_arm",
           [](CommandSink& s, const ArmJointArray& joints, double finger_m) {
-            s.setArm(ArmCommand{joints, finger_m});
+            ArmCommand arm;
+            arm.joints = joints;
+            arm.finger_m = finger_m;
+            s.setArm(arm);
           },
           py::arg("joints"), py::arg("finger_m"))
       .def("log", &CommandSink::log, py::arg("event"));

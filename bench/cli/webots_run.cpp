@@ -1,0 +1,66 @@
+// Running Webots controllers and worlds; see webots_run.hpp.
+#include "bench/cli/webots_run.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/batch/file_io.hpp"
+#include "core/robot/input_error.hpp"
+#include "core/scenario/webots_import.hpp"
+#include "core/scenario/webots_yaml.hpp"
+
+namespace ab::cli {
+namespace fs = std::filesystem;
+
+std::vector<Override> controllerOverrides(const std::string& file,
+                                          const std::vector<std::string>& args) {
+  std::error_code ec;
+  const fs::path path = fs::absolute(file, ec);
+  if (ec || !fs::is_regular_file(path))
+    throw InputError("--controller", 0, file, "no such controller file");
+  // JSON text is YAML: the values reach the scenario as a string and a list of strings.
+  std::vector<Override> out{{"program.name", "webots"},
+                            {"program.params.controller", nlohmann::json(path.string()).dump()}};
+  if (!args.empty()) out.push_back({"program.params.args", nlohmann::json(args).dump()});
+  return out;
+}
+
+bool isWebotsWorld(const std::string& path) {
+  return fs::path(path).extension() == ".wbt";
+}
+
+WorldRun prepareWorldRun(const std::string& world_path) {
+  const std::string text = readTextFile(world_path);
+  const WebotsImport imported = importWebotsWorld(text, world_path);
+  if (!imported.has_robot)
+    throw InputError(world_path, 0, "Robot", "the world has no robot to run a controller on");
+  const int line = imported.robot_line;
+  if (imported.robot_supervisor)
+    throw InputError(world_path, line, "supervisor",
+                     "the robot is a Supervisor: the robot's software may not read the "
+                     "simulator's truth");
+  const std::string& name = imported.robot_controller;
+  if (name.empty() || name == "<none>" || name == "<generic>" || name == "<extern>")
+    throw InputError(world_path, line, "controller",
+                     "the robot names no controller to run (controller \"" + name + "\")");
+  // PROJECT/worlds/NAME.wbt -> PROJECT/controllers/<controller>/
+  const fs::path folder =
+      fs::absolute(world_path).parent_path().parent_path() / "controllers" / name;
+  WorldRun run;
+  for (const fs::path& candidate : {folder / (name + ".py"), folder / name})
+    if (fs::is_regular_file(candidate) &&
+        (candidate.extension() == ".py" || access(candidate.c_str(), X_OK) == 0)) {
+      run.controller = candidate.string();
+      break;
+    }
+  if (run.controller.empty())
+    throw InputError(world_path, line, "controller",
+                     "controller '" + name + "' not found: expected " + (folder / name).string() +
+                         ".py or an executable " + (folder / name).string());
+  run.yaml = webotsScenarioYaml(imported, fs::path(world_path).stem().string(), world_path);
+  return run;
+}
+
+}  // namespace ab::cli

@@ -1,0 +1,104 @@
+// End-to-end tests of Webots controllers run by the tool: the examples unchanged on seeded
+// episodes, byte-identical for -j 1 and -j 2 and under --check-determinism; and controllers that
+// raise, abort, exit non-zero, hang, ask for an unknown device or for a Supervisor, each
+// costing its own rows only, each row saying what happened, the batch ending with exit 3.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/batch/csv_reader.hpp"
+#include "tool_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ab::test::runTool;
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class WebotsE2e : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("ab_webots_e2e_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static fs::path out(const std::string& name) { return dir_ / name; }
+  static fs::path source(const std::string& relative) {
+    return fs::path(AB_SOURCE_DIR) / relative;
+  }
+  static inline fs::path dir_;
+};
+
+TEST_F(WebotsE2e, FaultsCostTheirOwnRowsAndSayWhatHappened) {
+  const fs::path csv = out("faults.csv");
+  const auto r = runTool("run " + source("tests/webots/faults.yaml").string() + " -j 2 -o " +
+                         csv.string());
+  ASSERT_EQ(r.code, 3) << r.out;
+  const ab::CsvTable table = ab::readCsvFile(csv.string());
+  ASSERT_EQ(table.rows.size(), 14u) << r.out;
+  const std::size_t status = table.requireColumn("status");
+  const std::size_t message = table.requireColumn("message");
+  const std::size_t config = table.requireColumn("config");
+  const std::size_t sim_time = table.requireColumn("sim_time_s");
+  const char* expected[] = {"",
+                            "exited with status 1: ValueError: the controller gave up at step 20",
+                            "killed by signal 6 (SIGABRT)",
+                            "exited with status 3",
+                            "did not return to step within 3 s of wall time (killed)",
+                            "the robot has no device named 'laser_9000'",
+                            "Supervisor refused"};
+  for (const auto& row : table.rows) {
+    const int c = std::stoi(row[config]);
+    SCOPED_TRACE("config " + std::to_string(c) + ": " + row[message]);
+    if (c == 0) {
+      EXPECT_NE(row[status], "error");
+      continue;
+    }
+    EXPECT_EQ(row[status], "error");
+    EXPECT_NE(row[message].find(expected[c]), std::string::npos);
+    // Scored as far as it got: the failing controllers stepped 20 times (0.64 s) or fewer.
+    EXPECT_LE(std::stod(row[sim_time]), 0.7);
+  }
+}
+
+TEST_F(WebotsE2e, FaultRowsAreTheSameForAnyJobs) {
+  const fs::path one = out("faults_j1.csv");
+  const fs::path two = out("faults_j2.csv");
+  const std::string scenario = source("tests/webots/faults.yaml").string();
+  ASSERT_EQ(runTool("run " + scenario + " -j 1 -o " + one.string()).code, 3);
+  ASSERT_EQ(runTool("run " + scenario + " -j 2 -o " + two.string()).code, 3);
+  EXPECT_EQ(readFile(one), readFile(two));
+}
+
+TEST_F(WebotsE2e, PythonExampleIsDeterministicForAnyJobs) {
+  const std::string controller =
+      source("examples/webots/turn_then_drive/turn_then_drive.py").string();
+  const std::string common = "run reference-waypoints -n 4 --set sim.max_time_s=60 --controller " +
+                             controller;
+  const fs::path one = out("example_j1.csv");
+  const fs::path two = out("example_j2.csv");
+  const auto a = runTool(common + " -j 1 -o " + one.string());
+  ASSERT_TRUE(a.code == 0) << a.out;
+  const auto b = runTool(common + " -j 2 --check-determinism -o " + two.string());
+  ASSERT_TRUE(b.code == 0) << b.out;
+  EXPECT_EQ(readFile(one), readFile(two));
+  const ab::CsvTable table = ab::readCsvFile(one.string());
+  const std::size_t distance = table.requireColumn("distance_m");
+  const std::size_t drift = table.requireColumn("drift_final_m");
+  for (const auto& row : table.rows) {
+    EXPECT_GT(std::stod(row[distance]), 1.0);  // it drove
+    EXPECT_FALSE(row[drift].empty());          // it reported its pose: drift is scored
+  }
+}
+
+}  // namespace
