@@ -62,3 +62,22 @@ endforeach()
 add_dependencies(plugin_loading_test ${ab_test_plugins})
 target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")
+
+# The Webots controller library (core/webots/controller) against a test-only fake episode
+# (webots_fake_episode.*): test controllers in C and C++ (tests/webots_controllers/) and, in
+# tests/python/test_webots_controller.py, Python through abwb_fake_episode.
+add_executable(abwb_test_c_controller webots_controllers/c_controller.c)
+target_link_libraries(abwb_test_c_controller PRIVATE Controller)
+add_executable(abwb_test_cpp_controller webots_controllers/cpp_controller.cpp)
+target_link_libraries(abwb_test_cpp_controller PRIVATE CppController)
+add_executable(abwb_fake_episode webots_fake_episode_main.cpp webots_fake_episode.cpp)
+target_include_directories(abwb_fake_episode PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(abwb_fake_episode PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(abwb_fake_episode Controller abwb_test_c_controller)
+foreach(test webots_controller_c_test webots_controller_cpp_test)
+  target_sources(${test} PRIVATE webots_fake_episode.cpp)
+  add_dependencies(${test} Controller abwb_test_c_controller abwb_test_cpp_controller)
+  target_compile_definitions(${test} PRIVATE
+    AB_WEBOTS_C_CONTROLLER="$<TARGET_FILE:abwb_test_c_controller>"
+    AB_WEBOTS_CPP_CONTROLLER="$<TARGET_FILE:abwb_test_cpp_controller>")
+endforeach()
