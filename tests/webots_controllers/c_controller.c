@@ -29,7 +29,7 @@ static int run_motors(void) {
   WbDeviceTag wheel = wb_robot_get_device("wheel_left_joint");
   WbDeviceTag finger = wb_robot_get_device("gripper_left_finger_joint");
   wb_motor_set_position(arm, 1.0);
-  wb_motor_set_position(arm, 1.5); /* the last value before the step wins */
+  wb_motor_set_position(arm, 1.5);   /* the last value before the step wins */
   wb_motor_set_velocity(arm, 100.0); /* clamped to 1.95 */
   wb_motor_set_position(wheel, INFINITY);
   wb_motor_set_velocity(wheel, -3.0);
@@ -41,7 +41,7 @@ static int run_motors(void) {
   printf("node_type %d\n", wb_device_get_node_type(finger) == WB_NODE_LINEAR_MOTOR);
   printf("sensor %s\n", wb_device_get_name(wb_motor_get_position_sensor(arm)));
   wb_robot_step(32);
-  wb_motor_set_position(arm, 5.0); /* beyond the soft limit: 2.68 */
+  wb_motor_set_position(arm, 5.0);     /* beyond the soft limit: 2.68 */
   wb_motor_set_velocity(wheel, -20.0); /* clamped to -10.1523 */
   wb_robot_step(32);
   printf("target %g\n", wb_motor_get_target_position(arm));
@@ -49,7 +49,9 @@ static int run_motors(void) {
   return 0;
 }
 
-static void print3(const char *key, const double *v) { printf("%s %g %g %g\n", key, v[0], v[1], v[2]); }
+static void print3(const char *key, const double *v) {
+  printf("%s %g %g %g\n", key, v[0], v[1], v[2]);
+}
 
 static int run_sensors(void) {
   WbDeviceTag sensor = wb_robot_get_device("arm_1_joint_sensor");
@@ -103,7 +105,8 @@ static int run_camera(void) {
   const int width = wb_camera_get_width(camera);
   printf("size %d %d fov %g\n", width, wb_camera_get_height(camera), wb_camera_get_fov(camera));
   printf("rgb %d %d %d gray %d\n", wb_camera_image_get_red(image, width, 3, 5),
-         wb_camera_image_get_green(image, width, 3, 5), wb_camera_image_get_blue(image, width, 3, 5),
+         wb_camera_image_get_green(image, width, 3, 5),
+         wb_camera_image_get_blue(image, width, 3, 5),
          wb_camera_image_get_gray(image, width, 3, 5));
   printf("recognition %d %d\n", wb_camera_has_recognition(camera),
          wb_camera_recognition_get_number_of_objects(camera));
@@ -125,7 +128,7 @@ static int run_display(void) {
   wb_display_draw_text(display, "ok", 5, 5);
   wb_display_set_color(display, 0xffffff);
   wb_display_set_opacity(display, 0.5);
-  wb_display_draw_pixel(display, 10, 20); /* half red, half white */
+  wb_display_draw_pixel(display, 10, 20);   /* half red, half white */
   wb_display_draw_pixel(display, 999, 999); /* clipped */
   wb_robot_step(32);
   return 0;
