@@ -58,3 +58,11 @@ endforeach()
 add_dependencies(bench_plugin_overhead ab_test_plugin_bearing)
 target_compile_definitions(bench_plugin_overhead PRIVATE
   AB_BEARING_PLUGIN="$<TARGET_FILE:ab_test_plugin_bearing>")
+
+# The Webots channel's round trip: the benchmark starts this controller (linked against
+# libController) as the episode's controller process.
+add_executable(bench_webots_channel_controller webots_channel_controller.c)
+target_link_libraries(bench_webots_channel_controller PRIVATE Controller m)
+add_dependencies(bench_webots_channel bench_webots_channel_controller)
+target_compile_definitions(bench_webots_channel PRIVATE
+  AB_WEBOTS_BENCH_CONTROLLER="$<TARGET_FILE:bench_webots_channel_controller>")

@@ -19,7 +19,10 @@
 namespace abwb {
 namespace {
 
-constexpr int spin_iterations = 20000;       // about 10-50 us before sleeping on the futex
+// About 12 us of pause instructions (~58 ns each here): an answer that comes that fast is
+// caught without a context switch; a slower one (a physics step, a Python control step) is
+// slept for on the futex, so a loaded machine is not burnt spinning.
+constexpr int spin_iterations = 200;
 constexpr long wait_slice_ns = 100'000'000;  // how often a sleeping controller checks its parent
 
 [[noreturn]] void refuse_start(const char* why) {
