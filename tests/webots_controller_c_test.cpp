@@ -161,6 +161,12 @@ TEST(WebotsControllerC, DisplayDrawingLandsInTheRegion) {
   EXPECT_EQ(r.display_pixel(100, 102), (Px{0, 0, 0, 0}));
   for (int x = 0; x <= 9; ++x) EXPECT_EQ(r.display_pixel(x, 50), (Px{0, 0, 255, 255}));
   EXPECT_EQ(r.display_pixel(10, 50), (Px{0, 0, 0, 0}));
+  // "1" in blue at (200, 200): its top row is column 2 only, its second columns 1 and 2.
+  EXPECT_EQ(r.display_pixel(202, 200), (Px{0, 0, 255, 255}));
+  EXPECT_EQ(r.display_pixel(201, 200), (Px{0, 0, 0, 0}));
+  EXPECT_EQ(r.display_pixel(201, 201), (Px{0, 0, 255, 255}));
+  EXPECT_EQ(r.display_pixel(203, 206), (Px{0, 0, 255, 255}));  // the foot: columns 1..3
+  EXPECT_EQ(r.display_pixel(204, 206), (Px{0, 0, 0, 0}));
 }
 
 TEST(WebotsControllerC, CustomDataBothWays) {

@@ -138,9 +138,11 @@ def test_display_drawing_truncates_float_coordinates():
     assert field(r, 'size') == '360 360 True'
     pixels = {(p[0], p[1]): tuple(p[2:]) for p in r['display_pixels']}
     assert pixels[(10, 20)] == (255, 0, 0, 255)
-    assert {k for k, v in pixels.items() if v == (0, 255, 0, 255)} == {
+    assert {k for k, v in pixels.items() if v == (0, 255, 0, 255) and k[0] < 150} == {
         (100, 100), (101, 100), (102, 100), (100, 101), (101, 101), (102, 101)}
-    assert len(pixels) == 7
+    # '1' at (200, 200) in aislebench's 5 x 7 font: ten pixels, the top one at column 2
+    assert pixels[(202, 200)] == (0, 255, 0, 255) and (201, 200) not in pixels
+    assert len(pixels) == 7 + 10
 
 
 def test_custom_data_both_ways():

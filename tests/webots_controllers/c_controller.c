@@ -125,7 +125,7 @@ static int run_display(void) {
   wb_display_fill_rectangle(display, 100, 100, 3, 2);
   wb_display_set_color(display, 0x0000ff);
   wb_display_draw_line(display, 0, 50, 9, 50);
-  wb_display_draw_text(display, "ok", 5, 5);
+  wb_display_draw_text(display, "1", 200, 200);
   wb_display_set_color(display, 0xffffff);
   wb_display_set_opacity(display, 0.5);
   wb_display_draw_pixel(display, 10, 20);   /* half red, half white */

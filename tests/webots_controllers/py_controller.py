@@ -95,7 +95,7 @@ def display(robot):
     device.drawPixel(10.9, 20.2)  # truncated to (10, 20)
     device.setColor(0x00FF00)
     device.fillRectangle(100, 100, 3, 2)
-    device.drawText('ok', 5, 5)
+    device.drawText('1', 200.7, 200.2)
     robot.step(32)
 
 

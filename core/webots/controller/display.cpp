@@ -1,7 +1,8 @@
 // Webots' wb_display_* functions: drawing into the display's RGBA image in the channel (row
 // major, origin top-left, clipped to the display), with the pen's colour, alpha and opacity:
 // a drawn pixel becomes opacity * (colour, alpha) + (1 - opacity) * what was there. Text is
-// accepted and drawn as nothing: aislebench ships no font.
+// drawn with aislebench's own 5 x 7 font (display_font.hpp), 6 pixels a character, its top-left
+// corner at (x, y).
 #include "webots/display.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/webots/controller/client.hpp"
+#include "core/webots/controller/display_font.hpp"
 
 namespace {
 
@@ -178,9 +180,18 @@ void wb_display_fill_polygon(WbDeviceTag tag, const int* x, const int* y, int si
   wb_display_draw_polygon(tag, x, y, size);
 }
 
-void wb_display_draw_text(WbDeviceTag tag, const char*, int, int) {
+void wb_display_draw_text(WbDeviceTag tag, const char* text, int x, int y) {
   Canvas c{};
-  canvas(tag, __func__, c);  // a valid call on a display: nothing drawn
+  if (!canvas(tag, __func__, c) || text == nullptr) return;
+  for (int k = 0; text[k] != '\0'; ++k) {
+    const abwb::Glyph& g = abwb::glyph_of(text[k]);
+    const int left = x + k * abwb::glyph_advance;
+    for (int row = 0; row < abwb::glyph_height; ++row) {
+      for (int column = 0; column < abwb::glyph_width; ++column) {
+        if (g[static_cast<size_t>(row)] & (0x10 >> column)) c.plot(left + column, y + row);
+      }
+    }
+  }
 }
 
 }  // extern "C"

@@ -1,5 +1,5 @@
 // Webots' C++ controller API for aislebench: webots::Display (drawing into the display's image,
-// which the episode saves; drawText draws nothing).
+// which the episode saves; text in aislebench's 5 x 7 font).
 #pragma once
 
 #include <webots/display.h>

@@ -1,5 +1,5 @@
 """Webots' Display: drawing into the display's image, which the episode saves. Coordinates are
-truncated to int as Webots' Python does; drawText draws nothing (aislebench ships no font)."""
+truncated to int as Webots' Python does; drawText uses aislebench's own 5 x 7 font."""
 import ctypes
 
 from .device import Device
