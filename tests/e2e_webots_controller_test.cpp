@@ -10,6 +10,9 @@
 #include <sstream>
 #include <string>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include "core/batch/csv_reader.hpp"
 #include "tool_runner.hpp"
 
@@ -99,6 +102,48 @@ TEST_F(WebotsE2e, PythonExampleIsDeterministicForAnyJobs) {
     EXPECT_GT(std::stod(row[distance]), 1.0);  // it drove
     EXPECT_FALSE(row[drift].empty());          // it reported its pose: drift is scored
   }
+}
+
+TEST_F(WebotsE2e, AWebotsProjectRunsTheControllerItsWorldNames) {
+  const fs::path csv = out("project.csv");
+  const fs::path logs = out("project-logs");
+  const auto r = runTool("run " + source("tests/webots/project/worlds/shop.wbt").string() +
+                         " -n 2 --set sim.max_time_s=5 --keep-logs " + logs.string() + " -o " +
+                         csv.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const ab::CsvTable table = ab::readCsvFile(csv.string());
+  ASSERT_EQ(table.rows.size(), 2u);
+  const std::size_t distance = table.requireColumn("distance_m");
+  const std::size_t sim_time = table.requireColumn("sim_time_s");
+  for (const auto& row : table.rows) {
+    // 2 rad/s on 0.0985 m wheels for 2 s, less the wheels' lag: ~0.3 m; then it ended.
+    EXPECT_GT(std::stod(row[distance]), 0.2);
+    EXPECT_LT(std::stod(row[distance]), 0.45);
+    EXPECT_NEAR(std::stod(row[sim_time]), 2.0, 0.05);
+  }
+  // The controller ran in its own folder and read the robot's customData from the world.
+  const std::string log = readFile(logs / "c0_e0.log");
+  EXPECT_NE(log.find("custom data: shop test"), std::string::npos) << log;
+}
+
+TEST_F(WebotsE2e, KeptLogsHoldTheOutputAndTheDisplay) {
+  const fs::path logs = out("logs");
+  const auto r = runTool("run reference-waypoints -n 1 --set sim.max_time_s=10 --controller " +
+                         source("examples/webots/turn_then_drive/turn_then_drive.py").string() +
+                         " --keep-logs " + logs.string() + " -o " + out("logs.csv").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(logs / "c0_e0.log"));
+  // The controller drew its path on the display: the image is not blank.
+  const cv::Mat image = cv::imread((logs / "c0_e0_display.png").string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(image.cols, 360);
+  ASSERT_EQ(image.rows, 360);
+  int red = 0;
+  for (int v = 0; v < image.rows; ++v)
+    for (int u = 0; u < image.cols; ++u) {
+      const cv::Vec3b bgr = image.at<cv::Vec3b>(v, u);
+      red += bgr[2] == 255 && bgr[1] == 0 && bgr[0] == 0;
+    }
+  EXPECT_GT(red, 5);  // its path, pixel by pixel (0xFF0000)
 }
 
 }  // namespace

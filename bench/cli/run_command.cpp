@@ -239,7 +239,8 @@ int runCommand(const RunArgs& args, const Context& context) {
   manifest.controllers = controllers;
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
   writeFileAtomically(timingPath(args.output),
-                      timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));
+                      timingText(withCpuTimes(
+                          {wall_s, result.rows.size(), totalSimTime(result.rows), 0.0, 0.0})));
   // Last: until the CSV and manifest are in place, the journal can still finish the run.
   journal.reset();
   std::filesystem::remove(journal_path);

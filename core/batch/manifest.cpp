@@ -1,6 +1,8 @@
 // Manifest and timing JSON; see manifest.hpp. ordered_json keeps the keys in writing order.
 #include "core/batch/manifest.hpp"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -109,6 +111,17 @@ double totalSimTime(const std::vector<EpisodeRow>& rows) {
   return sum;
 }
 
+RunTiming withCpuTimes(RunTiming timing) {
+  const auto seconds = [](int who) {
+    rusage u{};
+    getrusage(who, &u);
+    return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+  };
+  timing.cpu_s = seconds(RUSAGE_SELF);
+  timing.children_cpu_s = seconds(RUSAGE_CHILDREN);
+  return timing;
+}
+
 std::string timingText(const RunTiming& timing) {
   nlohmann::ordered_json j;
   j["wall_s"] = timing.wall_s;
@@ -117,6 +130,10 @@ std::string timingText(const RunTiming& timing) {
   const bool any = timing.wall_s > 0.0;
   j["episodes_per_s"] = any ? timing.episodes / timing.wall_s : 0.0;
   j["sim_s_per_wall_s"] = any ? timing.sim_s / timing.wall_s : 0.0;
+  // CPU time of the tool and of the processes it started and waited for (Webots controllers,
+  // worker processes), for the speed benchmarks; 0 when not measured.
+  j["cpu_s"] = timing.cpu_s;
+  j["children_cpu_s"] = timing.children_cpu_s;
   return j.dump(2) + "\n";
 }
 

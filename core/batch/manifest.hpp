@@ -53,7 +53,12 @@ struct RunTiming {
   double wall_s = 0.0;  // whole batch, wall clock
   std::size_t episodes = 0;
   double sim_s = 0.0;  // sum of the rows' sim_time_s
+  double cpu_s = 0.0;           // the tool's own CPU time (user + system)
+  double children_cpu_s = 0.0;  // its ended child processes' CPU time
 };
+
+// The calling process's CPU time and its ended children's, in seconds (getrusage).
+RunTiming withCpuTimes(RunTiming timing);
 
 // Sums sim_time_s over rows (non-finite values skipped).
 double totalSimTime(const std::vector<EpisodeRow>& rows);

@@ -130,7 +130,9 @@ void resolveComponents(Scenario& s, const ParseState& state) {
       std::vector<std::string> files = params.texts(spec.name);
       for (std::string& f : files)
         if (!f.empty() && std::filesystem::path(f).is_relative())
-          f = (std::filesystem::path(at.file).parent_path() / f).lexically_normal().string();
+          f = std::filesystem::absolute(std::filesystem::path(at.file).parent_path() / f)
+                .lexically_normal()
+                .string();
       params.setTexts(spec.name, std::move(files));
     }
   };

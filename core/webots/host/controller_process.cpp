@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -64,7 +65,14 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
 }  // namespace
 
-ControllerProcess::ControllerProcess(const ControllerLaunch& launch, int channel_fd) {
+ControllerProcess::ControllerProcess(const ControllerLaunch& given, int channel_fd) {
+  // The controller runs in its own folder: its path must not depend on where the tool runs.
+  ControllerLaunch launch = given;
+  char* real = realpath(given.file.c_str(), nullptr);
+  if (real) {
+    launch.file = real;
+    std::free(real);
+  }
   struct stat st {};
   if (stat(launch.file.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
     throw std::runtime_error("controller '" + launch.file + "' not found");
