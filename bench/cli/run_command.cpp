@@ -118,6 +118,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   if (!controller.empty())
     for (Override& o : controllerOverrides(controller, args.controller_args))
       load.overrides.push_back(std::move(o));
+  for (Override& o : world_run.robot) load.overrides.push_back(std::move(o));
   if (*args.step_wall_limit_opt)
     load.overrides.push_back(
         {"program.params.step_wall_limit_s", std::to_string(args.step_wall_limit_s)});

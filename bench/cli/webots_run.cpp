@@ -60,6 +60,10 @@ WorldRun prepareWorldRun(const std::string& world_path) {
                      "controller '" + name + "' not found: expected " + (folder / name).string() +
                          ".py or an executable " + (folder / name).string());
   run.yaml = webotsScenarioYaml(imported, fs::path(world_path).stem().string(), world_path);
+  if (!imported.robot_name.empty())
+    run.robot.push_back({"program.params.robot_name", nlohmann::json(imported.robot_name).dump()});
+  run.robot.push_back(
+      {"program.params.custom_data", nlohmann::json(imported.robot_custom_data).dump()});
   return run;
 }
 

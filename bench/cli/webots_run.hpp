@@ -20,6 +20,7 @@ std::vector<Override> controllerOverrides(const std::string& file,
 struct WorldRun {
   std::string yaml;
   std::string controller;  // absolute path
+  std::vector<Override> robot;  // the robot node's name and customData for the program
 };
 
 bool isWebotsWorld(const std::string& path);

@@ -149,7 +149,8 @@ Field componentParamsField(std::string key, ComponentParams& ref) {
           texts.emplace_back(name, std::move(list));
         } else if (v.IsScalar() && (v.Scalar() == "true" || v.Scalar() == "false")) {
           given.emplace_back(name, vr.boolean(v, k) ? 1.0 : 0.0);
-        } else if (v.IsScalar() && !looksNumeric(v.Scalar())) {
+        } else if (v.IsScalar() && (v.Tag() == "!" || !looksNumeric(v.Scalar()))) {
+          // Text: a quoted scalar (yaml-cpp tags those "!") or one that is not a number.
           texts.emplace_back(name, std::vector<std::string>{v.Scalar()});
         } else {
           given.emplace_back(name, vr.real(v, k, anyValue()));

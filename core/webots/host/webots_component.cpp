@@ -16,11 +16,15 @@ void addWebotsProgram(ProgramTable& programs) {
   controller.path = true;
   ParamSpec args{"args", "", 0, 0, 0, "the controller's command-line arguments"};
   args.text = true;
+  ParamSpec name{"robot_name", "", 0, 0, 0, "the robot's name (getName; default TIAGo Steel)"};
+  name.text = true;
+  ParamSpec custom{"custom_data", "", 0, 0, 0, "the robot's customData as the controller starts"};
+  custom.text = true;
   programs.add(
       {"webots",
        "a Webots controller (Python, C or C++) run unchanged, one process per episode, "
        "stepped in lockstep over Webots' controller API",
-       {controller, args,
+       {controller, args, name, custom,
         {"step_wall_limit_s", "s", 60.0, 0.001, 1e9,
          "wall time the controller may take between two steps before it is killed"}},
        [](const ProgramContext& k) -> std::unique_ptr<RobotProgram> {
@@ -33,7 +37,10 @@ void addWebotsProgram(ProgramTable& programs) {
          options.step_wall_limit_s = k.params.get("step_wall_limit_s");
          options.log_dir = k.log_dir;
          options.log_name = k.episode_label;
-         return std::make_unique<WebotsProgram>(k.knowledge, tiagoDevices(k.knowledge),
+         RobotDevices devices = tiagoDevices(k.knowledge);
+         if (!k.params.text("robot_name").empty()) devices.name = k.params.text("robot_name");
+         devices.custom_data = k.params.text("custom_data");
+         return std::make_unique<WebotsProgram>(k.knowledge, std::move(devices),
                                                 withRuntime(launch), options);
        }});
 }
