@@ -81,3 +81,19 @@ foreach(test webots_controller_c_test webots_controller_cpp_test)
     AB_WEBOTS_C_CONTROLLER="$<TARGET_FILE:abwb_test_c_controller>"
     AB_WEBOTS_CPP_CONTROLLER="$<TARGET_FILE:abwb_test_cpp_controller>")
 endforeach()
+
+# The episode's side of Webots controllers: the host against a scripted robot
+# (webots_host_conventions_test), and the examples' C and C++ controllers built in-tree for the
+# tool's end-to-end tests (e2e_webots_controller_test; scripts/test-examples builds them against
+# the installed package).
+add_dependencies(webots_host_conventions_test Controller)
+add_executable(abwb_example_route_driver ${PROJECT_SOURCE_DIR}/examples/webots/route_driver/route_driver.c)
+target_link_libraries(abwb_example_route_driver PRIVATE Controller m)
+add_executable(abwb_example_wall_follower
+               ${PROJECT_SOURCE_DIR}/examples/webots/wall_follower/wall_follower.cpp)
+target_link_libraries(abwb_example_wall_follower PRIVATE CppController)
+add_dependencies(e2e_webots_controller_test Controller abwb_example_route_driver
+                 abwb_example_wall_follower)
+target_compile_definitions(e2e_webots_controller_test PRIVATE
+  AB_ROUTE_DRIVER="$<TARGET_FILE:abwb_example_route_driver>"
+  AB_WALL_FOLLOWER="$<TARGET_FILE:abwb_example_wall_follower>")

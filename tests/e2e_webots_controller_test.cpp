@@ -104,6 +104,25 @@ TEST_F(WebotsE2e, PythonExampleIsDeterministicForAnyJobs) {
   }
 }
 
+// The C and C++ examples, built against libController as a user's would be.
+TEST_F(WebotsE2e, CAndCppExamplesAreDeterministicForAnyJobs) {
+  for (const std::string controller : {AB_ROUTE_DRIVER, AB_WALL_FOLLOWER}) {
+    SCOPED_TRACE(controller);
+    const std::string common =
+        "run reference-waypoints -n 4 --set sim.max_time_s=60 --controller " + controller;
+    const fs::path one = out("compiled_j1.csv");
+    const fs::path two = out("compiled_j2.csv");
+    const auto a = runTool(common + " -j 1 -o " + one.string());
+    ASSERT_EQ(a.code, 0) << a.out;
+    const auto b = runTool(common + " -j 2 --check-determinism -o " + two.string());
+    ASSERT_EQ(b.code, 0) << b.out;
+    EXPECT_EQ(readFile(one), readFile(two));
+    const ab::CsvTable table = ab::readCsvFile(one.string());
+    const std::size_t distance = table.requireColumn("distance_m");
+    for (const auto& row : table.rows) EXPECT_GT(std::stod(row[distance]), 1.0);
+  }
+}
+
 TEST_F(WebotsE2e, AWebotsProjectRunsTheControllerItsWorldNames) {
   const fs::path csv = out("project.csv");
   const fs::path logs = out("project-logs");

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/camera/head_kinematics.hpp"
+
 namespace ab {
 
 World episodeStore(const World& world, const EpisodeSetup& setup) {
@@ -144,7 +146,40 @@ const CameraImage* EpisodeWorld::camera() {
   frame_.head_pan_rad = head_.pan_rad;
   frame_.head_tilt_rad = head_.tilt_rad;
   for (BlockView& v : frame_truth_) v.block = scene_blocks_[static_cast<std::size_t>(v.block)];
+  recognized_fresh_ = false;
   return &frame_;
+}
+
+const std::vector<RecognizedObject>* EpisodeWorld::recognition() {
+  if (!camera_ || frame_.rgb.empty()) return nullptr;
+  if (recognized_fresh_) return &recognized_;
+  recognized_fresh_ = true;
+  recognized_.clear();
+  // The optical frame (x right, y down, z ahead) turned into Webots' camera frame.
+  const Eigen::Isometry3d world_to_camera =
+      cameraInWorld(base_.truth().pose, head_).inverse();
+  for (const BlockView& v : frame_truth_) {
+    const Block& b = store_.blocks[static_cast<std::size_t>(v.block)];
+    const Eigen::Vector3d c =
+        world_to_camera * Eigen::Vector3d(b.center_m[0], b.center_m[1], b.center_m[2]);
+    RecognizedObject o;
+    o.id = v.block + 1;
+    o.position_m[0] = c.z();
+    o.position_m[1] = -c.x();
+    o.position_m[2] = -c.y();
+    o.size_m[0] = o.size_m[1] = b.size_m;
+    o.u_px = v.u_px;
+    o.v_px = v.v_px;
+    // The visible pixels as a square: what a bounding box of the block's face spans.
+    const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(v.pixels))));
+    o.width_px = o.height_px = side;
+    o.color[0] = 1.0;  // the targets' colour
+    o.color[1] = 1.0;
+    o.color[2] = 0.0;
+    o.model = "target block";
+    recognized_.push_back(o);
+  }
+  return &recognized_;
 }
 
 }  // namespace ab

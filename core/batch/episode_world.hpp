@@ -53,6 +53,7 @@ class EpisodeWorld final : public SensorPort {
   // The shortest range of every sweep the robot read (+inf before the first).
   double lidarMinRange_m() const { return lidar_min_range_m_; }
   const CameraImage* camera() override;
+  const std::vector<RecognizedObject>* recognition() override;
   // The newest frame captured for the program (nullptr before the first), for replays.
   const CameraImage* lastCameraFrame() const { return frame_.rgb.empty() ? nullptr : &frame_; }
   ArmReading arm() override { return arm_.reading(); }
@@ -76,6 +77,8 @@ class EpisodeWorld final : public SensorPort {
   double next_frame_s_ = 0.0;
   CameraImage frame_;
   std::vector<BlockView> frame_truth_;
+  std::vector<RecognizedObject> recognized_;  // frame_truth_ as the recognition reports it
+  bool recognized_fresh_ = false;
   bool scene_loaded_ = false;
   std::vector<int> scene_blocks_;  // store block index of each block loaded into the renderer
   const LidarScan* last_scan_ = nullptr;

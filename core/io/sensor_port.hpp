@@ -44,6 +44,9 @@ class SensorPort {
   // The newest head-camera frame if one is due at the camera's period since the last frame, else
   // nullptr (a frame is rendered only when asked for). Valid until the next call.
   virtual const CameraImage* camera() { return nullptr; }
+  // The objects a recognising camera saw in the frame camera() last returned (a robot whose
+  // camera has a Recognition node; nullptr otherwise). Valid until the next camera() call.
+  virtual const std::vector<RecognizedObject>* recognition() { return nullptr; }
   // The arm's joint encoders and gripper. A robot without an arm reads all zeros.
   virtual ArmReading arm() { return {}; }
   // The GPS receiver's newest sample (a robot that carries one: the Webots robots). Reading it

@@ -59,7 +59,7 @@ struct ControlParams {
   std::string controller = "bearing";
   ComponentParams params;
   bool velocity_matching = false;         // the reference project's wheel-speed matching fix
-  double matching_tolerance_rad_s = 0.5;  // the reference project's TOLERANCE
+  double matching_tolerance_rad_s = 0.1;  // the reference project's TOLERANCE (its code)
   double matching_offset_rad_s = 0.1;     // the reference project's "+ 0.1"
   double drive_speed_rad_s = 5.0;         // wheel speed when driving straight
   double turn_speed_rad_s = 2.0;          // wheel speed magnitude when turning on the spot

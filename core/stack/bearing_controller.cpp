@@ -27,24 +27,20 @@ WheelCommand BearingController::step(const ControlInput& in) {
 
 WheelCommand matchWheelSpeeds(const WheelCommand& cmd, const WheelSpeeds& measured,
                               const ControlParams& control) {
-  // The reference project's code, as it ran:
-  //   if (vL == vR and vL != 0):
-  //       if (abs(lin_velL - lin_velR) > TOLERANCE): vR = min(abs(lin_velL), abs(lin_velR)) + 0.1
-  //       elif (abs(lin_velR - lin_velL) > TOLERANCE): vL = ...   (the same test: never taken)
-  // Only straight driving (equal, non-zero commands) is matched, and only the right wheel is
-  // ever commanded: the slower wheel's absolute measured speed plus the offset, whichever
-  // wheel is slower. In the store the left wheel is the weak one, so mostly this holds the
-  // right wheel back to the left's speed ("sent the faster wheel the true speed of the slower
-  // wheel"); right after a turn it also holds the right wheel near whichever of the two is
-  // nearer rest, which keeps the turn going a little (a wheel spinning backwards counts by its
-  // absolute speed). That overshoot after each turn is part of the fix's behaviour: the path
-  // swings to both sides of the line instead of bending to one.
+  // The reference project's code as it committed it, for equal non-zero commands:
+  //   if lin_velL < lin_velR - TOLERANCE: vR = abs(lin_velL) + 0.1
+  //   elif lin_velR < lin_velL - TOLERANCE: vL = abs(lin_velR) + 0.1
+  // with lin_vel the encoders' measured speeds: the faster wheel is sent the slower wheel's
+  // measured speed plus the offset, until both match within TOLERANCE. In the store the left
+  // wheel is the weak one, so mostly this holds the right wheel back to the left's speed ("sent
+  // the faster wheel the true speed of the slower wheel").
   if (cmd.left_rad_s != cmd.right_rad_s || cmd.left_rad_s == 0.0) return cmd;
-  if (std::abs(measured.left_rad_s - measured.right_rad_s) <= control.matching_tolerance_rad_s)
-    return cmd;
+  const double tolerance = control.matching_tolerance_rad_s;
   WheelCommand out = cmd;
-  out.right_rad_s = std::min(std::abs(measured.left_rad_s), std::abs(measured.right_rad_s)) +
-                    control.matching_offset_rad_s;
+  if (measured.left_rad_s < measured.right_rad_s - tolerance)
+    out.right_rad_s = std::abs(measured.left_rad_s) + control.matching_offset_rad_s;
+  else if (measured.right_rad_s < measured.left_rad_s - tolerance)
+    out.left_rad_s = std::abs(measured.right_rad_s) + control.matching_offset_rad_s;
   return out;
 }
 

@@ -3,9 +3,9 @@
 Their Webots controller turned on the spot until the bearing to the next waypoint was within a
 tolerance, then drove straight, turning again when the error grew (the "angle_check" picked the
 nearer of e and e +- 2 pi). Its fix for TIAGo's unequal wheel lag: while driving straight, when
-the wheels' measured speeds differ by more than TOLERANCE (0.5 rad/s), the right wheel is sent
-the smaller absolute measured speed + 0.1 (the team's code; in their robot the left wheel was the
-slow one, so the faster wheel waits for the slower).
+one wheel's measured speed falls more than TOLERANCE (0.1 rad/s in their code) below the
+other's, the faster wheel is sent the slower one's absolute measured speed + 0.1 (the team's code;
+in their robot the left wheel was the slow one, so the faster wheel waits for the slower).
 
 Registered as ``py_seed_bearing``; name it in a scenario (``control: {controller:
 py_seed_bearing}``) or with ``--set control.controller=py_seed_bearing``, and load this file with
@@ -40,7 +40,7 @@ class SeedBearing(aislebench.Controller):
         self.retry_rad = c.bearing_retry_rad  # while driving, turn again above this
         self.turn_speed = c.turn_speed_rad_s
         self.drive_speed = c.drive_speed_rad_s
-        self.matching_tolerance = c.matching_tolerance_rad_s  # the team's TOLERANCE, 0.5
+        self.matching_tolerance = c.matching_tolerance_rad_s  # the team's TOLERANCE, 0.1
         self.matching_offset = c.matching_offset_rad_s  # the team's "+ 0.1"
         self.driving = False
 
@@ -62,12 +62,14 @@ class SeedBearing(aislebench.Controller):
         return aislebench.WheelCommand(*self.match(v, inp.measured))
 
     def match(self, v, measured):
-        """The wheel-speed matching fix as the team coded it: while the measured speeds differ
-        by more than TOLERANCE, vR = min(abs(lin_velL), abs(lin_velR)) + 0.1. Its elif branch
-        for vL repeated the same test, so only the right wheel is ever changed."""
+        """The wheel-speed matching fix as the team's code committed it: if lin_velL < lin_velR -
+        TOLERANCE, vR = abs(lin_velL) + 0.1; elif lin_velR < lin_velL - TOLERANCE, vL =
+        abs(lin_velR) + 0.1."""
         if v == 0.0:
             return v, v
         left, right = measured.left_rad_s, measured.right_rad_s
-        if abs(left - right) > self.matching_tolerance:
-            return v, min(abs(left), abs(right)) + self.matching_offset
+        if left < right - self.matching_tolerance:
+            return v, abs(left) + self.matching_offset
+        if right < left - self.matching_tolerance:
+            return abs(right) + self.matching_offset, v
         return v, v

@@ -87,12 +87,14 @@ def seed_bearing_policy():
             state["driving"] = False
         if not state["driving"]:
             return (-2.0, 2.0) if e > 0.0 else (2.0, -2.0)
-        # The reference project's matching fix as its code ran: only the right wheel is sent the
-        # smaller absolute measured speed + 0.1 while the two differ by more than 0.5 rad/s.
+        # The reference project's matching fix as its code committed it: the faster wheel is
+        # sent the slower one's absolute measured speed + 0.1 while it lags by more than 0.1.
         left, right = o["measured_rad_s"]
-        if abs(left - right) <= 0.5:
-            return (5.0, 5.0)
-        return (5.0, min(abs(left), abs(right)) + 0.1)
+        if left < right - 0.1:
+            return (5.0, abs(left) + 0.1)
+        if right < left - 0.1:
+            return (abs(right) + 0.1, 5.0)
+        return (5.0, 5.0)
     return act
 
 

@@ -2,6 +2,7 @@
 #include "core/webots/host/channel_region.hpp"
 
 #include <linux/futex.h>
+#include <sched.h>
 #include <sys/mman.h>
 #include <sys/syscall.h>
 #include <time.h>
@@ -47,6 +48,9 @@ ChannelRegion::ChannelRegion(std::size_t bulk_bytes) : bytes_(bulkStart() + bulk
   header_->magic = ABWB_MAGIC;
   header_->version = ABWB_VERSION;
   header_->region_bytes = bytes_;
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  if (sched_getaffinity(0, sizeof cpus, &cpus) == 0 && CPU_COUNT(&cpus) < 2) spin_iterations_ = 0;
 }
 
 ChannelRegion::~ChannelRegion() {
@@ -56,8 +60,9 @@ ChannelRegion::~ChannelRegion() {
 
 bool ChannelRegion::waitForRequest(double slice_s) {
   std::uint32_t* word = &header_->client_seq;
-  // The controller usually answers within microseconds: spin a little before sleeping.
-  for (int i = 0; i < 4000; ++i) {
+  // A controller on another core usually answers within microseconds: spin a little (about
+  // 12 us) before sleeping. On one core spinning only delays the controller.
+  for (int i = 0; i < spin_iterations_; ++i) {
     if (__atomic_load_n(word, __ATOMIC_ACQUIRE) != seen_client_seq_) {
       seen_client_seq_ = __atomic_load_n(word, __ATOMIC_ACQUIRE);
       return true;

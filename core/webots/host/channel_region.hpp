@@ -40,6 +40,7 @@ class ChannelRegion {
   std::uint8_t* base_ = nullptr;
   abwb_region* header_ = nullptr;
   std::uint32_t seen_client_seq_ = 0;
+  int spin_iterations_ = 200;  // pauses before sleeping on the futex (none on one core)
 };
 
 }  // namespace ab::webots

@@ -114,6 +114,7 @@ RobotDevices tiagoDevices(const RobotKnowledge& knowledge) {
     d.width = camera.width_px;
     d.height = camera.height_px;
     d.camera_fov = camera.hfov_rad;
+    d.has_recognition = 1;  // the reference world's camera carries a Recognition node
     r.add(d);
   }
   abwb_device display = named("display", ABWB_DISPLAY);

@@ -187,12 +187,21 @@ void WebotsProgram::readCommands(SensorPort& sensors, double t_s) {
     const abwb_device& d = devices_.devices[i];
     DeviceState& s = state_[i];
     const int period = std::max(0, h.commands[i].sampling_period_ms);
-    if (d.type == ABWB_MOTOR || d.type == ABWB_DISPLAY || period == s.period_ms) continue;
+    const int recognition = d.has_recognition ? std::max(0, h.commands[i].recognition_period_ms) : 0;
+    if (d.type == ABWB_MOTOR || d.type == ABWB_DISPLAY ||
+        (period == s.period_ms && recognition == s.recognition_ms))
+      continue;
     // Webots: the first sample comes one period after enabling.
     s.period_ms = period;
+    s.recognition_ms = recognition;
     s.next_due_s = t_s + period / 1000.0;
     if (d.type == ABWB_LIDAR) sensors.enable(Sensor::Lidar, period / 1000.0);
-    if (d.type == ABWB_CAMERA) sensors.enable(Sensor::Camera, period / 1000.0);
+    if (d.type == ABWB_CAMERA) {
+      // The recognition sees what the camera renders: the camera runs for either.
+      const int either = period && recognition ? std::min(period, recognition)
+                                               : std::max(period, recognition);
+      sensors.enable(Sensor::Camera, either / 1000.0);
+    }
     if (d.type == ABWB_GPS && period > 0) sensors.enable(Sensor::Gps, basic_step_s_);
   }
 }
@@ -205,7 +214,7 @@ void WebotsProgram::sample(SensorPort& sensors, double t_s) {
     const abwb_device& d = devices_.devices[i];
     DeviceState& s = state_[i];
     abwb_reading& r = h.readings[i];
-    if (s.period_ms <= 0) continue;
+    if (s.period_ms <= 0 && s.recognition_ms <= 0) continue;
     if (d.type == ABWB_LIDAR) {  // a sweep as the lidar completes one
       if (const LidarScan* scan = sensors.lidar()) {
         float* out = reinterpret_cast<float*>(region_.at(d.data_offset));
@@ -219,9 +228,11 @@ void WebotsProgram::sample(SensorPort& sensors, double t_s) {
       continue;
     }
     if (d.type == ABWB_CAMERA) {  // a frame as the camera takes one
-      if (const CameraImage* frame = sensors.camera()) {
-        std::uint8_t* out = region_.at(d.data_offset);
-        const std::size_t px = static_cast<std::size_t>(frame->width_px) * frame->height_px;
+      const CameraImage* frame = sensors.camera();
+      if (!frame) continue;
+      std::uint8_t* out = region_.at(d.data_offset);
+      const std::size_t px = static_cast<std::size_t>(d.width) * static_cast<std::size_t>(d.height);
+      if (s.period_ms > 0 && frame->rgb.size() == 3 * px) {
         for (std::size_t k = 0; k < px; ++k) {  // RGB to Webots' BGRA
           out[4 * k + 0] = frame->rgb[3 * k + 2];
           out[4 * k + 1] = frame->rgb[3 * k + 1];
@@ -229,8 +240,8 @@ void WebotsProgram::sample(SensorPort& sensors, double t_s) {
           out[4 * k + 3] = 255;
         }
         r.sample_time_s = t_s;
-        r.recognized_count = 0;
       }
+      if (s.recognition_ms > 0) writeRecognized(sensors.recognition(), out + 4 * px, r);
       continue;
     }
     if (t_s + 1e-9 < s.next_due_s) continue;
@@ -266,6 +277,30 @@ void WebotsProgram::sample(SensorPort& sensors, double t_s) {
       }
     }
   }
+}
+
+void WebotsProgram::writeRecognized(const std::vector<RecognizedObject>* seen,
+                                    std::uint8_t* at, abwb_reading& reading) {
+  auto* objects = reinterpret_cast<abwb_recognized*>(at);
+  const std::size_t n = seen ? std::min<std::size_t>(seen->size(), ABWB_MAX_RECOGNIZED) : 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const RecognizedObject& o = (*seen)[k];
+    abwb_recognized out{};
+    out.id = o.id;
+    out.number_of_colors = 1;
+    for (int a = 0; a < 3; ++a) out.position[a] = o.position_m[a];
+    out.orientation[2] = 1.0;  // axis z, angle 0: the blocks stand upright
+    out.size[0] = o.size_m[0];
+    out.size[1] = o.size_m[1];
+    out.position_on_image[0] = static_cast<int32_t>(o.u_px);
+    out.position_on_image[1] = static_cast<int32_t>(o.v_px);
+    out.size_on_image[0] = o.width_px;
+    out.size_on_image[1] = o.height_px;
+    for (int a = 0; a < 3; ++a) out.colors[a] = o.color[a];
+    std::snprintf(out.model, sizeof out.model, "%s", o.model);
+    objects[k] = out;
+  }
+  reading.recognized_count = static_cast<int32_t>(n);
 }
 
 void WebotsProgram::drive(SensorPort& sensors, CommandSink& commands) {

@@ -41,6 +41,7 @@ class WebotsProgram final : public RobotProgram {
   struct DeviceState {
     double next_due_s = 0.0;  // a sensor's next sample
     int period_ms = 0;        // as last seen in the channel
+    int recognition_ms = 0;   // a camera's recognition period, as last seen
     double sent_target = 0.0; // a motor's last target handed on
   };
 
@@ -48,6 +49,8 @@ class WebotsProgram final : public RobotProgram {
   void readCommands(SensorPort& sensors, double t_s);
   void sample(SensorPort& sensors, double t_s);
   void drive(SensorPort& sensors, CommandSink& commands);
+  void writeRecognized(const std::vector<RecognizedObject>* seen, std::uint8_t* at,
+                       abwb_reading& reading);
   void end(const std::string& failure);
   void keepLogs();
   std::string controllerName() const;
