@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "core/batch/ompl_benchmark_log.hpp"
 #include "core/mapping/true_map.hpp"
 #include "core/planning/cspace.hpp"
-#include "core/planning/ompl_benchmark_log.hpp"
 #include "core/planning/plan.hpp"
 #include "core/planning/planner_registry.hpp"
 #include "core/planning/seeded_ompl.hpp"

@@ -25,6 +25,7 @@
 #include "core/rng/rng.hpp"
 #include "core/robot/robot_program.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/stack/builtin_program.hpp"
 #include "core/stack/robot_stack.hpp"
 
 namespace ab::bench {
@@ -161,8 +162,8 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
   }
   c.sim_s = world.time_s();
   c.blocks_in_basket = world.armTruth().blocksInBasket();
-  if (const RobotStack* stack = program->builtinStack())
-    if (const OccupancyGrid* map = stack->model().map()) {
+  if (const auto* builtin = dynamic_cast<const BuiltinStackProgram*>(program.get()))
+    if (const OccupancyGrid* map = builtin->stack().model().map()) {
       c.map_cells = map->cellsTouched();
       c.map_cell_s = mapCellCost_s(port.kept, map->geometry(), knowledge.mapping);
     }

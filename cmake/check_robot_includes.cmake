@@ -1,22 +1,28 @@
-# The robot_wall test: every #include "core/..." in the robot's software (core/arm, perception,
-# mapping, planning, stack) names a robot-side header. Run as
+# The robot_wall test: every #include "core/..." or <core/...> in the robot's side names a
+# robot-side header. Run as
 #   cmake -DSOURCE_DIR=<repository root> -P cmake/check_robot_includes.cmake
 # and fails listing each file:line that includes the simulator's side (scenario, sim, camera
-# renderer, batch, compare). Allowed: the robot's own modules, the robot API (core/io,
-# core/robot), plain geometry, seeded random numbers, pure scoring functions and the camera's
-# pinhole model and head kinematics (no renderer).
-set(robot_dirs arm perception mapping planning stack)
-set(allowed "^core/(arm|perception|mapping|planning|stack|io|robot|geom|rng|score)/[a-z0-9_]+\\.hpp$"
-            "^core/camera/(camera_model|head_kinematics)\\.hpp$")
+# renderer, batch, score, compare, ...). Two rings:
+# - the robot API (core/robot, core/io) sees only itself, plain geometry and seeded random
+#   numbers: what a plugin compiles against;
+# - the robot's software (core/arm, perception, mapping, planning, stack) sees the API, its
+#   own modules and the camera's pinhole model and head kinematics (no renderer). It never
+#   grades itself: core/score is the simulator's side.
+set(api_dirs robot io)
+set(api_allowed "^core/(io|robot|geom|rng)/[a-z0-9_]+\\.hpp$")
+set(software_dirs arm perception mapping planning stack)
+set(software_allowed
+    "^core/(arm|perception|mapping|planning|stack|io|robot|geom|rng)/[a-z0-9_]+\\.hpp$"
+    "^core/camera/(camera_model|head_kinematics)\\.hpp$")
 set(violations "")
-foreach(dir ${robot_dirs})
+function(check_dir dir allowed)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/core/${dir}/*.cpp" "${SOURCE_DIR}/core/${dir}/*.hpp")
   foreach(src ${sources})
     file(STRINGS "${src}" lines)
     set(n 0)
     foreach(line IN LISTS lines)
       math(EXPR n "${n} + 1")
-      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"(core/[^\"]+)\"")
+      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*[\"<](core/[^\">]+)[\">]")
         set(header "${CMAKE_MATCH_1}")
         set(ok FALSE)
         foreach(pattern ${allowed})
@@ -31,10 +37,19 @@ foreach(dir ${robot_dirs})
       endif()
     endforeach()
   endforeach()
+  set(violations "${violations}" PARENT_SCOPE)
+endfunction()
+foreach(dir ${api_dirs})
+  check_dir(${dir} "${api_allowed}")
+endforeach()
+foreach(dir ${software_dirs})
+  check_dir(${dir} "${software_allowed}")
 endforeach()
 if(violations)
   message(FATAL_ERROR "robot wall: the robot's software includes the simulator's side:\n"
                       "${violations}"
-                      "The robot may see only core/io readings and core/robot's RobotKnowledge.")
+                      "The robot may see only core/io readings and core/robot's RobotKnowledge; "
+                      "the robot API only itself, core/geom and core/rng.")
 endif()
-message(STATUS "robot wall: the robot's software includes only robot-side headers")
+message(STATUS "robot wall: the robot API and the robot's software include only robot-side "
+               "headers")

@@ -35,5 +35,7 @@ target_link_libraries(aislebench_core INTERFACE ${ab_present})
 set(ab_present ${ab_present} PARENT_SCOPE)  # installed by cmake/install.cmake
 
 include(${PROJECT_SOURCE_DIR}/cmake/robot_wall.cmake)
-ab_check_robot_wall(ROBOT ab_arm ab_perception ab_mapping ab_planning ab_stack
-                    FORBIDDEN ab_scenario ab_sim ab_camera ab_batch ab_compare)
+# The robot API (ab_robot, ab_io) and the robot's software; the robot never grades itself
+# (ab_score is the episode's).
+ab_check_robot_wall(ROBOT ab_robot ab_io ab_arm ab_perception ab_mapping ab_planning ab_stack
+                    FORBIDDEN ab_scenario ab_sim ab_camera ab_batch ab_compare ab_score ab_report)

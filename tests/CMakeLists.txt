@@ -36,6 +36,10 @@ endforeach()
 add_test(NAME robot_wall
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_robot_includes.cmake)
+# The plugin ABI: the plugin headers' digest matches the one recorded for AISLEBENCH_PLUGIN_ABI.
+add_test(NAME robot_abi
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_robot_abi.cmake)
 
 # A test-only preload for e2e_resume_test: a thread started before main with signals unblocked
 # (what a multi-threaded OpenBLAS does), to show Ctrl-C still reaches the runner.

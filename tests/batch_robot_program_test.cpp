@@ -48,8 +48,10 @@ class StraightAhead final : public RobotProgram {
     out.log("draw " + std::to_string(draw_.next() % 1000));
   }
   bool finished() const override { return travelled_m_ > 1.0; }
-  Pose2 odometryPose() const override { return {travelled_m_, 0.0, 0.0}; }
-  Pose2 worldPose() const override { return k_.start.compose(odometryPose()); }
+  void report(StepReport& out) const override {
+    out.odometry_pose = Pose2{travelled_m_, 0.0, 0.0};
+    out.world_pose = k_.start.compose(*out.odometry_pose);
+  }
 
  private:
   const RobotKnowledge& k_;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/planning/ompl_benchmark_log.hpp"
+#include "core/batch/ompl_benchmark_log.hpp"
 
 namespace ab {
 namespace {

@@ -125,7 +125,7 @@ cv::Mat drawPlansOverlay(const World& world, const PlanSpace& space,
 // The mission plans paths: it explores (the autonomous mission) or is a planner study.
 static bool missionPlans(const MissionParams& mission, const Components& components) {
   const MissionProtocol p = makeMission(mission, components)->protocol();
-  return p.explores || p.planner_study;
+  return p.task != MissionTask::FollowRoute;
 }
 
 void writePlanPictures(const Scenario& scenario, const EpisodeTrace& trace,

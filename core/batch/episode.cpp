@@ -1,6 +1,8 @@
 // One episode: the control loop between the simulated robot and its software (the scenario's
 // RobotProgram), the mission protocol (the reference project's waypoint route, UMBmark's
-// squares, the autonomous mission) and the scoring; see episode.hpp.
+// squares, the autonomous mission, a planner study) and the scoring of what the program
+// reports (core/robot/robot_report.hpp) in the column groups the mission declares; see
+// episode.hpp.
 #include "core/batch/episode.hpp"
 
 #include <cmath>
@@ -14,10 +16,11 @@
 #include "core/batch/episode_scoring.hpp"
 #include "core/batch/episode_world.hpp"
 #include "core/batch/mission_scoring.hpp"
+#include "core/batch/plan_grading.hpp"
+#include "core/batch/program_port.hpp"
 #include "core/batch/reach_analysis.hpp"
 #include "core/batch/robot_knowledge_builder.hpp"
 #include "core/score/metrics.hpp"
-#include "core/stack/plan_queries.hpp"
 #include "core/stack/robot_stack.hpp"
 
 namespace ab {
@@ -25,14 +28,16 @@ namespace {
 
 class EpisodeLoop {
  public:
-  EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, ArmHold hold,
-              bool keep_trace, WorkerResources* resources)
+  EpisodeLoop(const Scenario& scenario, const EpisodeSetup& setup, ArmHold hold, bool keep_trace,
+              WorkerResources* resources, const WorldObserver* observer)
       : scenario_(scenario),
+        observer_(observer),
         arm_(tiagoSteelArm()),
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm, hold),
                cameraRenderer(setup.robot.camera, resources)),
         knowledge_(robotKnowledge(scenario)),
         random_(setup.seed),
+        port_(world_),
         program_(makeProgram(scenario, knowledge_, random_, keep_trace)),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
@@ -48,18 +53,22 @@ class EpisodeLoop {
       const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});
       run.route_world.emplace_back(w.x_m, w.y_m);
     }
-    guarded([&] { program_->begin(world_, start); });
+    guarded([&] { program_->begin(port_, start); });
     Pose2 last = true_start;
     bool finished = false;
-    for (;;) {
+    // Until the program gives up (asked after begin() and after every step).
+    for (failed(); failure_.empty();) {
       if (world_.time_s() >= scenario_.sim.max_time_s - 1e-9) break;
       sink_.events().clear();
-      const int frames_before = framesSeen();
-      guarded([&] { program_->step(world_, sink_); });
+      if (observer_) (*observer_)(world_);
+      guarded([&] { program_->step(port_, sink_); });
       const RobotCommand cmd = checked(sink_.take());
-      if (framesSeen() != frames_before) scoreFrame();
+      report_ = {};
+      guarded([&] { program_->report(report_); });
+      if (report_.detections) scoreFrame(*report_.detections);
       record(true_start, run);
       for (const std::string& e : sink_.events()) addEvent(e);
+      if (failed()) break;
       if (program_->finished()) {
         finished = true;
         break;
@@ -100,11 +109,18 @@ class EpisodeLoop {
                      : std::string(text));
       }
     }
-    run.odometry_end = program_->odometryPose();
+    // The run's end as the program reports it.
+    StepReport end;
+    guarded([&] { program_->report(end); });
+    run.odometry_end = end.odometry_pose.value_or(Pose2{kNaN, kNaN, kNaN});
     run.truth_end = true_start.between(world_.base().truth().pose);
-    // The autonomous mission's route is the paths it planned and drove (world frame).
-    if (AutonomousMission* m = stack() ? stack()->autonomous() : nullptr)
-      for (const Eigen::Vector2d& p : m->drivenPaths()) run.route_world.emplace_back(p.x(), p.y());
+    waypoints_reached_ = end.waypoints_reached.value_or(-1);
+    beliefs_ = {};
+    guarded([&] { program_->reportBeliefs(beliefs_); });
+    // A program that chooses its own route (the autonomous mission's planned paths, world
+    // frame) is scored against it.
+    for (const Eigen::Vector2d& p : beliefs_.driven_route_m)
+      run.route_world.emplace_back(p.x(), p.y());
     return finished;
   }
 
@@ -116,14 +132,20 @@ class EpisodeLoop {
   }
 
   EpisodeWorld& world() { return world_; }
-  RobotProgram& program() { return *program_; }
-  // The built-in stack when it is the program (its vision, map and plans are scored).
-  RobotStack* stack() { return program_->builtinStack(); }
+  const RobotKnowledge& knowledge() const { return knowledge_; }
   double distance_m() const { return distance_m_; }
   double lastBlock_s() const { return last_block_s_; }
+  // What the program reported: its detections matched per frame (and whether it reported any),
+  // its world-frame pose at every control step of every run (as run.truth is kept; empty
+  // unless it reported one at every step), its waypoints reached in the last run (-1: not
+  // said) and its beliefs when the last run ended.
   const DetectionTotals& detections() const { return detections_; }
-  // The stack's world-frame belief at every control step of every run (as run.truth is kept).
+  bool detectionsReported() const { return detections_reported_; }
   const std::vector<Pose2>& beliefWorld() const { return belief_world_; }
+  int waypointsReached() const { return waypoints_reached_; }
+  const BeliefReport& beliefs() const { return beliefs_; }
+  // "robot program '<name>': <message>" once the program has given up (RobotProgram::failure).
+  const std::string& failure() const { return failure_; }
   EpisodeTrace& trace() { return trace_; }
 
  private:
@@ -136,6 +158,16 @@ class EpisodeLoop {
         {knowledge, scenario.program.params, components, random, keep_trace});
   }
 
+  std::string programName() const { return "robot program '" + scenario_.program.name + "'"; }
+
+  // Whether the program has given up; its message is kept, named.
+  bool failed() {
+    std::string what;
+    guarded([&] { what = program_->failure(); });
+    if (!what.empty() && failure_.empty()) failure_ = programName() + ": " + what;
+    return !failure_.empty();
+  }
+
   // Runs a call into the program; what it throws names the program in the episode's error.
   template <class Call>
   void guarded(const Call& call) {
@@ -143,7 +175,7 @@ class EpisodeLoop {
       call();
     } catch (const std::exception& e) {
       const std::string what = e.what();
-      const std::string name = "robot program '" + scenario_.program.name + "'";
+      const std::string name = programName();
       throw std::runtime_error(what.rfind(name, 0) == 0 ? what : name + ": " + what);
     }
   }
@@ -162,46 +194,65 @@ class EpisodeLoop {
     return &resources->renderer(camera.width_px, camera.height_px);
   }
 
-  int framesSeen() {
-    const BlockPerception* p = stack() ? stack()->perception() : nullptr;
-    return p ? p->frames() : 0;
-  }
-
-  // The stack's blobs in the frame it just saw against the blocks visible in that frame.
-  void scoreFrame() {
+  // The program's detections in a frame against the blocks visible in it: only the last frame
+  // its camera gave it has its truth kept.
+  void scoreFrame(const FrameDetections& frame) {
+    const CameraImage* seen = world_.lastCameraFrame();
+    if (!seen || seen->t_s != frame.t_s)
+      throw std::runtime_error(programName() +
+                               " reported detections of a frame at t=" + std::to_string(frame.t_s) +
+                               " s, not of the last frame its camera gave it");
     std::vector<ImageDetection> found;
-    for (const Blob& b : stack()->perception()->lastBlobs()) found.push_back({b.u_px, b.v_px});
+    for (const PixelDetection& d : frame.found) found.push_back({d.u_px, d.v_px});
     detections_.add(matchDetections(world_.frameTruth(), found));
+    detections_reported_ = true;
   }
 
   void record(const Pose2& true_start, RunTrajectories& run) {
     const double t = world_.time_s();
     const StampedPose2 truth{t, world_.base().truth().pose};
-    const StampedPose2 odom{t, true_start.compose(program_->odometryPose())};
+    const StampedPose2 odom{t, report_.odometry_pose ? true_start.compose(*report_.odometry_pose)
+                                                     : Pose2{kNaN, kNaN, kNaN}};
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
-    belief_world_.push_back(program_->worldPose());
+    run.odometry_reported = run.odometry_reported && report_.odometry_pose.has_value();
+    if (report_.world_pose && world_pose_reported_) {
+      belief_world_.push_back(*report_.world_pose);
+    } else {
+      world_pose_reported_ = false;
+      belief_world_.clear();
+    }
     if (keep_trace_) {
       trace_.truth.push_back(truth);
       trace_.odometry.push_back(odom);
-      recordReplayFrame(trace_.replay, world_, *program_);
+      recordReplayFrame(trace_.replay, world_, report_, *program_);
     }
   }
 
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
   const Scenario& scenario_;
+  const WorldObserver* observer_;  // may be nullptr
   ArmModel arm_;
   EpisodeWorld world_;
   RobotKnowledge knowledge_;  // what the robot is told; the program keeps a reference
   RandomStreams random_;      // the robot software's random numbers
+  ProgramPort port_;          // the program's sensors: the world's readings, not the world
   std::unique_ptr<RobotProgram> program_;
   CommandSink sink_;
+  StepReport report_;  // the program's report after the current step
   bool keep_trace_;
   int substeps_ = 2;
   double distance_m_ = 0.0;
   double last_block_s_ = -1.0;
   std::size_t outcomes_seen_ = 0;
   DetectionTotals detections_;
+  bool detections_reported_ = false;
   std::vector<Pose2> belief_world_;
+  bool world_pose_reported_ = true;
+  int waypoints_reached_ = -1;
+  BeliefReport beliefs_;
+  std::string failure_;
   EpisodeTrace trace_;
 };
 
@@ -217,7 +268,7 @@ void fill(EpisodeRow& row, const MetricValues& values) {
 
 EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_index,
                       bool keep_trace, WorkerResources* resources,
-                      const TraceOptions& trace_options) {
+                      const TraceOptions& trace_options, const WorldObserver* observer) {
   EpisodeOutput out;
   EpisodeRow& row = out.row;
   row.config = config_index;
@@ -229,23 +280,11 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
     const EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
     const std::unique_ptr<Mission> mission = makeMission(scenario.mission, *scenario.components);
     const MissionProtocol protocol = mission->protocol();
-    // Planner-only studies: no world, no driving; only the plan columns are measured (the others
-    // stay NaN, written empty like any column an episode does not measure).
-    if (protocol.planner_study) {
-      const Pose2& start = setup.robot.start;
-      const RandomStreams random(setup.seed);
-      PlanQueriesResult q =
-          runPlanQueries(robotKnowledge(scenario), {start.x_m, start.y_m}, random.seed("planner"),
-                         random.seed("plan_queries"), keep_trace, *scenario.components);
-      fill(row, planScores(q.quality));
-      if (keep_trace) out.trace.plans = std::move(q.plans);
-      row.status = EpisodeStatus::Ok;
-      return out;
-    }
+    const MissionScores& scores = protocol.scores;
     // Without a worker's resources (a single episode, a test) the episode makes its own.
     std::optional<WorkerResources> own;
     if (!resources) resources = &own.emplace();
-    EpisodeLoop loop(scenario, setup, protocol.hold, keep_trace, resources);
+    EpisodeLoop loop(scenario, setup, protocol.hold, keep_trace, resources, observer);
     loop.trace().replay.keep_camera = keep_trace && trace_options.camera_frames;
     EpisodeScoreInput in;
     std::vector<RunTrajectories>& runs = in.runs;
@@ -261,24 +300,27 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
       if (!label.empty()) loop.addEvent(label);
       runs.emplace_back();
       finished = loop.drive(run, mission->route(run), runs.back());
-      const int n = loop.program().waypointsReached();
+      const int n = loop.waypointsReached();
       reached = n < 0 || reached < 0 ? -1 : reached + n;
     }
 
-    in.sim_time_s = loop.world().base().time_s();
-    in.distance_m = loop.distance_m();
-    in.collisions = loop.world().base().collisions();
-    in.waypoints_reached = reached;
-    in.lidar_min_range_m = loop.world().lidarMinRange_m();
-    in.square = protocol.umbmark_scores;
-    in.square_side_m = scenario.mission.square.side_m;
-    in.runs_per_direction = scenario.mission.square.runs_per_direction;
-    in.nominal_track_m = scenario.odometry.track_m;
-    in.score = &scenario.score;
-    fill(row, scoreEpisode(in).values);
-    if (reached < 0)  // the program does not say: not measured
-      setMetric(row, "waypoints_reached", std::numeric_limits<double>::quiet_NaN());
-    if (!protocol.umbmark_scores) {
+    if (scores.trajectory) {
+      in.sim_time_s = loop.world().base().time_s();
+      in.distance_m = loop.distance_m();
+      in.collisions = loop.world().base().collisions();
+      in.waypoints_reached = reached;
+      in.lidar_min_range_m = loop.world().lidarMinRange_m();
+      in.square = scores.umbmark;
+      in.square_side_m = scenario.mission.square.side_m;
+      in.runs_per_direction = scenario.mission.square.runs_per_direction;
+      in.nominal_track_m = scenario.odometry.track_m;
+      in.score = &scenario.score;
+      fill(row, scoreEpisode(in).values);
+      if (reached < 0)  // the program does not say: not measured
+        setMetric(row, "waypoints_reached", std::numeric_limits<double>::quiet_NaN());
+    }
+    const BeliefReport& beliefs = loop.beliefs();
+    if (scores.store) {
       const World& store = loop.world().store();
       const ReachOptions reach = reachOptions(scenario);
       const int reachable = resources->reachable(reachKey(store, reach), [&] {
@@ -286,27 +328,33 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
       });
       fill(row, graspScores(loop.world().armTruth(), static_cast<int>(store.blocks.size()),
                             reachable, loop.lastBlock_s()));
-      RobotStack* stack = loop.stack();
-      if (const BlockPerception* p = stack ? stack->perception() : nullptr)
-        fill(row, visionScores(loop.detections(), store.blocks, p->map()));
+      if (beliefs.blocks || loop.detectionsReported())
+        fill(row, detectionScores(loop.detections()));
+      if (beliefs.blocks) fill(row, blockMapScores(store.blocks, *beliefs.blocks));
       std::vector<Pose2> truth;  // every run's, as the belief is kept
       for (const RunTrajectories& r : runs)
         for (const StampedPose2& p : r.truth) truth.push_back(p.pose);
-      fill(row, localizationScores(truth, loop.beliefWorld()));
-      if (const OccupancyGrid* map = stack ? stack->model().map() : nullptr) {
-        fill(row, mapScores(store, *map, setup.robot.start));
-        if (keep_trace) loop.trace().built_map = map->cellMap();
-      }
-      if (AutonomousMission* m = stack ? stack->autonomous() : nullptr) {
-        fill(row, planScores(m->planner().quality()));
-        if (keep_trace) {
-          loop.trace().plans = std::move(m->planner().plans());
-          loop.trace().exploration_goals_m = m->explorationGoals();
-        }
+      if (loop.beliefWorld().size() == truth.size())
+        fill(row, localizationScores(truth, loop.beliefWorld()));
+      if (beliefs.map) {
+        fill(row, mapScores(store, *beliefs.map, setup.robot.start));
+        if (keep_trace) loop.trace().built_map = *beliefs.map;
       }
     }
+    // Plans are scored whenever the program reports them (the pick mission, a planner study).
+    if (beliefs.plans) {
+      GradedPlans graded = gradePlans(loop.knowledge(), *beliefs.plans, keep_trace);
+      fill(row, planScores(graded.quality));
+      if (keep_trace) loop.trace().plans = std::move(graded.traces);
+    }
+    if (keep_trace) loop.trace().exploration_goals_m = beliefs.exploration_goals_m;
     row.status = finished ? EpisodeStatus::Ok : EpisodeStatus::Timeout;
     if (!finished) row.message = "mission unfinished at sim.max_time_s";
+    // A program that gave up: an error row that keeps the scores of what it did.
+    if (!loop.failure().empty()) {
+      row.status = EpisodeStatus::Error;
+      row.message = loop.failure();
+    }
     if (keep_trace) out.trace = std::move(loop.trace());
   } catch (const std::exception& e) {
     row.status = EpisodeStatus::Error;
@@ -319,12 +367,17 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
 
 EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode_index,
                          bool keep_trace, WorkerResources* resources) {
-  return episode(scenario, config_index, episode_index, keep_trace, resources, {});
+  return episode(scenario, config_index, episode_index, keep_trace, resources, {}, nullptr);
 }
 
 EpisodeOutput runTracedEpisode(const Scenario& scenario, int config_index, int episode_index,
                                const TraceOptions& options) {
-  return episode(scenario, config_index, episode_index, true, nullptr, options);
+  return episode(scenario, config_index, episode_index, true, nullptr, options, nullptr);
+}
+
+EpisodeOutput runObservedEpisode(const Scenario& scenario, int config_index, int episode_index,
+                                 const WorldObserver& before_step) {
+  return episode(scenario, config_index, episode_index, false, nullptr, {}, &before_step);
 }
 
 }  // namespace ab

@@ -3,17 +3,18 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/batch/episode_row.hpp"
+#include "core/batch/plan_grading.hpp"
 #include "core/batch/replay_frames.hpp"
 #include "core/batch/worker_resources.hpp"
 #include "core/geom/pose2.hpp"
 #include "core/mapping/cell_map.hpp"
 #include "core/scenario/scenario.hpp"
-#include "core/stack/base_planner.hpp"
 
 namespace ab {
 
@@ -47,5 +48,15 @@ EpisodeOutput runEpisode(const Scenario& scenario, int config_index, int episode
 // runEpisode keeping the trace, with what `options` adds to it (a replay's camera frames).
 EpisodeOutput runTracedEpisode(const Scenario& scenario, int config_index, int episode_index,
                                const TraceOptions& options);
+
+class EpisodeWorld;
+// Called on the episode's thread before every step of the program with the simulated world
+// (its truth): an observer on the simulator's side, such as aislebench.Env's reward counters.
+// The program itself only ever sees its sensor port.
+using WorldObserver = std::function<void(EpisodeWorld&)>;
+
+// runEpisode (no trace) with `before_step` watching the world.
+EpisodeOutput runObservedEpisode(const Scenario& scenario, int config_index, int episode_index,
+                                 const WorldObserver& before_step);
 
 }  // namespace ab

@@ -42,8 +42,16 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
   int measured = 0;
   for (const RunTrajectories& run : in.runs) {
     if (run.truth.empty()) continue;
+    const std::vector<Pose2> truth = poses(run.truth);
+    const CrossTrackResult ct = crossTrack(truth, run.route_world);
+    if (ct.count > 0) {
+      ct_sq += ct.rmse_m * ct.rmse_m * static_cast<double>(ct.count);
+      ct_count += ct.count;
+      ct_max = std::max(ct_max, ct.max_m);
+    }
+    if (!run.odometry_reported) continue;
     ++measured;
-    const std::vector<Pose2> truth = poses(run.truth), odom = poses(run.odometry_world);
+    const std::vector<Pose2> odom = poses(run.odometry_world);
     const Drift d = finalDrift(truth, odom);
     drift_sum += d.distance_m;
     heading_sum += std::abs(d.heading_rad) * kDegPerRad;
@@ -54,12 +62,6 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
       rpe_t_weighted += rpe.trans_pct * static_cast<double>(rpe.segments);
       rpe_r_weighted += rpe.rot_deg_per_m * static_cast<double>(rpe.segments);
       rpe_segments += rpe.segments;
-    }
-    const CrossTrackResult ct = crossTrack(truth, run.route_world);
-    if (ct.count > 0) {
-      ct_sq += ct.rmse_m * ct.rmse_m * static_cast<double>(ct.count);
-      ct_count += ct.count;
-      ct_max = std::max(ct_max, ct.max_m);
     }
   }
   const double n = measured > 0 ? measured : kNaN;
@@ -75,7 +77,9 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
   set("cross_track_rmse_m", ct_count > 0 ? std::sqrt(ct_sq / static_cast<double>(ct_count)) : kNaN);
   set("cross_track_max_m", ct_count > 0 ? ct_max : kNaN);
 
-  if (in.square && static_cast<int>(in.runs.size()) == 2 * in.runs_per_direction) {
+  bool all_odometry = true;
+  for (const RunTrajectories& r : in.runs) all_odometry = all_odometry && r.odometry_reported;
+  if (in.square && all_odometry && static_cast<int>(in.runs.size()) == 2 * in.runs_per_direction) {
     std::vector<Eigen::Vector2d> cw, ccw;
     for (std::size_t k = 0; k < in.runs.size(); ++k) {
       const RunTrajectories& r = in.runs[k];

@@ -19,6 +19,9 @@ struct RunTrajectories {
   std::vector<StampedPose2> odometry_world; // same instants, via the run's true start
   Pose2 odometry_end;                       // run's own odometry frame
   Pose2 truth_end;                          // true end seen from the run's true start
+  // The program reported its odometry pose at every step (else drift, ATE, RPE and UMBmark
+  // leave this run out).
+  bool odometry_reported = true;
 };
 
 struct EpisodeScoreInput {

@@ -21,6 +21,10 @@ struct EpisodeStepper::Channel {
   bool cancelled = false;  // the caller left: the agent ends the episode
   AgentObservation observation;
   WheelCommand action;
+  // The world's counters before the agent's step, set by the episode's observer (the agent
+  // program sees only its sensor port).
+  int blocks_in_basket = 0;
+  int collisions = 0;
   std::optional<EpisodeRow> row;
 };
 
@@ -79,17 +83,17 @@ class AgentProgram final : public RobotProgram {
     o.lidar_ranges_m = last_ranges_;
     integrate(o.encoders);
     o.odometry = odometry_;
-    // The truth counters: the episode hands its own world as the sensor port.
-    if (auto* world = dynamic_cast<EpisodeWorld*>(&sensors)) {
-      o.blocks_in_basket = world->armTruth().blocksInBasket();
-      o.collisions = world->base().collisions();
-    }
+    // The truth counters, from the episode's observer of the world.
+    o.blocks_in_basket = channel_->blocks_in_basket;
+    o.collisions = channel_->collisions;
     commands.setWheels(exchange(*channel_, std::move(o)));
   }
 
   bool finished() const override { return false; }  // the time limit ends the episode
-  Pose2 odometryPose() const override { return odometry_; }
-  Pose2 worldPose() const override { return start_.compose(odometry_); }
+  void report(StepReport& out) const override {
+    out.odometry_pose = odometry_;
+    out.world_pose = start_.compose(odometry_);
+  }
 
  private:
   // Differential-drive dead reckoning with the believed wheel radius and track.
@@ -186,7 +190,11 @@ bool EpisodeStepper::reset(const ScenarioSet& set, int config, int episode) {
   // The episode's thread owns a copy of its scenario: the caller's set may be gone before a
   // cancelled episode has unwound (found by ASan: a reset, then the set destroyed first).
   episode_ = std::thread([c, scenario = set.configs[config], config, episode] {
-    EpisodeOutput out = runEpisode(scenario, config, episode, false);
+    // Only the episode's thread touches the counters (the caller waits its turn).
+    EpisodeOutput out = runObservedEpisode(scenario, config, episode, [c](EpisodeWorld& world) {
+      c->blocks_in_basket = world.armTruth().blocksInBasket();
+      c->collisions = world.base().collisions();
+    });
     std::lock_guard lock(c->mutex);
     c->row = std::move(out.row);
     c->episode_over = true;

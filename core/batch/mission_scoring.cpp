@@ -2,6 +2,8 @@
 #include "core/batch/mission_scoring.hpp"
 
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "core/mapping/true_map.hpp"
 #include "core/score/ate.hpp"
@@ -25,16 +27,21 @@ MetricValues graspScores(const ArmSim& arm, int blocks_total, int blocks_reachab
   };
 }
 
-MetricValues visionScores(const DetectionTotals& detections, std::span<const Block> blocks,
-                          const BlockMap& map) {
-  std::vector<Eigen::Vector3d> truth;
-  for (const Block& b : blocks) truth.emplace_back(b.center_m[0], b.center_m[1], b.center_m[2]);
-  const std::vector<Eigen::Vector3d> mapped = map.positions();
-  const MapScore s = scoreBlockMap(truth, mapped);
+MetricValues detectionScores(const DetectionTotals& detections) {
   return {
       {"detections_tp", static_cast<double>(detections.tp)},
       {"detections_fp", static_cast<double>(detections.fp)},
       {"detections_fn", static_cast<double>(detections.fn)},
+  };
+}
+
+MetricValues blockMapScores(std::span<const Block> blocks, std::span<const BlockBelief> beliefs) {
+  std::vector<Eigen::Vector3d> truth;
+  for (const Block& b : blocks) truth.emplace_back(b.center_m[0], b.center_m[1], b.center_m[2]);
+  std::vector<Eigen::Vector3d> mapped;
+  for (const BlockBelief& b : beliefs) mapped.push_back(b.position_m);
+  const MapScore s = scoreBlockMap(truth, mapped);
+  return {
       {"block_loc_err_mean_m", s.loc_err_mean_m},
       {"blocks_mapped", s.blocks_mapped},
       {"block_map_false_entries", s.false_entries},
@@ -47,10 +54,21 @@ MetricValues localizationScores(std::span<const Pose2> truth, std::span<const Po
           {"loc_drift_final_m", finalDrift(truth, belief).distance_m}};
 }
 
-MetricValues mapScores(const World& store, const OccupancyGrid& built, const Pose2& start) {
-  const BinaryGrid truth = rasterizeWorld(store, built.geometry());
-  const MapScores m = scoreMap(truth, built.obstacles(), built.observedMask(),
-                               reachableFree(truth, start.x_m, start.y_m));
+MetricValues mapScores(const World& store, const CellMap& built, const Pose2& start) {
+  if (built.cells.size() != built.geometry.cells())
+    throw std::runtime_error("the reported map has " + std::to_string(built.cells.size()) +
+                             " cells, its geometry " + std::to_string(built.geometry.cells()));
+  const BinaryGrid truth = rasterizeWorld(store, built.geometry);
+  BinaryGrid estimate;
+  estimate.geometry = built.geometry;
+  std::vector<std::uint8_t> observed(built.cells.size());
+  estimate.occupied.resize(built.cells.size());
+  for (std::size_t i = 0; i < built.cells.size(); ++i) {
+    estimate.occupied[i] = built.cells[i] == Cell::Occupied ? 1 : 0;
+    observed[i] = built.cells[i] != Cell::Unknown ? 1 : 0;
+  }
+  const MapScores m =
+      scoreMap(truth, estimate, observed, reachableFree(truth, start.x_m, start.y_m));
   return {{"map_accuracy", m.accuracy},
           {"map_coverage", m.coverage},
           {"map_false_obstacle_rate", m.false_obstacle_rate},

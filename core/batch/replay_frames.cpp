@@ -1,13 +1,15 @@
 // Recording replay frames; see replay_frames.hpp.
 #include "core/batch/replay_frames.hpp"
 
+#include <limits>
+
 #include "core/batch/episode_world.hpp"
-#include "core/stack/robot_stack.hpp"
+#include "core/robot/robot_program.hpp"
 
 namespace ab {
 
-void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& program) {
-  const RobotStack* stack = program.builtinStack();
+void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, const StepReport& step,
+                       const RobotProgram& program) {
   if (const LidarScan* scan = world.lastLidar()) {
     if (rec.lidar_angle_step_rad == 0.0) {
       rec.lidar_angle_min_rad = scan->angle_min_rad;
@@ -28,9 +30,10 @@ void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& 
     ReplayFrame f;
     f.t_s = t;
     f.truth = world.base().truth().pose;
-    f.belief = program.worldPose();
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    f.belief = step.world_pose.value_or(Pose2{kNaN, kNaN, kNaN});
     f.lidar_m = rec.last_ranges_m;
-    if (stack) f.grasp_state = graspStateName(stack->grasp().state());
+    f.grasp_state = step.activity;
     const JointVector& q = world.armTruth().joints();
     f.arm_joints.assign(q.data(), q.data() + q.size());
     f.held_block = world.armTruth().heldBlock();
@@ -43,9 +46,12 @@ void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& 
     rec.next_map_s = t + rec.map_period_s;
     MapSnapshot m;
     m.t_s = t;
-    if (const OccupancyGrid* grid = stack ? stack->model().map() : nullptr) m.map = grid->cellMap();
-    if (const BlockPerception* p = stack ? stack->perception() : nullptr)
-      for (const MappedBlock& b : p->map().blocks())
+    BeliefReport beliefs;
+    beliefs.snapshot = true;
+    program.reportBeliefs(beliefs);
+    if (beliefs.map) m.map = std::move(*beliefs.map);
+    if (beliefs.blocks)
+      for (const BlockBelief& b : *beliefs.blocks)
         m.blocks_seen_m.emplace_back(b.position_m.x(), b.position_m.y());
     rec.maps.push_back(std::move(m));
   }

@@ -19,13 +19,14 @@ namespace ab {
 
 class EpisodeWorld;
 class RobotProgram;
+struct StepReport;
 
 struct ReplayFrame {
   double t_s = 0.0;
   Pose2 truth, belief;  // world frame; belief = the program's world pose
   // The newest lidar sweep's ranges (every kLidarStride-th ray; +inf = nothing in range).
   std::vector<float> lidar_m;
-  std::string grasp_state;  // the built-in grasp machine's state ("move" while driving; else empty)
+  std::string grasp_state;  // the program's reported activity (the built-in stack: its grasp state)
   std::vector<double> arm_joints;  // true joints: [0] torso (m), [1..7] arm (rad)
   int held_block = -1;
   int blocks_in_basket = 0;
@@ -60,8 +61,9 @@ struct ReplayRecording {
 };
 
 // Called once per control step after the program's step: records a frame and a map snapshot
-// when their periods have passed. Reads the world's truth (arm, basket) and the program's
-// beliefs (the map and the camera's blocks only from the built-in stack).
-void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, RobotProgram& program);
+// when their periods have passed. Reads the world's truth (arm, basket) and what the program
+// reports: `step` (its pose, its activity) and, at a snapshot, its map and mapped blocks.
+void recordReplayFrame(ReplayRecording& rec, EpisodeWorld& world, const StepReport& step,
+                       const RobotProgram& program);
 
 }  // namespace ab

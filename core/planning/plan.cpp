@@ -13,7 +13,7 @@ namespace ab {
 PlanResult planPath(const VisibilityGraph& space, Planner& planner, const PlannerParams& params,
                     const PlanRequest& request) {
   PlanResult result;
-  result.optimal = space.shortestPath(request.start_m, request.goal_m);
+  if (request.exact_reference) result.optimal = space.shortestPath(request.start_m, request.goal_m);
   PlanAttempt a = planner.plan({request.start_m, request.goal_m, request.seed,
                                 request.collect_graph});
   result.solved = a.solved;

@@ -24,6 +24,9 @@ struct PlanRequest {
   // Collect the tree/roadmap edges. OMPL 1.5.2's BITstar::getPlannerData inserts into a
   // function-local static set, so for bitstar/abitstar request it from one thread at a time.
   bool collect_graph = false;
+  // Compute PlanResult::optimal. The robot's own planning leaves it off: the episode scores
+  // its plans against the exact reference itself.
+  bool exact_reference = true;
 };
 
 struct PlanResult {
@@ -36,7 +39,7 @@ struct PlanResult {
   std::uint64_t collision_checks = 0;  // planner's state + motion checks
   std::uint64_t smoothing_checks = 0;  // the smoother's checks
   std::vector<std::array<Eigen::Vector2d, 2>> graph_edges_m;  // only with collect_graph
-  ShortestPath optimal;  // the exact reference between the same points
+  ShortestPath optimal;  // the exact reference between the same points (exact_reference)
 };
 
 // Plans with `planner` on `space.cspace()` (the space it was made for), then smooths the path

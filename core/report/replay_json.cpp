@@ -123,7 +123,7 @@ std::vector<Eigen::Vector2d> routeWorld(const Scenario& scenario, const Pose2& t
   // A mission of one run along a given route (the waypoints) has that route drawn.
   const std::unique_ptr<Mission> mission = makeMission(scenario.mission, *scenario.components);
   const MissionProtocol protocol = mission->protocol();
-  if (protocol.runs != 1 || protocol.explores || protocol.planner_study) return out;
+  if (protocol.runs != 1 || protocol.task != MissionTask::FollowRoute) return out;
   out.emplace_back(true_start.x_m, true_start.y_m);
   for (const RoutePoint& p : mission->route({})) {
     const Pose2 w = true_start.compose({p.at.x_m, p.at.y_m, 0.0});

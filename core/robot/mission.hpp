@@ -35,18 +35,29 @@ enum class ArmHold {
   Tuck,    // folded over the base (the autonomous mission drives long legs between shelves)
 };
 
-// How an episode of the mission runs: data the episode and the built-in stack read.
+// What the robot is asked to do, for any program to read (the built-in stack does each).
+enum class MissionTask {
+  FollowRoute,    // drive the mission's route of each run, grasping where a point says so
+  CollectBlocks,  // no route: find the blocks (camera, lidar map) and collect them
+  // No driving: plan between seeded goals on the store plan (mission.queries) and report the
+  // plans. The program finishes at once.
+  PlanQueries,
+};
+
+// Which column groups the episode fills for the mission; the rest stay empty. Plans are
+// scored whenever a program reports them.
+struct MissionScores {
+  bool trajectory = true;  // sim_time_s, distance_m, collisions, drift, ATE, RPE, cross-track
+  bool umbmark = false;    // UMBmark's return-position errors (runs in both directions)
+  bool store = true;       // blocks and grasps, detections and the block map, the map, loc_*
+};
+
+// How an episode of the mission runs: data the episode and the robot's programs read.
 struct MissionProtocol {
   int runs = 1;               // runs per episode (UMBmark: both directions' squares)
   bool back_to_mark = false;  // before each run the robot is put back on the episode's start
-  // No route: the built-in stack explores the store, maps the blocks it sees and collects them.
-  bool explores = false;
-  // No world and no driving: the built-in stack's planner over seeded goals on the store plan
-  // (mission.queries), scored by the plan columns only.
-  bool planner_study = false;
-  // Scored by UMBmark's return-position errors (runs in both directions) instead of the store's
-  // block, vision and map columns.
-  bool umbmark_scores = false;
+  MissionTask task = MissionTask::FollowRoute;
+  MissionScores scores;
   ArmHold hold = ArmHold::Basket;
   // What the scenario must enable for it, checked when the scenario is loaded.
   bool needs_camera = false;

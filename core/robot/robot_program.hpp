@@ -16,11 +16,11 @@
 #include "core/rng/random_streams.hpp"
 #include "core/robot/component_params.hpp"
 #include "core/robot/robot_knowledge.hpp"
+#include "core/robot/robot_report.hpp"
 
 namespace ab {
 
 struct Components;
-class RobotStack;
 
 // Which program a scenario runs, and its own parameters (program.params), resolved against the
 // program's schema when the scenario is loaded.
@@ -69,18 +69,16 @@ class RobotProgram {
   // The run is over: the episode ends it (or starts the next run).
   virtual bool finished() const = 0;
 
-  // What the program believes, scored against the truth every control step: its dead-reckoned
-  // pose in the run's odometry frame (drift, UMBmark) and its pose in the store's frame
-  // (localisation error).
-  virtual Pose2 odometryPose() const = 0;
-  virtual Pose2 worldPose() const = 0;
-  // Waypoints of the mission's route it has reached so far, when it follows that route
-  // (negative: it does not say; the column stays empty).
-  virtual int waypointsReached() const { return -1; }
+  // What the program believes, scored against the truth (core/robot/robot_report.hpp): the
+  // episode asks for a StepReport after every step and a BeliefReport when a run ends. An item
+  // left empty is not scored (its columns stay empty).
+  virtual void report(StepReport& out) const { (void)out; }
+  virtual void reportBeliefs(BeliefReport& out) const { (void)out; }
 
-  // The built-in stack, for the scores only it reports (vision, map, plans); nullptr for any
-  // other program.
-  virtual RobotStack* builtinStack() { return nullptr; }
+  // Non-empty: the program gives up with this message. The episode stops after the step (or
+  // begin) it is first seen in and scores the row as far as it got, with status=error and
+  // "robot program '<name>': <message>" as the row's message.
+  virtual std::string failure() const { return {}; }
 };
 
 // What a program is made from: all the robot may know, its own parameters, the registry (to

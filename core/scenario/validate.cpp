@@ -87,7 +87,7 @@ void validateScenario(const Scenario& s, const ParseState& state) {
     fail("mission.strategy", "mission '" + s.mission.strategy + "' has no runs");
 
   // Plan queries need no camera, arm or map, only room for goals that far apart.
-  if (protocol.planner_study) {
+  if (protocol.task == MissionTask::PlanQueries) {
     const double diagonal_m = std::hypot(w.floor_size_m[0], w.floor_size_m[1]);
     if (s.mission.queries.min_distance_m >= diagonal_m)
       fail("mission.queries.min_distance_m",

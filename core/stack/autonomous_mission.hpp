@@ -69,6 +69,7 @@ class AutonomousMission {
   // view (the stack's SensingSchedule asks, once per camera period).
   bool frameCanInform(const Pose2& pose, double pan_rad, const BlockMap& map) const;
   BasePlanner& planner() { return planner_; }
+  const BasePlanner& planner() const { return planner_; }
   const std::vector<Eigen::Vector2d>& explorationGoals() const { return goals_; }
   // Every leg's planned path, joined in the order driven (for cross-track error).
   const std::vector<Eigen::Vector2d>& drivenPaths() const { return driven_; }

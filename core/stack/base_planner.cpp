@@ -26,7 +26,6 @@ BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bo
       planner_(components.planners.make("planner", params_.name,
                                         {graph_.cspace(), params_, params_.params})),
       rng_(seed, Stream::Stack),
-      keep_plans_(keep_plans),
       collect_graph_(keep_plans && knowledge.planner.name != "bitstar" &&
                      knowledge.planner.name != "abitstar") {}
 
@@ -71,6 +70,7 @@ std::optional<std::vector<Eigen::Vector2d>> BasePlanner::plan(const Eigen::Vecto
   request.goal_m = goal_m;
   request.seed = rng_.next();
   request.collect_graph = collect_graph_;
+  request.exact_reference = false;
   PlanResult r;
   try {
     r = planPath(graph_, *planner_, params_, request);
@@ -80,21 +80,23 @@ std::optional<std::vector<Eigen::Vector2d>> BasePlanner::plan(const Eigen::Vecto
                                  ? what
                                  : "planner '" + params_.name + "': " + what);
   }
+  PlanReport report;
+  report.t_s = t_s;
+  report.purpose = purpose;
+  report.start_m = request.start_m;
+  report.goal_m = request.goal_m;
+  report.solved = r.solved;
+  report.status = std::move(r.status);
+  report.status_code = r.status_code;
+  report.iterations = r.iterations;
+  report.collision_checks = r.collision_checks;
+  report.smoothing_checks = r.smoothing_checks;
+  report.graph_edges_m = std::move(r.graph_edges_m);
   std::optional<std::vector<Eigen::Vector2d>> path;
-  const double step_m = raw_.geometry.resolution_m;
-  PathQuality smoothed, raw;
-  if (r.solved) {
-    smoothed = pathQuality(r.smoothed_path_m, r.optimal.length_m, raw_, step_m);
-    quality_.addSolved(smoothed, r.iterations, r.collision_checks);
-    path = r.smoothed_path_m;
-  } else {
-    quality_.addFailure(r.iterations, r.collision_checks);
-  }
-  if (keep_plans_) {
-    if (r.solved) raw = pathQuality(r.raw_path_m, r.optimal.length_m, raw_, step_m);
-    OmplRun run = omplRun(r, raw, smoothed);
-    plans_.push_back({t_s, purpose, std::move(r), std::move(run)});
-  }
+  if (r.solved) path = r.smoothed_path_m;
+  report.raw_path_m = std::move(r.raw_path_m);
+  report.smoothed_path_m = std::move(r.smoothed_path_m);
+  plans_.push_back(std::move(report));
   return path;
 }
 

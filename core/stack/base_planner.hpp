@@ -1,8 +1,8 @@
 // The mission's path planning for the base: seeded plans of the registered planner planner.name
 // (OMPL's, the exact visibility-graph planner or a user's) on the configuration
 // space of the store plan the robot is given (walls, shelves, tables; never blocks or items),
-// inflated by the footprint radius + planner.margin_m, each scored against the exact shortest
-// path in the same space (path_* columns) and kept for pictures when asked.
+// inflated by the footprint radius + planner.margin_m. Every plan is kept as the robot reports
+// it (core/robot/robot_report.hpp); the episode scores them.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,29 +13,19 @@
 #include <vector>
 
 #include "core/geom/grid_map.hpp"
-#include "core/planning/ompl_benchmark_log.hpp"
 #include "core/planning/plan.hpp"
 #include "core/planning/visibility_graph.hpp"
 #include "core/rng/rng.hpp"
 #include "core/robot/components.hpp"
 #include "core/robot/robot_knowledge.hpp"
-#include "core/score/path_quality.hpp"
+#include "core/robot/robot_report.hpp"
 
 namespace ab {
-
-// One plan the robot made (world frame), kept for pictures.
-struct PlanTrace {
-  double t_s = 0.0;
-  // "explore" (to a frontier goal), "pregrasp" (to a block) or "query" (plan_queries)
-  std::string purpose;
-  PlanResult plan;  // raw, smoothed and exact paths, and the planner's tree or roadmap
-  OmplRun ompl;     // the same plan as a run of OMPL's benchmark log (--ompl-log)
-};
 
 class BasePlanner {
  public:
   // `seed` drives every plan (plan k gets the k-th draw of its stream); `keep_plans` keeps each
-  // PlanResult for plans(), with the planner's tree except for bitstar/abitstar (OMPL 1.5.2's
+  // plan's tree or roadmap too, except for bitstar/abitstar (OMPL 1.5.2's
   // BITstar::getPlannerData fills a function-local static set: not safe beside other workers).
   // `components` gives the planner (planner.name, checked when the scenario was loaded).
   BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans,
@@ -54,8 +44,8 @@ class BasePlanner {
   bool valid(const Eigen::Vector2d& p_m) const;
   const BinaryGrid& cspace() const { return graph_.cspace(); }
   const BinaryGrid& obstacles() const { return raw_; }
-  PathQualitySummary quality() const { return quality_.summary(); }
-  std::vector<PlanTrace>& plans() { return plans_; }
+  // Every plan made so far, in order.
+  const std::vector<PlanReport>& plans() const { return plans_; }
 
   static constexpr double max_start_shift_m = 0.5;
 
@@ -64,11 +54,9 @@ class BasePlanner {
   BinaryGrid raw_;
   VisibilityGraph graph_;
   std::unique_ptr<Planner> planner_;  // made once per episode, for graph_'s space
-  Rng rng_;  // one draw per plan
-  bool keep_plans_;
+  Rng rng_;                           // one draw per plan
   bool collect_graph_;
-  PathQualityAccumulator quality_;
-  std::vector<PlanTrace> plans_;
+  std::vector<PlanReport> plans_;
 };
 
 }  // namespace ab

@@ -28,7 +28,8 @@ class SquareMission final : public Mission {
     MissionProtocol p;
     p.runs = 2 * square_.runs_per_direction;
     p.back_to_mark = true;
-    p.umbmark_scores = true;
+    p.scores.umbmark = true;
+    p.scores.store = false;
     return p;
   }
   std::vector<RoutePoint> route(const RunStart& run) const override {
@@ -49,7 +50,7 @@ class AutonomousPickMission final : public Mission {
  public:
   MissionProtocol protocol() const override {
     MissionProtocol p;
-    p.explores = true;
+    p.task = MissionTask::CollectBlocks;
     p.hold = ArmHold::Tuck;
     p.needs_camera = true;
     p.needs_lidar_map = true;
@@ -63,7 +64,9 @@ class PlanQueriesMission final : public Mission {
  public:
   MissionProtocol protocol() const override {
     MissionProtocol p;
-    p.planner_study = true;
+    p.task = MissionTask::PlanQueries;
+    p.scores.trajectory = false;
+    p.scores.store = false;
     return p;
   }
   std::vector<RoutePoint> route(const RunStart&) const override { return {}; }

@@ -1,5 +1,6 @@
 // The built-in stack as a RobotProgram ("builtin_stack"): the scenario's mission (a route per
-// run, or exploring for blocks) driven by RobotStack with the parts the registry names.
+// run, collecting the blocks, or a planner study) driven by RobotStack with the parts the
+// registry names, reporting what it believes through the same interface as any program.
 #pragma once
 
 #include "core/arm/arm_model.hpp"
@@ -15,10 +16,12 @@ class BuiltinStackProgram final : public RobotProgram {
   void begin(SensorPort& sensors, const RunStart& run) override;
   void step(SensorPort& sensors, CommandSink& commands) override;
   bool finished() const override { return stack_.routeDone(); }
-  Pose2 odometryPose() const override { return stack_.odometryPose(); }
-  Pose2 worldPose() const override { return stack_.worldPose(); }
-  int waypointsReached() const override { return stack_.pointsReached(); }
-  RobotStack* builtinStack() override { return &stack_; }
+  void report(StepReport& out) const override { stack_.report(out); }
+  void reportBeliefs(BeliefReport& out) const override { stack_.reportBeliefs(out); }
+
+  // The stack itself, for the repository's own measurements of its cost (bench/); the episode
+  // reads only the reports.
+  const RobotStack& stack() const { return stack_; }
 
  private:
   ArmModel arm_;  // the robot's own model of its arm (the TIAGo Steel datasheet)

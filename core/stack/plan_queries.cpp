@@ -23,8 +23,7 @@ PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::V
     (void)planner.plan(from, goal, 0.0, "query");
     from = goal;
   }
-  out.quality = planner.quality();
-  out.plans = std::move(planner.plans());
+  out.plans = planner.plans();
   return out;
 }
 

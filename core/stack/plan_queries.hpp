@@ -1,6 +1,7 @@
 // The planner-only mission (mission.strategy: plan_queries): a seeded chain of goals on the
 // store plan's configuration space, each planned from the goal before with the scenario's
-// planner and smoother and scored against the exact shortest path. The base does not drive.
+// planner and smoother and reported (the episode scores them against the exact shortest path).
+// The base does not drive.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,21 +9,21 @@
 #include <vector>
 
 #include "core/robot/robot_knowledge.hpp"
-#include "core/score/path_quality.hpp"
+#include "core/robot/robot_report.hpp"
 #include "core/stack/base_planner.hpp"
 
 namespace ab {
 
 struct PlanQueriesResult {
-  PathQualitySummary quality;            // the path_* and planner columns, as the pick mission's
   std::vector<Eigen::Vector2d> goals_m;  // world frame, in query order
-  std::vector<PlanTrace> plans;          // one per query when kept (pictures, --ompl-log)
+  std::vector<PlanReport> plans;         // one per query
 };
 
 // mission.queries.count queries from `start_m` (the robot's start, moved onto the free space as
 // BasePlanner moves a start): goals from `goal_seed` (sampleGoalChain), plans from
-// `planner_seed` (BasePlanner, with the planner `components` names). A failed query does not
-// change the next one's start: the chain of goals is the same whatever the planner finds.
+// `planner_seed` (BasePlanner, with the planner `components` names; `keep_plans` keeps their
+// trees). A failed query does not change the next one's start: the chain of goals is the same
+// whatever the planner finds.
 PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::Vector2d& start_m,
                                  std::uint64_t planner_seed, std::uint64_t goal_seed,
                                  bool keep_plans, const Components& components);

@@ -17,18 +17,21 @@ ArmCommand armHoldCommand(const ArmParams& arm, ArmHold hold) {
 RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
                        const RandomStreams& random, bool keep_plans, const Components& components)
     : knowledge_(knowledge),
+      components_(components),
       task_(makeMission(knowledge.mission, components)),
       protocol_(task_->protocol()),
+      keep_plans_(keep_plans),
+      planner_seed_(random.seed("planner")),
+      queries_seed_(random.seed("plan_queries")),
       odometry_(knowledge.robot.odometry),
       follower_(knowledge.control, knowledge.robot.odometry, components),
-      grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, protocol_.hold),
-             random.seed("ik")),
+      grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, protocol_.hold), random.seed("ik")),
       model_(knowledge, random.seed("particle_filter"), components),
       safety_(knowledge.control.safety, knowledge.robot.footprint_radius_m,
               knowledge.robot.odometry.wheel_radius_m, knowledge.robot.odometry.track_m) {
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception, components);
-  if (protocol_.explores) {
+  if (protocol_.task == MissionTask::CollectBlocks) {
     mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"), random.seed("explorer"),
                      keep_plans, components);
     sensing_.emplace(knowledge, model_.localizing() || knowledge.control.safety.enabled);
@@ -64,10 +67,42 @@ void RobotStack::resetOdometry(SensorPort& sensors) {
 }
 
 void RobotStack::begin(SensorPort& sensors, const RunStart& run) {
-  if (protocol_.explores)
-    startAutonomous(sensors);
-  else
-    startRoute(sensors, task_->route(run));
+  switch (protocol_.task) {
+    case MissionTask::CollectBlocks:
+      startAutonomous(sensors);
+      break;
+    case MissionTask::PlanQueries:
+      // From where the robot is told it starts; nothing moves, so no sensor is read.
+      queries_ = runPlanQueries(knowledge_, {knowledge_.start.x_m, knowledge_.start.y_m},
+                                planner_seed_, queries_seed_, keep_plans_, components_);
+      break;
+    case MissionTask::FollowRoute:
+      startRoute(sensors, task_->route(run));
+      break;
+  }
+}
+
+void RobotStack::report(StepReport& out) const {
+  out.odometry_pose = odometry_.pose();
+  out.world_pose = worldPose();
+  out.waypoints_reached = follower_.reached();
+  out.detections = detections_;
+  out.activity = graspStateName(grasp_.state());
+}
+
+void RobotStack::reportBeliefs(BeliefReport& out) const {
+  if (const OccupancyGrid* map = model_.map()) out.map = map->cellMap();
+  if (perception_) {
+    out.blocks.emplace();
+    for (const Eigen::Vector3d& p : perception_->map().positions()) out.blocks->push_back({p});
+  }
+  if (out.snapshot) return;
+  if (mission_) {
+    out.plans = mission_->planner().plans();
+    out.driven_route_m = mission_->drivenPaths();
+    out.exploration_goals_m = mission_->explorationGoals();
+  }
+  if (queries_) out.plans = queries_->plans;
 }
 
 void RobotStack::startRoute(SensorPort& sensors, std::vector<RoutePoint> route) {
@@ -89,6 +124,8 @@ void RobotStack::beginGrasp(int action, double t_s, std::vector<std::string>& ev
 }
 
 RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& events) {
+  detections_.reset();
+  if (protocol_.task == MissionTask::PlanQueries) return {};  // planned in begin(), done
   encoders_ = sensors.encoders();
   odometry_.update(encoders_, readCompass(sensors), applied_);
   // Once the autonomous mission's exploration is over nothing reads the map again: it takes no
@@ -117,7 +154,15 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
   // read (as a controller disables a camera it does not need): a frame then would only repeat
   // the last view, and one costs more than the rest of a control step together.
   if (perception_ && grasp_.idle()) {
-    if (const CameraImage* frame = sensors.camera()) perception_->observe(*frame, worldPose());
+    if (const CameraImage* frame = sensors.camera()) {
+      const int frames = perception_->frames();
+      perception_->observe(*frame, worldPose());
+      if (perception_->frames() != frames) {
+        FrameDetections& d = detections_.emplace();
+        d.t_s = frame->t_s;
+        for (const Blob& b : perception_->lastBlobs()) d.found.push_back({b.u_px, b.v_px});
+      }
+    }
   }
   RobotCommand cmd;
   if (mission_ && grasp_.idle()) {

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,9 +15,11 @@
 #include "core/io/sensor_port.hpp"
 #include "core/rng/random_streams.hpp"
 #include "core/robot/robot_knowledge.hpp"
+#include "core/robot/robot_report.hpp"
 #include "core/stack/autonomous_mission.hpp"
 #include "core/stack/block_perception.hpp"
 #include "core/stack/odometry.hpp"
+#include "core/stack/plan_queries.hpp"
 #include "core/stack/route_follower.hpp"
 #include "core/stack/safety_layer.hpp"
 #include "core/stack/sensing_schedule.hpp"
@@ -34,12 +36,12 @@ class RobotStack {
              bool keep_plans = false, const Components& components = builtinComponents());
 
   // Starts run `run` of the scenario's mission from the robot's current place: resets odometry,
-  // then follows the mission's route for the run or, for a mission that explores, starts the
-  // autonomous mission.
+  // then follows the mission's route for the run or, for a mission that collects the blocks,
+  // starts the autonomous mission; a planner study plans its queries here and is done.
   void begin(SensorPort& sensors, const RunStart& run);
   // Resets odometry at the robot's current place and starts following `route` from there.
   void startRoute(SensorPort& sensors, std::vector<RoutePoint> route);
-  // Resets odometry and starts the autonomous mission (a mission that explores).
+  // Resets odometry and starts the autonomous mission (a mission that collects the blocks).
   void startAutonomous(SensorPort& sensors);
   // One control step: read sensors, update odometry, return the commands for the next interval.
   // Mission events of this step are appended to `events` ("t_s" is added by the caller).
@@ -47,9 +49,12 @@ class RobotStack {
 
   // The route (or the autonomous mission) is finished and no grasp is under way.
   bool routeDone() const {
+    if (protocol_.task == MissionTask::PlanQueries) return queries_.has_value();
     return (mission_ ? mission_->finished() : follower_.done()) && grasp_.idle();
   }
-  AutonomousMission* autonomous() { return mission_ ? &*mission_ : nullptr; }
+  // What the stack believes, as every program reports it (core/robot/robot_report.hpp).
+  void report(StepReport& out) const;
+  void reportBeliefs(BeliefReport& out) const;
   int pointsReached() const { return follower_.reached(); }
   const Pose2& odometryPose() const { return odometry_.pose(); }
   const GraspMachine& grasp() const { return grasp_; }
@@ -68,8 +73,12 @@ class RobotStack {
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
   const RobotKnowledge& knowledge_;
+  const Components& components_;
   std::unique_ptr<Mission> task_;  // the scenario's mission: what each run asks
   MissionProtocol protocol_;
+  bool keep_plans_;
+  std::uint64_t planner_seed_, queries_seed_;  // a planner study's streams
+  std::optional<PlanQueriesResult> queries_;   // a planner study's plans, once made
   Odometry odometry_;
   RouteFollower follower_;
   GraspMachine grasp_;
@@ -82,6 +91,7 @@ class RobotStack {
   std::size_t grasp_events_seen_ = 0;
   WheelCommand applied_;
   EncoderReading encoders_;
+  std::optional<FrameDetections> detections_;  // of the frame examined in the last step
 };
 
 // The arm command in force while the base drives, gripper open: the mission's preset (the

@@ -121,9 +121,11 @@ class WaypointRun final : public ab::RobotProgram {
   bool finished() const override {
     return next_ >= k_.mission.waypoints.size() && grasp_.idle();
   }
-  ab::Pose2 odometryPose() const override { return pose_; }
-  ab::Pose2 worldPose() const override { return k_.start.compose(pose_); }
-  int waypointsReached() const override { return static_cast<int>(next_); }
+  void report(ab::StepReport& out) const override {
+    out.odometry_pose = pose_;
+    out.world_pose = k_.start.compose(pose_);
+    out.waypoints_reached = static_cast<int>(next_);
+  }
 
  private:
   enum class Phase { Drive, Settle, Turn, Creep, Grasp, Next };

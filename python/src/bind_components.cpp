@@ -39,9 +39,9 @@ class HeldProgram final : public RobotProgram {
   void begin(SensorPort& s, const RunStart& r) override { h_.impl->begin(s, r); }
   void step(SensorPort& s, CommandSink& c) override { h_.impl->step(s, c); }
   bool finished() const override { return h_.impl->finished(); }
-  Pose2 odometryPose() const override { return h_.impl->odometryPose(); }
-  Pose2 worldPose() const override { return h_.impl->worldPose(); }
-  int waypointsReached() const override { return h_.impl->waypointsReached(); }
+  void report(StepReport& out) const override { h_.impl->report(out); }
+  void reportBeliefs(BeliefReport& out) const override { h_.impl->reportBeliefs(out); }
+  std::string failure() const override { return h_.impl->failure(); }
 
  private:
   Held<RobotProgram> h_;
@@ -183,9 +183,7 @@ void bindComponents(py::module_& m) {
       .def("begin", &RobotProgram::begin, py::arg("sensors"), py::arg("run"))
       .def("step", &RobotProgram::step, py::arg("sensors"), py::arg("commands"))
       .def("finished", &RobotProgram::finished)
-      .def("odometry_pose", &RobotProgram::odometryPose)
-      .def("world_pose", &RobotProgram::worldPose)
-      .def("waypoints_reached", &RobotProgram::waypointsReached);
+      .def("failure", &RobotProgram::failure);
   py::class_<Planner, PyPlanner>(m, "Planner")
       .def(py::init<>())
       .def("plan", &Planner::plan, py::arg("query"));

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,12 +76,18 @@ class PyRobotProgram : public RobotProgram {
     callOverride<void>(this, "step", nullptr, &sensors, &commands);
   }
   bool finished() const override { return callOverride<bool>(this, "finished", nullptr); }
-  Pose2 odometryPose() const override {
-    return callOverride<Pose2>(this, "odometry_pose", nullptr);
+  // A Python program reports by defining any of odometry_pose(), world_pose() and
+  // waypoints_reached() (each optional, as the report's items are); failure() gives up.
+  void report(StepReport& out) const override {
+    out.odometry_pose = callOverride<std::optional<Pose2>>(this, "odometry_pose",
+                                                           [] { return std::optional<Pose2>(); });
+    out.world_pose = callOverride<std::optional<Pose2>>(this, "world_pose",
+                                                        [] { return std::optional<Pose2>(); });
+    out.waypoints_reached = callOverride<std::optional<int>>(this, "waypoints_reached",
+                                                             [] { return std::optional<int>(); });
   }
-  Pose2 worldPose() const override { return callOverride<Pose2>(this, "world_pose", nullptr); }
-  int waypointsReached() const override {
-    return callOverride<int>(this, "waypoints_reached", [] { return -1; });
+  std::string failure() const override {
+    return callOverride<std::string>(this, "failure", [] { return std::string(); });
   }
 };
 

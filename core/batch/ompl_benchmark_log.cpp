@@ -1,6 +1,6 @@
 // The OMPL benchmark log writer (see ompl_benchmark_log.hpp). Layout follows OMPL 1.5.2's
 // Benchmark::saveResultsToStream line for line, since the statistics script parses by position.
-#include "core/planning/ompl_benchmark_log.hpp"
+#include "core/batch/ompl_benchmark_log.hpp"
 
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/config.h>
