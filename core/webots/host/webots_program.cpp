@@ -390,13 +390,10 @@ void WebotsProgram::parseCustomData() {
     reported_ = Pose2{x, y, yaw};
 }
 
-Pose2 WebotsProgram::worldPose() const {
-  return reported_.value_or(Pose2{kNaN, kNaN, kNaN});
-}
-
-Pose2 WebotsProgram::odometryPose() const {
-  if (!reported_) return Pose2{kNaN, kNaN, kNaN};
-  return knowledge_.start.between(*reported_);
+void WebotsProgram::report(StepReport& out) const {
+  if (!reported_) return;  // not told: the drift and localisation columns stay empty
+  out.world_pose = *reported_;
+  out.odometry_pose = knowledge_.start.between(*reported_);  // the run's frame: the start told
 }
 
 void WebotsProgram::keepLogs() {

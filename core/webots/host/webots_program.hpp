@@ -31,8 +31,8 @@ class WebotsProgram final : public RobotProgram {
   void begin(SensorPort& sensors, const RunStart& run) override;
   void step(SensorPort& sensors, CommandSink& commands) override;
   bool finished() const override { return ended_; }
-  Pose2 odometryPose() const override;
-  Pose2 worldPose() const override;
+  // Its pose belief when the controller reports one (customData "pose X Y YAW").
+  void report(StepReport& out) const override;
   // Why the controller ended badly ("" when it did not): the row's message, scored as far as
   // it got.
   std::string failure() const override { return failure_; }
