@@ -74,7 +74,14 @@ TEST(WebotsHostConventions, ReadingsAndCommandsFollowWebots) {
   }
   std::ifstream log(logs / "run.log");
   std::vector<nlohmann::json> lines;
-  for (std::string line; std::getline(log, line);) lines.push_back(nlohmann::json::parse(line));
+  int warnings = 0;  // Webots' warnings for the commands past the limits
+  for (std::string line; std::getline(log, line);) {
+    if (line.rfind('{', 0) == 0)
+      lines.push_back(nlohmann::json::parse(line));
+    else
+      warnings += line.find("Warning") != std::string::npos;
+  }
+  EXPECT_EQ(warnings, 2);
   fs::remove_all(logs);
   ASSERT_EQ(lines.size(), 4u);
   // Before the first step every sensor reads NaN (JSON null), as Webots documents.

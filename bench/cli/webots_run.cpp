@@ -23,6 +23,10 @@ std::vector<Override> controllerOverrides(const std::string& file,
   // JSON text is YAML: the values reach the scenario as a string and a list of strings.
   std::vector<Override> out{{"program.name", "webots"},
                             {"program.params.controller", nlohmann::json(path.string()).dump()}};
+  // Webots renders a lidar and a camera at the period they are enabled with: no rate of the
+  // robot's own caps them (a --set after this may still).
+  out.push_back({"robot.sensors.lidar.rate_hz", "1000"});
+  out.push_back({"robot.sensors.camera.rate_hz", "1000"});
   if (!args.empty()) out.push_back({"program.params.args", nlohmann::json(args).dump()});
   return out;
 }

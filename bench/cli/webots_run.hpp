@@ -11,7 +11,8 @@
 namespace ab::cli {
 
 // The overrides that make the scenario's program the Webots controller `file` (made absolute:
-// episodes may run in other processes) with `args`. Throws InputError when the file is missing.
+// episodes may run in other processes) with `args`, its lidar and camera sampled at the periods
+// the controller enables them with. Throws InputError when the file is missing.
 std::vector<Override> controllerOverrides(const std::string& file,
                                           const std::vector<std::string>& args);
 

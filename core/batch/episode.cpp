@@ -214,9 +214,13 @@ class EpisodeLoop {
     const StampedPose2 truth{t, world_.base().truth().pose};
     const StampedPose2 odom{t, report_.odometry_pose ? true_start.compose(*report_.odometry_pose)
                                                      : Pose2{kNaN, kNaN, kNaN}};
+    if (report_.odometry_pose) {
+      if (run.odometry_from == RunTrajectories::kNeverReported) run.odometry_from = run.truth.size();
+    } else if (run.odometry_from != RunTrajectories::kNeverReported) {
+      run.odometry_reported = false;  // it stopped telling its pose
+    }
     run.truth.push_back(truth);
     run.odometry_world.push_back(odom);
-    run.odometry_reported = run.odometry_reported && report_.odometry_pose.has_value();
     if (report_.world_pose && world_pose_reported_) {
       belief_world_.push_back(*report_.world_pose);
     } else {

@@ -49,14 +49,18 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
       ct_count += ct.count;
       ct_max = std::max(ct_max, ct.max_m);
     }
-    if (!run.odometry_reported) continue;
+    if (!run.odometryScored()) continue;
     ++measured;
-    const std::vector<Pose2> odom = poses(run.odometry_world);
-    const Drift d = finalDrift(truth, odom);
+    // From the first step the pose was told on (the whole run for the built-in stack).
+    const auto from = static_cast<std::ptrdiff_t>(run.odometry_from);
+    const std::vector<Pose2> told = poses(run.odometry_world);
+    const std::vector<Pose2> odom(told.begin() + from, told.end());
+    const std::vector<Pose2> seen(truth.begin() + from, truth.end());
+    const Drift d = finalDrift(seen, odom);
     drift_sum += d.distance_m;
     heading_sum += std::abs(d.heading_rad) * kDegPerRad;
-    ate_sum += ateRmse2D(truth, odom);
-    const RpeResult rpe = rpeKitti2D(truth, odom, in.score->rpe_segment_lengths_m,
+    ate_sum += ateRmse2D(seen, odom);
+    const RpeResult rpe = rpeKitti2D(seen, odom, in.score->rpe_segment_lengths_m,
                                      static_cast<std::size_t>(in.score->rpe_start_stride));
     if (rpe.segments > 0) {
       rpe_t_weighted += rpe.trans_pct * static_cast<double>(rpe.segments);
@@ -78,7 +82,7 @@ EpisodeScores scoreEpisode(const EpisodeScoreInput& in) {
   set("cross_track_max_m", ct_count > 0 ? ct_max : kNaN);
 
   bool all_odometry = true;
-  for (const RunTrajectories& r : in.runs) all_odometry = all_odometry && r.odometry_reported;
+  for (const RunTrajectories& r : in.runs) all_odometry = all_odometry && r.odometryScored();
   if (in.square && all_odometry && static_cast<int>(in.runs.size()) == 2 * in.runs_per_direction) {
     std::vector<Eigen::Vector2d> cw, ccw;
     for (std::size_t k = 0; k < in.runs.size(); ++k) {

@@ -19,9 +19,13 @@ struct RunTrajectories {
   std::vector<StampedPose2> odometry_world; // same instants, via the run's true start
   Pose2 odometry_end;                       // run's own odometry frame
   Pose2 truth_end;                          // true end seen from the run's true start
-  // The program reported its odometry pose at every step (else drift, ATE, RPE and UMBmark
-  // leave this run out).
+  // The program reported its odometry pose at every step from step `odometry_from` on (a
+  // controller may start telling its pose a few steps in); else, or when it never did, drift,
+  // ATE, RPE and UMBmark leave this run out. They are scored from that step on.
   bool odometry_reported = true;
+  std::size_t odometry_from = kNeverReported;
+  static constexpr std::size_t kNeverReported = static_cast<std::size_t>(-1);
+  bool odometryScored() const { return odometry_reported && odometry_from < truth.size(); }
 };
 
 struct EpisodeScoreInput {

@@ -20,6 +20,8 @@ class ProgramPort final : public SensorPort {
   const LidarScan* lidar() override { return world_.lidar(); }
   const CameraImage* camera() override { return world_.camera(); }
   ArmReading arm() override { return world_.arm(); }
+  GpsReading gps() override { return world_.gps(); }
+  const std::vector<RecognizedObject>* recognition() override { return world_.recognition(); }
 
  private:
   EpisodeWorld& world_;

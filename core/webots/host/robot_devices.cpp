@@ -105,7 +105,7 @@ RobotDevices tiagoDevices(const RobotKnowledge& knowledge) {
     d.vertical_fov = 0.0;
     d.min_range = lidar.range_min_m;
     d.max_range = lidar.range_max_m;
-    d.frequency = lidar.rate_hz;
+    d.frequency = 10.0;  // the URG-04LX-UG01's scan rate (Webots' defaultFrequency)
     r.add(d);
   }
   const CameraParams& camera = knowledge.robot.camera;
