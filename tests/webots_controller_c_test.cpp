@@ -169,7 +169,7 @@ TEST(WebotsControllerC, DisplayDrawingLandsInTheRegion) {
   EXPECT_EQ(r.display_pixel(204, 206), (Px{0, 0, 0, 0}));
 }
 
-TEST(WebotsControllerC, CustomDataBothWays) {
+TEST(WebotsControllerC, CustomDataBothWaysAndDevicesByIndex) {
   FakeOptions options;
   options.custom_data = "hello world";
   const FakeRun r = run("custom", options);
@@ -178,6 +178,9 @@ TEST(WebotsControllerC, CustomDataBothWays) {
   EXPECT_EQ(field(r, "name"), "TIAGo Steel");
   EXPECT_EQ(field(r, "basic"), "32");
   EXPECT_EQ(r.custom_data, "pose 1.5 -2 0.25");
+  // Devices by index: tag = index + 1, 0 past the end.
+  EXPECT_EQ(field(r, "devices"), std::to_string(r.device_names.size()) + " head_1_joint 0");
+  EXPECT_EQ(field(r, "lidar_type"), "1");
 }
 
 }  // namespace

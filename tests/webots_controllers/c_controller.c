@@ -138,6 +138,11 @@ static int run_custom(void) {
   printf("custom %s\n", wb_robot_get_custom_data());
   printf("name %s\n", wb_robot_get_name());
   printf("basic %g\n", wb_robot_get_basic_time_step());
+  printf("devices %d %s %d\n", wb_robot_get_number_of_devices(),
+         wb_device_get_name(wb_robot_get_device_by_index(0)),
+         wb_robot_get_device_by_index(wb_robot_get_number_of_devices()));
+  printf("lidar_type %d\n",
+         wb_device_get_node_type(wb_robot_get_device("Hokuyo URG-04LX-UG01")) == WB_NODE_LIDAR);
   wb_robot_set_custom_data("pose 1.5 -2 0.25");
   wb_robot_step(32);
   return 0;
