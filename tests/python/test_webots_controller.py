@@ -90,6 +90,7 @@ def test_motor_position_inf_velocity_control_and_clamping():
     assert field(r, 'classes') == 'Motor True'
     assert field(r, 'limits') == '0.07 2.68'
     assert field(r, 'sensor') == 'wheel_left_joint_sensor True'
+    assert field(r, 'same') == 'True True'
     assert field(r, 'node_type') == 'True'
     assert 'Warning: wb_motor_set_velocity()' in r['output']
 

@@ -30,6 +30,7 @@ def motors(robot):
     print('limits', arm.getMinPosition(), arm.getMaxPosition())
     sensor = wheel.getPositionSensor()
     print('sensor', sensor.getName(), isinstance(sensor, PositionSensor))
+    print('same', sensor is robot.getDevice('wheel_left_joint_sensor'), sensor.getMotor() is wheel)
     print('node_type', arm.getNodeType() == Node.ROTATIONAL_MOTOR)
     robot.step(32)
     wheel.setVelocity(-20)

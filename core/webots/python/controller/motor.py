@@ -51,6 +51,6 @@ class Motor(Device):
         return lib.wb_motor_get_type(self._tag)
 
     def getPositionSensor(self):
-        from .position_sensor import PositionSensor
+        from .robot import Robot
         sensor = lib.wb_motor_get_position_sensor(self._tag)
-        return PositionSensor(sensor) if sensor else None
+        return Robot._device(sensor) if sensor else None

@@ -25,9 +25,9 @@ class PositionSensor(Device):
         return lib.wb_position_sensor_get_type(self._tag)
 
     def getMotor(self):
-        from .motor import Motor
+        from .robot import Robot
         motor = lib.wb_position_sensor_get_motor(self._tag)
-        return Motor(motor) if motor else None
+        return Robot._device(motor) if motor else None
 
     @property
     def value(self) -> float:

@@ -60,7 +60,9 @@ class Robot:
     def getKeyboard(self) -> Keyboard:
         return Keyboard()
 
-    def _device(self, tag):
+    @classmethod
+    def _device(cls, tag):
+        """The one object of the device behind `tag` (getDevice and getPositionSensor share it)."""
         if tag not in Robot._devices:
             kind = _CLASSES.get(lib.wb_device_get_node_type(tag), Device)
             Robot._devices[tag] = kind(tag)
