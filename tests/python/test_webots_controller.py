@@ -27,7 +27,8 @@ def run(mode, steps=5, custom_data=None, library=None):
     build = _build()
     episode = build / 'tests' / 'abwb_fake_episode'
     assert episode.exists(), f'{episode} is not built (ninja abwb_fake_episode Controller)'
-    env = dict(os.environ, PYTHONPATH=str(build / 'webots' / 'python'), PYTHONUNBUFFERED='1')
+    env = dict(os.environ, PYTHONPATH=str(build / 'webots' / 'python'))
+    env.pop('PYTHONUNBUFFERED', None)
     env.pop('AISLEBENCH_WEBOTS_LIBRARY', None)
     if library:
         env['AISLEBENCH_WEBOTS_LIBRARY'] = library
@@ -61,6 +62,8 @@ def test_unknown_device_fails_the_episode_naming_it():
     assert r['exit_code'] == 1
     assert r['fail_message'] == "the robot has no device named 'no_such_device'"
     assert 'unknown found' not in r['output']
+    # what it printed before the library ended it reached the log (line-buffered stdout)
+    assert 'looking for no_such_device' in r['output']
 
 
 def test_supervisor_is_refused():

@@ -121,6 +121,7 @@ def main():
         return
     robot = Robot()
     if mode == 'unknown':
+        print('looking for no_such_device')
         robot.getDevice('no_such_device')
         print('unknown found')
         return
