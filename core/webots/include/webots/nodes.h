@@ -50,7 +50,7 @@ typedef enum {
   WB_NODE_ACCELEROMETER,
   WB_NODE_ALTIMETER,
   WB_NODE_BRAKE,
-  WB_NODE_CAMERA, /* supported */
+  WB_NODE_CAMERA,  /* supported */
   WB_NODE_COMPASS, /* supported */
   WB_NODE_CONNECTOR,
   WB_NODE_DISPLAY, /* supported */

@@ -13,8 +13,8 @@ extern "C" {
 
 void wb_robot_init(void);
 void wb_robot_cleanup(void);
-int wb_robot_step(int duration); /* ms */
-double wb_robot_get_time(void);  /* s */
+int wb_robot_step(int duration);           /* ms */
+double wb_robot_get_time(void);            /* s */
 double wb_robot_get_basic_time_step(void); /* ms */
 const char *wb_robot_get_name(void);
 const char *wb_robot_get_model(void);
