@@ -133,11 +133,12 @@ class Importer : WbtFieldReader {
           return v && !v->strings.empty() ? v->strings.front() : std::string();
         };
         out_.robot_controller = text("controller");
-        out_.robot_name = text("name");
+        out_.robot_name = n.field("name") ? text("name") : defaultRobotName(type);
         out_.robot_custom_data = text("customData");
         const WbtValue* supervisor = n.field("supervisor");
-        out_.robot_supervisor = supervisor && !supervisor->booleans.empty() &&
-                                supervisor->booleans.front();
+        out_.robot_supervisor =
+            supervisor && !supervisor->booleans.empty() && supervisor->booleans.front();
+        out_.robot_devices = readRobotDevices(n, source_);
         const Eigen::Matrix3d r = pose.linear();
         out_.robot_start = {pose.translation().x(), pose.translation().y(),
                             std::atan2(r(1, 0), r(0, 0))};

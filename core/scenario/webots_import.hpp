@@ -1,8 +1,8 @@
 // Webots world -> aislebench World: the store-relevant nodes of a parsed .wbt (Wall, Cabinet,
 // Table, Floor, every Solid with a boundingObject of Box/Cylinder/Sphere/Capsule primitives,
 // visible Box shapes of Solids without one, the object PROTOs of webots_objects.hpp, nested
-// Transform/Pose/Group, DEF/USE, the robot's pose) in the world frame, with unreachable targets
-// set apart and what was skipped counted by type.
+// Transform/Pose/Group, DEF/USE, the robot's pose and devices) in the world frame, with
+// unreachable targets set apart and what was skipped counted by type.
 #pragma once
 
 #include <map>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/geom/pose2.hpp"
+#include "core/scenario/webots_robot_devices.hpp"
 #include "core/scenario/world.hpp"
 
 namespace ab {
@@ -26,13 +27,15 @@ struct WebotsImport {
   bool has_robot = false;
   std::string robot_type;  // e.g. "TiagoSteel"
   Pose2 robot_start;
-  // The robot node's controller field (the folder name under PROJECT/controllers), name and
+  // The robot node's controller field (the folder name under PROJECT/controllers), name (its
+  // PROTO's default when the file leaves it out, "" for a PROTO the importer does not know) and
   // customData, and where the node stands in the file (for errors).
   std::string robot_controller;
   std::string robot_name;
   std::string robot_custom_data;
   bool robot_supervisor = false;
   int robot_line = 0;
+  WebotsRobotDevices robot_devices;  // the robot's camera, display, lidar, compass, GPS ...
   std::vector<UnreachableBlock> unreachable;
   // What was not imported, by type: node types the importer does not model, geometry it cannot
   // bound ("Mesh (in a boundingObject)", "IndexedFaceSet (visible shape of a Solid without

@@ -2,8 +2,10 @@
 // line, in the order the world file had them, so the output diffs well against grocery.yaml.
 #include "core/scenario/webots_yaml.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 namespace ab {
@@ -20,6 +22,14 @@ std::string num(double v) {
   if (s.back() == '.') s.pop_back();
   if (s == "-0") s = "0";
   return s;
+}
+
+// A sensor's number as the file gave it (the shortest text that reads back the same double): a
+// minimum and maximum range a micrometre apart must stay apart.
+std::string exact(double v) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : num(v);
 }
 
 template <class Array>
@@ -71,6 +81,96 @@ std::string boxes(const std::string& key, const std::vector<BoxObstacle>& list_i
   return section(key, entries);
 }
 
+// The lidar's rays the built-in body mask keeps (robot.sensors.lidar.mask_first .. mask_last):
+// those within a quarter turn of straight ahead, as the reference project's [83:-83] slice of
+// the Hokuyo's 667 rays over 240 degrees; every ray when the field of view is a half turn or less.
+std::pair<int, int> frontRays(const WebotsLidar& l) {
+  const int last_ray = l.horizontal_resolution - 1;
+  const double beyond_rad = 0.5 * l.field_of_view_rad - 0.5 * std::numbers::pi;
+  if (beyond_rad <= 0.0 || last_ray == 0) return {0, last_ray};
+  const int first = static_cast<int>(std::lround(beyond_rad * last_ray / l.field_of_view_rad));
+  return {first, last_ray - first};
+}
+
+std::string deviceLine(const std::string& type, const std::string& name, int line) {
+  return type + " " + quoted(name) + (line > 0 ? " (line " + std::to_string(line) + ")" : "");
+}
+
+// Comment lines indented under robot:, broken at spaces to stay within 100 columns.
+std::string note(const std::string& text) {
+  constexpr std::size_t kWidth = 100 - 4;
+  std::string out, line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find(' ', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(at, end - at);
+    if (!line.empty() && line.size() + 1 + word.size() > kWidth) {
+      out += comment(line).insert(0, "  ");
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    at = end + 1;
+  }
+  return out + comment(line).insert(0, "  ");
+}
+
+// robot.sensors: the camera's and lidar's numbers from the robot's devices, and comments
+// listing what it carries.
+std::string sensors(const WebotsImport& in) {
+  const WebotsRobotDevices& d = in.robot_devices;
+  std::string listed;
+  const auto list_device = [&listed](const std::string& text) {
+    listed += (listed.empty() ? "" : ", ") + text;
+  };
+  if (d.camera)
+    list_device(deviceLine("Camera", d.camera->name, d.camera->line) +
+                (d.camera->has_recognition ? " with Recognition" : ""));
+  if (d.display)
+    list_device(deviceLine("Display", d.display->name, d.display->line) + " " +
+                std::to_string(d.display->width_px) + " x " + std::to_string(d.display->height_px));
+  if (d.lidar)
+    list_device(d.lidar->from_proto_slot
+                    ? deviceLine(d.lidar->type, d.lidar->name, 0) + " (the PROTO's lidarSlot)"
+                    : deviceLine(d.lidar->type, d.lidar->name, d.lidar->line));
+  if (d.compass) list_device(deviceLine("Compass", d.compass->name, d.compass->line));
+  if (d.gps) list_device(deviceLine("GPS", d.gps->name, d.gps->line));
+  std::string y =
+      note("The " + in.robot_type + "'s devices: " + (listed.empty() ? "none" : listed) + ".");
+  if (!d.others.empty())
+    y += note("Not modelled from the file: " + std::to_string(d.others.size()) + " more devices (" +
+              deviceLine(d.others[0].type, d.others[0].name, 0) +
+              (d.others.size() > 1 ? ", ..." : "") + ").");
+  // Only the sensors the robot has: a `sensors:` key without entries would replace the base's.
+  std::string entries;
+  if (const auto& l = d.lidar) {
+    if (l->number_of_layers > 1)
+      entries += "  " + note("Its " + std::to_string(l->number_of_layers) +
+                             " layers are simulated as one plane.");
+    const auto [first, last] = frontRays(*l);
+    entries += "    lidar: {enabled: true, rays: " + std::to_string(l->horizontal_resolution) +
+               ", fov_rad: " + exact(l->field_of_view_rad) +
+               ", range_min_m: " + exact(l->min_range_m) +
+               ", range_max_m: " + exact(l->max_range_m) + ",\n" +
+               "            mask_first: " + std::to_string(first) +
+               ", mask_last: " + std::to_string(last) + "}\n";
+  } else {
+    y +=
+        note("No lidar on the robot: the built-in store TIAGo's stays (the mission maps with it).");
+  }
+  if (const auto& c = d.camera) {
+    entries += "    camera: {enabled: true, width_px: " + std::to_string(c->width_px) +
+               ", height_px: " + std::to_string(c->height_px) +
+               ", hfov_rad: " + exact(c->field_of_view_rad) + "}\n";
+  } else {
+    y += note(
+        "No camera on the robot: the built-in store TIAGo's head camera stays (the mission "
+        "sees blocks with it).");
+  }
+  if (!entries.empty()) y += "  sensors:\n" + entries;
+  return y;
+}
+
 }  // namespace
 
 std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_name,
@@ -96,7 +196,9 @@ std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_
     for (const UnreachableBlock& u : in.unreachable)
       y += comment("  " + list(u.block.center_m) + ": " + u.reason);
   }
-  y += "# Everything but the world (robot, sensors, noise, mission) is the built-in store's.\n";
+  y +=
+      "# Everything but the world, the robot's start and its camera's and lidar's numbers (robot,\n"
+      "# sensors, noise, mission) is the built-in store's.\n";
   y += "base: builtin\nname: " + quoted(world_name) + "\n\nworld:\n";
   y +=
       "  floor: {size_m: " + list(w.floor_size_m) + ", center_m: " + list(w.floor_center_m) + "}\n";
@@ -122,6 +224,7 @@ std::string webotsScenarioYaml(const WebotsImport& in, const std::string& world_
                             : "# The world file has no robot: the start is the floor's centre.\n");
   y += "robot:\n  start: {x_m: " + num(in.robot_start.x_m) + ", y_m: " + num(in.robot_start.y_m) +
        ", yaw_rad: " + num(in.robot_start.yaw_rad) + "}\n";
+  if (in.has_robot) y += sensors(in);
   return y;
 }
 
