@@ -1,5 +1,7 @@
-// An imported Webots world as a scenario file: the world: section, the robot's start pose and
-// comments listing what was skipped or left out (unknown node types, unreachable targets).
+// An imported Webots world as a scenario file: the world: section, the robot's start pose, its
+// camera's and lidar's numbers (robot.sensors; the built-in TIAGo's stay for a device the robot
+// lacks) and comments listing its devices and what was skipped or left out (unknown node types,
+// unreachable targets).
 #pragma once
 
 #include <string>
