@@ -247,5 +247,59 @@ TEST(WebotsDevices, ValuesTheSimulatorCannotTakeNameTheLine) {
   EXPECT_EQ(error("Robot { children [ Camera { } Camera { width 1 } ] }"), "accepted");
 }
 
+TEST(WebotsDevices, EveryAcceptedDeviceGivesALoadableScenario) {
+  // Values at the edges of what the simulator takes: the importer either refuses the world
+  // (naming the line) or writes a scenario the loader accepts with the same numbers.
+  struct Camera {
+    std::string fields;
+    bool ok;
+  };
+  const Camera cameras[] = {{"width 8 height 4096 fieldOfView 3", true},
+                            {"width 4096 height 8 fieldOfView 1e-9", true},
+                            {"width 7", false},
+                            {"height 4097", false},
+                            {"fieldOfView 3.0000001", false},
+                            {"fieldOfView 0", false}};
+  struct Lidar {
+    std::string fields;
+    bool ok;
+  };
+  const Lidar lidars[] = {
+      {"horizontalResolution 1 fieldOfView 6.283185307179586 minRange 0 maxRange 1e-9", true},
+      {"horizontalResolution 2 fieldOfView 1e-9 minRange 0.1234561 maxRange 0.1234562", true},
+      {"horizontalResolution 100000 numberOfLayers 100 fieldOfView 4.18879", true},
+      {"horizontalResolution 3 fieldOfView 3.2 minRange 5 maxRange 1e300", true},
+      {"horizontalResolution 100001", false},
+      {"horizontalResolution 1000 numberOfLayers 10001", false},
+      {"fieldOfView 6.3", false},
+      {"minRange -1", false},
+      {"minRange 2 maxRange 2", false},
+  };
+  int loaded = 0;
+  for (const Camera& c : cameras)
+    for (const Lidar& l : lidars) {
+      const std::string robot =
+          "Robot { children [ Camera { " + c.fields + " } Lidar { " + l.fields + " } ] }\n";
+      SCOPED_TRACE(robot);
+      if (!(c.ok && l.ok)) {
+        EXPECT_THROW(import(robot), InputError);
+        continue;
+      }
+      const WebotsImport in = import(robot);
+      const Scenario s =
+          loadScenarioText(webotsScenarioYaml(in, "e", "e.wbt"), "e.yaml").configs[0];
+      EXPECT_EQ(s.robot.camera.width_px, in.robot_devices.camera->width_px);
+      EXPECT_EQ(s.robot.camera.hfov_rad, in.robot_devices.camera->field_of_view_rad);
+      EXPECT_EQ(s.robot.lidar.rays, in.robot_devices.lidar->horizontal_resolution);
+      EXPECT_EQ(s.robot.lidar.fov_rad, in.robot_devices.lidar->field_of_view_rad);
+      EXPECT_EQ(s.robot.lidar.range_min_m, in.robot_devices.lidar->min_range_m);
+      EXPECT_EQ(s.robot.lidar.range_max_m, in.robot_devices.lidar->max_range_m);
+      EXPECT_LE(s.robot.lidar.mask_first, s.robot.lidar.mask_last);
+      EXPECT_LT(s.robot.lidar.mask_last, s.robot.lidar.rays);
+      ++loaded;
+    }
+  EXPECT_EQ(loaded, 8);  // two cameras x four lidars
+}
+
 }  // namespace
 }  // namespace ab
