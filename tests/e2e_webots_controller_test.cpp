@@ -143,6 +143,10 @@ TEST_F(WebotsE2e, AWebotsProjectRunsTheControllerItsWorldNames) {
   // The controller ran in its own folder and read the robot's customData from the world.
   const std::string log = readFile(logs / "c0_e0.log");
   EXPECT_NE(log.find("custom data: shop test"), std::string::npos) << log;
+  // Its devices are the world's: the camera and display of its cameraSlot, the Hokuyo.
+  EXPECT_NE(log.find("camera 240 135 2.0 True"), std::string::npos) << log;
+  EXPECT_NE(log.find("display 360 360"), std::string::npos) << log;
+  EXPECT_NE(log.find("lidar 667 4.1888 5.6"), std::string::npos) << log;
 }
 
 TEST_F(WebotsE2e, KeptLogsHoldTheOutputAndTheDisplay) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "core/batch/file_io.hpp"
@@ -68,6 +69,28 @@ WorldRun prepareWorldRun(const std::string& world_path) {
     run.robot.push_back({"program.params.robot_name", nlohmann::json(imported.robot_name).dump()});
   run.robot.push_back(
       {"program.params.custom_data", nlohmann::json(imported.robot_custom_data).dump()});
+  // The devices as the robot node names them; one it does not carry is absent.
+  const WebotsRobotDevices& d = imported.robot_devices;
+  const auto device = [&run](const char* key, const std::optional<std::string>& name) {
+    run.robot.push_back({std::string("program.params.") + key + "_name",
+                         nlohmann::json(name.value_or("none")).dump()});
+  };
+  const auto nameOf = [](const auto& found) -> std::optional<std::string> {
+    if (!found) return std::nullopt;
+    return found->name;
+  };
+  device("camera", nameOf(d.camera));
+  device("lidar", nameOf(d.lidar));
+  device("compass", nameOf(d.compass));
+  device("gps", nameOf(d.gps));
+  device("display", nameOf(d.display));
+  if (d.display) {
+    run.robot.push_back({"program.params.display_width_px", std::to_string(d.display->width_px)});
+    run.robot.push_back({"program.params.display_height_px", std::to_string(d.display->height_px)});
+  }
+  if (d.camera)
+    run.robot.push_back(
+        {"program.params.camera_recognition", d.camera->has_recognition ? "1" : "0"});
   return run;
 }
 

@@ -78,7 +78,11 @@ std::size_t RobotDevices::layOut(std::uint64_t first_offset) {
   return static_cast<std::size_t>(at - first_offset);
 }
 
-RobotDevices tiagoDevices(const RobotKnowledge& knowledge) {
+RobotDevices tiagoDevices(const RobotKnowledge& knowledge, const DeviceChoices& choices) {
+  const auto name = [](const std::string& chosen, const char* tiago) {
+    return chosen.empty() ? std::string(tiago) : chosen;
+  };
+  const auto present = [](const std::string& chosen) { return chosen != "none"; };
   RobotDevices r;
   r.basic_time_step_ms = knowledge.control_step_s * 1000.0;
   const ArmModel arm = tiagoSteelArm();
@@ -97,8 +101,8 @@ RobotDevices tiagoDevices(const RobotKnowledge& knowledge) {
     r.addJoint(finger, true, 0.0, arm.finger_max_m, arm.finger_speed_m_s, -1.0, 16.0);
 
   const LidarGeometry& lidar = knowledge.robot.lidar;
-  if (lidar.present) {
-    abwb_device d = named(kLidarName, ABWB_LIDAR);
+  if (lidar.present && present(choices.lidar)) {
+    abwb_device d = named(name(choices.lidar, kLidarName), ABWB_LIDAR);
     d.horizontal_resolution = lidar.rays;
     d.number_of_layers = 1;
     d.fov = lidar.fov_rad;
@@ -109,20 +113,22 @@ RobotDevices tiagoDevices(const RobotKnowledge& knowledge) {
     r.add(d);
   }
   const CameraParams& camera = knowledge.robot.camera;
-  if (camera.enabled) {
-    abwb_device d = named("camera", ABWB_CAMERA);
+  if (camera.enabled && present(choices.camera)) {
+    abwb_device d = named(name(choices.camera, "camera"), ABWB_CAMERA);
     d.width = camera.width_px;
     d.height = camera.height_px;
     d.camera_fov = camera.hfov_rad;
-    d.has_recognition = 1;  // the reference world's camera carries a Recognition node
+    d.has_recognition = choices.camera_recognition ? 1 : 0;
     r.add(d);
   }
-  abwb_device display = named("display", ABWB_DISPLAY);
-  display.width = 360;  // the reference world's map display
-  display.height = 360;
-  r.add(display);
-  r.add(named("compass", ABWB_COMPASS));
-  r.add(named("gps", ABWB_GPS));
+  if (present(choices.display)) {
+    abwb_device display = named(name(choices.display, "display"), ABWB_DISPLAY);
+    display.width = choices.display_width_px;
+    display.height = choices.display_height_px;
+    r.add(display);
+  }
+  if (present(choices.compass)) r.add(named(name(choices.compass, "compass"), ABWB_COMPASS));
+  if (present(choices.gps)) r.add(named(name(choices.gps, "gps"), ABWB_GPS));
   return r;
 }
 

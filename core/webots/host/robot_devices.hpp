@@ -31,9 +31,20 @@ struct RobotDevices {
   std::size_t layOut(std::uint64_t first_offset);
 };
 
+// What a world's robot node says of the devices beyond the joints: their names ("" keeps the
+// TIAGo's, "none": the robot has no such device), the display's size and whether the camera
+// recognises objects.
+struct DeviceChoices {
+  std::string camera, display, lidar, compass, gps;
+  int display_width_px = 360;  // the reference world's map display
+  int display_height_px = 360;
+  bool camera_recognition = true;  // the reference world's camera has a Recognition node
+};
+
 // The store's TIAGo as its software believes it to be: the lidar and camera of `knowledge`,
-// the joints of the TIAGo Steel model. `control_step_s` is the basic time step.
-RobotDevices tiagoDevices(const RobotKnowledge& knowledge);
+// the joints of the TIAGo Steel model, the other devices as `choices` says. The basic time
+// step is the control step.
+RobotDevices tiagoDevices(const RobotKnowledge& knowledge, const DeviceChoices& choices = {});
 
 // Names of the devices Webots' TIAGo joints drive, in the arm's joint order.
 inline constexpr const char* kArmJointNames[] = {

@@ -2,6 +2,8 @@
 #include "core/webots/host/webots_component.hpp"
 
 #include <memory>
+#include <string>
+#include <vector>
 #include <stdexcept>
 
 #include "core/webots/host/controller_runtime.hpp"
@@ -20,13 +22,24 @@ void addWebotsProgram(ProgramTable& programs) {
   name.text = true;
   ParamSpec custom{"custom_data", "", 0, 0, 0, "the robot's customData as the controller starts"};
   custom.text = true;
+  std::vector<ParamSpec> specs{controller, args, name, custom};
+  for (const char* device : {"camera", "display", "lidar", "compass", "gps"}) {
+    ParamSpec s{std::string(device) + "_name", "", 0, 0, 0,
+                std::string("the ") + device + "'s device name (\"\": the TIAGo's; none: no " +
+                    device + ")"};
+    s.text = true;
+    specs.push_back(s);
+  }
+  specs.push_back({"display_width_px", "px", 360, 1, 4096, "the display's width"});
+  specs.push_back({"display_height_px", "px", 360, 1, 4096, "the display's height"});
+  specs.push_back({"camera_recognition", "", 1, 0, 1, "the camera has a Recognition node"});
+  specs.push_back({"step_wall_limit_s", "s", 60.0, 0.001, 1e9,
+                   "wall time the controller may take between two steps before it is killed"});
   programs.add(
       {"webots",
        "a Webots controller (Python, C or C++) run unchanged, one process per episode, "
        "stepped in lockstep over Webots' controller API",
-       {controller, args, name, custom,
-        {"step_wall_limit_s", "s", 60.0, 0.001, 1e9,
-         "wall time the controller may take between two steps before it is killed"}},
+       specs,
        [](const ProgramContext& k) -> std::unique_ptr<RobotProgram> {
          ControllerLaunch launch;
          launch.file = k.params.text("controller");
@@ -37,7 +50,16 @@ void addWebotsProgram(ProgramTable& programs) {
          options.step_wall_limit_s = k.params.get("step_wall_limit_s");
          options.log_dir = k.log_dir;
          options.log_name = k.episode_label;
-         RobotDevices devices = tiagoDevices(k.knowledge);
+         DeviceChoices choices;
+         choices.camera = k.params.text("camera_name");
+         choices.display = k.params.text("display_name");
+         choices.lidar = k.params.text("lidar_name");
+         choices.compass = k.params.text("compass_name");
+         choices.gps = k.params.text("gps_name");
+         choices.display_width_px = static_cast<int>(k.params.get("display_width_px"));
+         choices.display_height_px = static_cast<int>(k.params.get("display_height_px"));
+         choices.camera_recognition = k.params.get("camera_recognition") > 0.5;
+         RobotDevices devices = tiagoDevices(k.knowledge, choices);
          if (!k.params.text("robot_name").empty()) devices.name = k.params.text("robot_name");
          devices.custom_data = k.params.text("custom_data");
          return std::make_unique<WebotsProgram>(k.knowledge, std::move(devices),
