@@ -68,11 +68,11 @@ target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")
 
 # The Webots controller library (core/webots/controller) against a test-only fake episode
-# (webots_fake_episode.*): test controllers in C and C++ (tests/webots_controllers/) and, in
+# (webots_fake_episode.*): test controllers in C and C++ (tests/webots/controllers/) and, in
 # tests/python/test_webots_controller.py, Python through abwb_fake_episode.
-add_executable(abwb_test_c_controller webots_controllers/c_controller.c)
+add_executable(abwb_test_c_controller webots/controllers/c_controller.c)
 target_link_libraries(abwb_test_c_controller PRIVATE Controller)
-add_executable(abwb_test_cpp_controller webots_controllers/cpp_controller.cpp)
+add_executable(abwb_test_cpp_controller webots/controllers/cpp_controller.cpp)
 target_link_libraries(abwb_test_cpp_controller PRIVATE CppController)
 add_executable(abwb_fake_episode webots_fake_episode_main.cpp webots_fake_episode.cpp)
 target_include_directories(abwb_fake_episode PRIVATE ${PROJECT_SOURCE_DIR})

@@ -7,11 +7,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <string>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
 
 #include "core/batch/csv_reader.hpp"
 #include "tool_runner.hpp"
@@ -36,16 +35,14 @@ class WebotsE2e : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static fs::path out(const std::string& name) { return dir_ / name; }
-  static fs::path source(const std::string& relative) {
-    return fs::path(AB_SOURCE_DIR) / relative;
-  }
+  static fs::path source(const std::string& relative) { return fs::path(AB_SOURCE_DIR) / relative; }
   static inline fs::path dir_;
 };
 
 TEST_F(WebotsE2e, FaultsCostTheirOwnRowsAndSayWhatHappened) {
   const fs::path csv = out("faults.csv");
-  const auto r = runTool("run " + source("tests/webots/faults.yaml").string() + " -j 2 -o " +
-                         csv.string());
+  const auto r =
+      runTool("run " + source("tests/webots/faults.yaml").string() + " -j 2 -o " + csv.string());
   ASSERT_EQ(r.code, 3) << r.out;
   const ab::CsvTable table = ab::readCsvFile(csv.string());
   ASSERT_EQ(table.rows.size(), 14u) << r.out;
@@ -86,8 +83,8 @@ TEST_F(WebotsE2e, FaultRowsAreTheSameForAnyJobs) {
 TEST_F(WebotsE2e, PythonExampleIsDeterministicForAnyJobs) {
   const std::string controller =
       source("examples/webots/turn_then_drive/turn_then_drive.py").string();
-  const std::string common = "run reference-waypoints -n 4 --set sim.max_time_s=60 --controller " +
-                             controller;
+  const std::string common =
+      "run reference-waypoints -n 4 --set sim.max_time_s=60 --controller " + controller;
   const fs::path one = out("example_j1.csv");
   const fs::path two = out("example_j2.csv");
   const auto a = runTool(common + " -j 1 -o " + one.string());
@@ -126,9 +123,9 @@ TEST_F(WebotsE2e, CAndCppExamplesAreDeterministicForAnyJobs) {
 TEST_F(WebotsE2e, AWebotsProjectRunsTheControllerItsWorldNames) {
   const fs::path csv = out("project.csv");
   const fs::path logs = out("project-logs");
-  const auto r = runTool("run " + source("tests/webots/project/worlds/shop.wbt").string() +
-                         " -n 2 --set sim.max_time_s=5 --keep-logs " + logs.string() + " -o " +
-                         csv.string());
+  const auto r =
+      runTool("run " + source("tests/webots/project/worlds/shop.wbt").string() +
+              " -n 2 --set sim.max_time_s=5 --keep-logs " + logs.string() + " -o " + csv.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const ab::CsvTable table = ab::readCsvFile(csv.string());
   ASSERT_EQ(table.rows.size(), 2u);

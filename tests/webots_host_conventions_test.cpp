@@ -114,7 +114,7 @@ TEST(WebotsHostConventions, ReadingsAndCommandsFollowWebots) {
   EXPECT_NEAR(last.wheels.left_rad_s, 10.1523, 1e-9);
   ASSERT_TRUE(arm.has_value());
   EXPECT_NEAR(arm->joints[1], 2.68, 1e-12);
-  ASSERT_TRUE(arm->joint_speed.has_value());  // Webots' motors: each joint on its own
+  ASSERT_TRUE(arm->joint_speed.has_value());         // Webots' motors: each joint on its own
   EXPECT_NEAR((*arm->joint_speed)[1], 1.95, 1e-12);  // the speed set defaults to the maximum
 }
 

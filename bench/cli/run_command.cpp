@@ -16,9 +16,9 @@
 #include "bench/cli/commands.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
 #include "bench/cli/python_plugins.hpp"
-#include "bench/cli/webots_run.hpp"
 #include "bench/cli/run_summary.hpp"
 #include "bench/cli/scenario_name.hpp"
+#include "bench/cli/webots_run.hpp"
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/csv_reader.hpp"
 #include "core/batch/determinism_check.hpp"
@@ -131,13 +131,14 @@ int runCommand(const RunArgs& args, const Context& context) {
   enablePythonPlugins(registry);
   for (const std::string& path : args.plugins) registry.load(path);
   registry.bind(load);
-  const std::string scenario = world ? args.scenario : resolveScenario(args.scenario, scenarioDir());
+  const std::string scenario =
+      world ? args.scenario : resolveScenario(args.scenario, scenarioDir());
   if (!scenario.empty() && !world) {
     // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
     (void)readTextFile(scenario);
   }
-  ScenarioSet set = world ? loadScenarioText(world_run.yaml, scenario, load)
-                          : loadScenario(scenario, load);
+  ScenarioSet set =
+      world ? loadScenarioText(world_run.yaml, scenario, load) : loadScenario(scenario, load);
   // Every controller file is read now: a missing one is bad input before any episode runs.
   const std::vector<LoadedPlugin> controllers = recordedControllers(set);
   if (!args.keep_logs.empty()) {
@@ -239,9 +240,9 @@ int runCommand(const RunArgs& args, const Context& context) {
   manifest.plugins = registry.loaded();
   manifest.controllers = controllers;
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
-  writeFileAtomically(timingPath(args.output),
-                      timingText(withCpuTimes(
-                          {wall_s, result.rows.size(), totalSimTime(result.rows), 0.0, 0.0})));
+  writeFileAtomically(
+      timingPath(args.output),
+      timingText(withCpuTimes({wall_s, result.rows.size(), totalSimTime(result.rows), 0.0, 0.0})));
   // Last: until the CSV and manifest are in place, the journal can still finish the run.
   journal.reset();
   std::filesystem::remove(journal_path);

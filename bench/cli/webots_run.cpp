@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/batch/file_io.hpp"
 #include "core/robot/input_error.hpp"
@@ -32,9 +32,7 @@ std::vector<Override> controllerOverrides(const std::string& file,
   return out;
 }
 
-bool isWebotsWorld(const std::string& path) {
-  return fs::path(path).extension() == ".wbt";
-}
+bool isWebotsWorld(const std::string& path) { return fs::path(path).extension() == ".wbt"; }
 
 WorldRun prepareWorldRun(const std::string& world_path) {
   const std::string text = readTextFile(world_path);

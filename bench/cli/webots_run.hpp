@@ -20,7 +20,7 @@ std::vector<Override> controllerOverrides(const std::string& file,
 // Webots finds it (PROJECT/controllers/NAME/NAME.py, or an executable NAME there).
 struct WorldRun {
   std::string yaml;
-  std::string controller;  // absolute path
+  std::string controller;       // absolute path
   std::vector<Override> robot;  // the robot node's name and customData for the program
 };
 

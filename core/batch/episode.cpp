@@ -215,7 +215,8 @@ class EpisodeLoop {
     const StampedPose2 odom{t, report_.odometry_pose ? true_start.compose(*report_.odometry_pose)
                                                      : Pose2{kNaN, kNaN, kNaN}};
     if (report_.odometry_pose) {
-      if (run.odometry_from == RunTrajectories::kNeverReported) run.odometry_from = run.truth.size();
+      if (run.odometry_from == RunTrajectories::kNeverReported)
+        run.odometry_from = run.truth.size();
     } else if (run.odometry_from != RunTrajectories::kNeverReported) {
       run.odometry_reported = false;  // it stopped telling its pose
     }

@@ -2,11 +2,10 @@
 // the metric columns, with the pure functions of core/score.
 #pragma once
 
+#include <Eigen/Core>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/geom/pose2.hpp"
 #include "core/scenario/scenario.hpp"
@@ -14,11 +13,11 @@
 namespace ab {
 
 struct RunTrajectories {
-  std::vector<Eigen::Vector2d> route_world; // commanded polyline, world frame
-  std::vector<StampedPose2> truth;          // at control steps
-  std::vector<StampedPose2> odometry_world; // same instants, via the run's true start
-  Pose2 odometry_end;                       // run's own odometry frame
-  Pose2 truth_end;                          // true end seen from the run's true start
+  std::vector<Eigen::Vector2d> route_world;  // commanded polyline, world frame
+  std::vector<StampedPose2> truth;           // at control steps
+  std::vector<StampedPose2> odometry_world;  // same instants, via the run's true start
+  Pose2 odometry_end;                        // run's own odometry frame
+  Pose2 truth_end;                           // true end seen from the run's true start
   // The program reported its odometry pose at every step from step `odometry_from` on (a
   // controller may start telling its pose a few steps in); else, or when it never did, drift,
   // ATE, RPE and UMBmark leave this run out. They are scored from that step on.

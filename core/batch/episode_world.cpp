@@ -156,8 +156,7 @@ const std::vector<RecognizedObject>* EpisodeWorld::recognition() {
   recognized_fresh_ = true;
   recognized_.clear();
   // The optical frame (x right, y down, z ahead) turned into Webots' camera frame.
-  const Eigen::Isometry3d world_to_camera =
-      cameraInWorld(base_.truth().pose, head_).inverse();
+  const Eigen::Isometry3d world_to_camera = cameraInWorld(base_.truth().pose, head_).inverse();
   for (const BlockView& v : frame_truth_) {
     const Block& b = store_.blocks[static_cast<std::size_t>(v.block)];
     const Eigen::Vector3d c =

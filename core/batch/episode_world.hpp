@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "core/arm/arm_model.hpp"
-#include "core/sim/arm_sim.hpp"
 #include "core/camera/head_camera.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/sensor_port.hpp"
 #include "core/rng/rng.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/sim/arm_sim.hpp"
 #include "core/sim/sim_world.hpp"
 
 namespace ab {

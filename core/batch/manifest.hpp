@@ -52,7 +52,7 @@ std::string manifestBatchKey(const std::string& manifest_text);
 struct RunTiming {
   double wall_s = 0.0;  // whole batch, wall clock
   std::size_t episodes = 0;
-  double sim_s = 0.0;  // sum of the rows' sim_time_s
+  double sim_s = 0.0;           // sum of the rows' sim_time_s
   double cpu_s = 0.0;           // the tool's own CPU time (user + system)
   double children_cpu_s = 0.0;  // its ended child processes' CPU time
 };

@@ -38,15 +38,15 @@ struct GpsReading {
 // One object a camera's recognition reports (Webots' Recognition node, which reads the objects
 // in the camera's view from the simulator as Webots' does): the target blocks in the frame.
 struct RecognizedObject {
-  int id = 0;                       // stable per object within an episode
-  double position_m[3] = {0, 0, 0}; // centre in the camera frame: x forward, y left, z up
-  double size_m[2] = {0, 0};        // width, height
-  double u_px = 0.0;                // centre on the image (pixel centres at +0.5)
+  int id = 0;                        // stable per object within an episode
+  double position_m[3] = {0, 0, 0};  // centre in the camera frame: x forward, y left, z up
+  double size_m[2] = {0, 0};         // width, height
+  double u_px = 0.0;                 // centre on the image (pixel centres at +0.5)
   double v_px = 0.0;
-  int width_px = 0;                 // its extent on the image
+  int width_px = 0;  // its extent on the image
   int height_px = 0;
-  double color[3] = {0, 0, 0};      // its recognition colour (RGB 0..1)
-  const char* model = "";           // what it is, e.g. "target block"
+  double color[3] = {0, 0, 0};  // its recognition colour (RGB 0..1)
+  const char* model = "";       // what it is, e.g. "target block"
 };
 
 // One lidar sweep. Ray i points at angle_min_rad + i * angle_increment_rad in the robot frame

@@ -66,8 +66,8 @@ std::pair<std::string, std::string> checkParams(const std::vector<ParamSpec>& sc
   };
   for (const auto& [name, value] : given.values())
     if (const ParamSpec* p = spec(name); p && p->text)
-      return {name, "expected text (a string or a list of strings), got the number " +
-                        number(value)};
+      return {name,
+              "expected text (a string or a list of strings), got the number " + number(value)};
   for (const auto& [name, values] : given.textValues()) {
     const ParamSpec* p = spec(name);
     if (!p) return checkParams(schema, {{name, 0.0}});  // the unknown-name message

@@ -19,8 +19,8 @@ struct OdometryParams {
   HeadingSource heading = HeadingSource::Encoders;
   // Believed; the reference project's MAX_SPEED_MS / MAX_SPEED = 0.0904.
   double wheel_radius_m = 0.0985;
-  double track_m = 0.4044;         // believed AXLE_LENGTH
-  double left_gain = 1.0;          // per-wheel distance corrections (UMBmark c_L, c_R)
+  double track_m = 0.4044;  // believed AXLE_LENGTH
+  double left_gain = 1.0;   // per-wheel distance corrections (UMBmark c_L, c_R)
   double right_gain = 1.0;
 };
 

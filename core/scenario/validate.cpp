@@ -114,8 +114,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
   // A named component of `table` with its parameters: the name must be registered and the
   // parameters must fit the component's own schema (then they are resolved with its defaults).
   const auto resolve = [&fail, &state](const auto& table, const std::string& kind,
-                               const std::string& name_key, const std::string& name,
-                               const std::string& params_key, ComponentParams& params) {
+                                       const std::string& name_key, const std::string& name,
+                                       const std::string& params_key, ComponentParams& params) {
     const auto* entry = table.find(name);
     if (!entry) fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names());
     const auto [param, problem] = checkParams(entry->params, params);
@@ -131,8 +131,8 @@ void resolveComponents(Scenario& s, const ParseState& state) {
       for (std::string& f : files)
         if (!f.empty() && std::filesystem::path(f).is_relative())
           f = std::filesystem::absolute(std::filesystem::path(at.file).parent_path() / f)
-                .lexically_normal()
-                .string();
+                  .lexically_normal()
+                  .string();
       params.setTexts(spec.name, std::move(files));
     }
   };

@@ -107,18 +107,18 @@ void ArmSim::step(double t_s, double dt_s, const Pose2& true_base) {
 
   // Tracking (Webots' motors): one step of the P controller, each joint capped at its speed.
   const JointVector q_start = q_;
-  const JointVector q_end =
-      tracking_ ? JointVector(q_ + (kWebotsPositionGain_1_s * (track_target_ - q_))
-                                       .cwiseMax(-track_speed_)
-                                       .cwiseMin(track_speed_) *
-                                   dt_s)
-                : traj_.sample(t_s + dt_s - traj_start_s_);
+  const JointVector q_end = tracking_
+                                ? JointVector(q_ + (kWebotsPositionGain_1_s * (track_target_ - q_))
+                                                           .cwiseMax(-track_speed_)
+                                                           .cwiseMin(track_speed_) *
+                                                       dt_s)
+                                : traj_.sample(t_s + dt_s - traj_start_s_);
   const double dq = (q_end - q_).cwiseAbs().maxCoeff();
   const int n = std::max(1, static_cast<int>(std::ceil(dq / physics_.collision_step_rad)));
   bool touched = false;
   for (int k = 1; k <= n; ++k) {
     const double t = t_s + dt_s * k / n;
-    const JointVector q = k == n    ? q_end
+    const JointVector q = k == n      ? q_end
                           : tracking_ ? JointVector(q_start + (q_end - q_start) * k / n)
                                       : traj_.sample(t - traj_start_s_);
     touched = touched || touching(q, base, near);

@@ -1,8 +1,8 @@
 // The built-in components, registered through the same tables a plugin uses; see
 // core/robot/components.hpp.
-#include "core/robot/components.hpp"
 #include "core/perception/blob_detector.hpp"
 #include "core/planning/builtin_planners.hpp"
+#include "core/robot/components.hpp"
 #include "core/stack/bearing_controller.hpp"
 #include "core/stack/builtin_missions.hpp"
 #include "core/stack/builtin_program.hpp"
@@ -15,11 +15,12 @@ namespace ab {
 Components componentsWithBuiltins() {
   Components c;
   addBuiltinMissions(c.missions);
-  c.programs.add({"builtin_stack",
-                  "the built-in robot software: odometry, lidar map and localiser, vision, "
-                  "planner, controller and grasp, as the mission and the other sections say",
-                  {},
-                  [](const ProgramContext& k) { return std::make_unique<BuiltinStackProgram>(k); }});
+  c.programs.add(
+      {"builtin_stack",
+       "the built-in robot software: odometry, lidar map and localiser, vision, "
+       "planner, controller and grasp, as the mission and the other sections say",
+       {},
+       [](const ProgramContext& k) { return std::make_unique<BuiltinStackProgram>(k); }});
   webots::addWebotsProgram(c.programs);
   c.controllers.add(
       {"bearing",
@@ -35,8 +36,11 @@ Components componentsWithBuiltins() {
                      }});
   addBuiltinPlanners(c.planners);
   addBuiltinDetectors(c.detectors);
-  c.localizers.add({"odometry", "the given start pose composed with the wheel odometry", {},
-                    [](const LocalizerContext& k) { return std::make_unique<OdometryLocalizer>(k); }});
+  c.localizers.add(
+      {"odometry",
+       "the given start pose composed with the wheel odometry",
+       {},
+       [](const LocalizerContext& k) { return std::make_unique<OdometryLocalizer>(k); }});
   c.localizers.add({"mcl",
                     "Monte Carlo localisation on the lidar, against the store plan it is given or "
                     "the map it builds (localization.map, localization.*)",

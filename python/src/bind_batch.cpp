@@ -125,7 +125,9 @@ void writeOutputs(const LoadedSet& s, const std::string& out, const std::vector<
   manifest.batch_key = batchKey(s.set, manifest.selection, buildId(manifest.build));
   manifest.plugins = s.plugins->loaded();
   writeFileAtomically(manifestPath(out), manifestText(manifest, s.set));
-  writeFileAtomically(timingPath(out), timingText(withCpuTimes({wall_s, rows.size(), totalSimTime(rows), 0.0, 0.0})));
+  writeFileAtomically(
+      timingPath(out),
+      timingText(withCpuTimes({wall_s, rows.size(), totalSimTime(rows), 0.0, 0.0})));
 }
 
 py::list metricList() {

@@ -12,7 +12,7 @@ import sys
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-CONTROLLER = ROOT / 'tests' / 'webots_controllers' / 'py_controller.py'
+CONTROLLER = ROOT / 'tests' / 'webots' / 'controllers' / 'py_controller.py'
 
 
 def _build() -> pathlib.Path:

@@ -4,6 +4,7 @@
 #include "core/webots/controller/client.hpp"
 
 #include <linux/futex.h>
+#include <sched.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
@@ -65,10 +66,18 @@ uint32_t load_acquire(const uint32_t* word) { return __atomic_load_n(word, __ATO
 
 void futex_wake(uint32_t* word) { syscall(SYS_futex, word, FUTEX_WAKE, 1, nullptr, nullptr, 0); }
 
+// Spinning helps only when the episode runs on another core: on one it only delays it.
+int spins_for_this_machine() {
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  return sched_getaffinity(0, sizeof cpus, &cpus) == 0 && CPU_COUNT(&cpus) < 2 ? 0
+                                                                               : spin_iterations;
+}
+
 // Waits for the episode to answer (server_seq no longer `seen`).
 void wait_for_episode(Client& c, uint32_t seen) {
   uint32_t* word = &c.region->server_seq;
-  for (int i = 0; i < spin_iterations; ++i) {
+  for (int i = 0; i < c.spins; ++i) {
     if (load_acquire(word) != seen) return;
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();
@@ -90,6 +99,7 @@ Client& client() {
   if (instance.region == nullptr) {
     instance.region = map_region();
     instance.parent_pid = static_cast<int>(getppid());
+    instance.spins = spins_for_this_machine();
     instance.caches.resize(static_cast<size_t>(instance.region->device_count));
   }
   return instance;

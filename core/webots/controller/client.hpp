@@ -35,6 +35,7 @@ struct DeviceCache {
 struct Client {
   abwb_region* region = nullptr;
   int parent_pid = 0;
+  int spins = 0;  // pauses before sleeping on the futex (none when the process has one core)
   bool ended = false;
   std::vector<DeviceCache> caches;
 };

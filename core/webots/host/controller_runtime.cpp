@@ -17,9 +17,11 @@ ControllerLaunch withRuntime(ControllerLaunch launch) {
   std::vector<std::pair<fs::path, fs::path>> places;  // {library folder, package folder}
   if (!ec) {
     const fs::path prefix = exe.parent_path().parent_path();
-    places.emplace_back(prefix / AB_INSTALL_LIBDIR, prefix / AB_INSTALL_LIBDIR / "aislebench/python");
+    places.emplace_back(prefix / AB_INSTALL_LIBDIR,
+                        prefix / AB_INSTALL_LIBDIR / "aislebench/python");
   }
-  places.emplace_back(fs::path(AB_WEBOTS_BUILD_DIR) / "lib", fs::path(AB_WEBOTS_BUILD_DIR) / "python");
+  places.emplace_back(fs::path(AB_WEBOTS_BUILD_DIR) / "lib",
+                      fs::path(AB_WEBOTS_BUILD_DIR) / "python");
   for (const auto& [lib, package] : places) {
     if (fs::exists(lib / "libController.so") && fs::exists(package / "controller")) {
       launch.library = (lib / "libController.so").string();

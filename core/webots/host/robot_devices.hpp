@@ -47,9 +47,9 @@ struct DeviceChoices {
 RobotDevices tiagoDevices(const RobotKnowledge& knowledge, const DeviceChoices& choices = {});
 
 // Names of the devices Webots' TIAGo joints drive, in the arm's joint order.
-inline constexpr const char* kArmJointNames[] = {
-    "torso_lift_joint", "arm_1_joint", "arm_2_joint", "arm_3_joint",
-    "arm_4_joint",      "arm_5_joint", "arm_6_joint", "arm_7_joint"};
+inline constexpr const char* kArmJointNames[] = {"torso_lift_joint", "arm_1_joint", "arm_2_joint",
+                                                 "arm_3_joint",      "arm_4_joint", "arm_5_joint",
+                                                 "arm_6_joint",      "arm_7_joint"};
 inline constexpr const char* kLidarName = "Hokuyo URG-04LX-UG01";
 
 }  // namespace ab::webots

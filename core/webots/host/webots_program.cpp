@@ -8,12 +8,11 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <sstream>
-#include <thread>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <thread>
 
 namespace ab::webots {
 namespace {
@@ -167,8 +166,8 @@ bool WebotsProgram::awaitRequest() {
   }
   const abwb_region& h = region_.header();
   if (h.request == ABWB_REQUEST_FAIL) {
-    end("controller '" + controllerName() + "': " +
-        std::string(h.message, strnlen(h.message, sizeof h.message)));
+    end("controller '" + controllerName() +
+        "': " + std::string(h.message, strnlen(h.message, sizeof h.message)));
     process_->kill();
     return false;
   }
@@ -187,7 +186,8 @@ void WebotsProgram::readCommands(SensorPort& sensors, double t_s) {
     const abwb_device& d = devices_.devices[i];
     DeviceState& s = state_[i];
     const int period = std::max(0, h.commands[i].sampling_period_ms);
-    const int recognition = d.has_recognition ? std::max(0, h.commands[i].recognition_period_ms) : 0;
+    const int recognition =
+        d.has_recognition ? std::max(0, h.commands[i].recognition_period_ms) : 0;
     if (d.type == ABWB_MOTOR || d.type == ABWB_DISPLAY ||
         (period == s.period_ms && recognition == s.recognition_ms))
       continue;
@@ -198,8 +198,8 @@ void WebotsProgram::readCommands(SensorPort& sensors, double t_s) {
     if (d.type == ABWB_LIDAR) sensors.enable(Sensor::Lidar, period / 1000.0);
     if (d.type == ABWB_CAMERA) {
       // The recognition sees what the camera renders: the camera runs for either.
-      const int either = period && recognition ? std::min(period, recognition)
-                                               : std::max(period, recognition);
+      const int either =
+          period && recognition ? std::min(period, recognition) : std::max(period, recognition);
       sensors.enable(Sensor::Camera, either / 1000.0);
     }
     if (d.type == ABWB_GPS && period > 0) sensors.enable(Sensor::Gps, basic_step_s_);
@@ -218,8 +218,8 @@ void WebotsProgram::sample(SensorPort& sensors, double t_s) {
     if (d.type == ABWB_LIDAR) {  // a sweep as the lidar completes one
       if (const LidarScan* scan = sensors.lidar()) {
         float* out = reinterpret_cast<float*>(region_.at(d.data_offset));
-        const std::size_t n = std::min<std::size_t>(scan->ranges_m.size(),
-                                                    static_cast<std::size_t>(d.horizontal_resolution));
+        const std::size_t n = std::min<std::size_t>(
+            scan->ranges_m.size(), static_cast<std::size_t>(d.horizontal_resolution));
         // Webots orders a scan from left to right: the last ray of ours (counter-clockwise) first.
         for (std::size_t k = 0; k < n; ++k)
           out[k] = static_cast<float>(scan->ranges_m[scan->ranges_m.size() - 1 - k]);
@@ -271,16 +271,16 @@ void WebotsProgram::sample(SensorPort& sensors, double t_s) {
         r.values[0] = head_tilt_rad_;
       } else {
         if (!arm) arm = sensors.arm();
-        r.values[0] = name.find("finger") != std::string::npos ? arm->finger_m
+        r.values[0] = name.find("finger") != std::string::npos             ? arm->finger_m
                       : isArmJoint(name.substr(0, name.size() - 7), joint) ? arm->joints[joint]
-                                                                            : kNaN;
+                                                                           : kNaN;
       }
     }
   }
 }
 
-void WebotsProgram::writeRecognized(const std::vector<RecognizedObject>* seen,
-                                    std::uint8_t* at, abwb_reading& reading) {
+void WebotsProgram::writeRecognized(const std::vector<RecognizedObject>* seen, std::uint8_t* at,
+                                    abwb_reading& reading) {
   auto* objects = reinterpret_cast<abwb_recognized*>(at);
   const std::size_t n = seen ? std::min<std::size_t>(seen->size(), ABWB_MAX_RECOGNIZED) : 0;
   for (std::size_t k = 0; k < n; ++k) {

@@ -39,10 +39,10 @@ class WebotsProgram final : public RobotProgram {
 
  private:
   struct DeviceState {
-    double next_due_s = 0.0;  // a sensor's next sample
-    int period_ms = 0;        // as last seen in the channel
-    int recognition_ms = 0;   // a camera's recognition period, as last seen
-    double sent_target = 0.0; // a motor's last target handed on
+    double next_due_s = 0.0;   // a sensor's next sample
+    int period_ms = 0;         // as last seen in the channel
+    int recognition_ms = 0;    // a camera's recognition period, as last seen
+    double sent_target = 0.0;  // a motor's last target handed on
   };
 
   bool awaitRequest();

@@ -6,7 +6,6 @@
  * compass). It ends when the route is done. The same file builds and runs in Webots. */
 #include <math.h>
 #include <stdio.h>
-
 #include <webots/compass.h>
 #include <webots/gps.h>
 #include <webots/motor.h>
@@ -17,8 +16,8 @@
 #define MAX_SPEED_MS 0.633 /* m/s */
 #define AXLE_LENGTH 0.4044 /* m */
 
-static const double kWaypoints[][2] = {{0, 2.4},      {1.1481, 2.5427}, {6.6089, 2.6320},
-                                       {7.3597, 2.5050}, {7.34, 1.8},   {5.6903, 1.0026},
+static const double kWaypoints[][2] = {{0, 2.4},         {1.1481, 2.5427}, {6.6089, 2.6320},
+                                       {7.3597, 2.5050}, {7.34, 1.8},      {5.6903, 1.0026},
                                        {2.5921, 0.9735}, {2.4312, 0.9475}, {0, 1.10}};
 
 static double wrap(double a) { return atan2(sin(a), cos(a)); }

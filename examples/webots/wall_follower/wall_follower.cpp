@@ -3,13 +3,12 @@
 // aisle with the Hokuyo lidar, keeping 0.9 m from them, slowing for what is ahead and turning
 // away when it is blocked. It reports no pose (its row's drift columns stay empty) and runs
 // until the episode ends. The same file builds and runs in Webots.
-#include <webots/Lidar.hpp>
-#include <webots/Motor.hpp>
-#include <webots/Robot.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <webots/Lidar.hpp>
+#include <webots/Motor.hpp>
+#include <webots/Robot.hpp>
 
 int main() {
   webots::Robot robot;
