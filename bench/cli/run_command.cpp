@@ -1,6 +1,8 @@
 // `aislebench run`: loads the scenario, runs its episodes on the worker pool and writes the
 // result CSV, its manifest, the timing file and (with --trace) per-episode trajectories. Rows go
 // to the journal OUT.csv.journal as they finish, so --resume continues a killed or stopped run.
+// With user code loaded the episodes run in isolated worker processes (core/batch/worker_pool):
+// the same command, started again with the hidden --isolated-worker option, serves them.
 #include <charconv>
 #include <chrono>
 #include <csignal>
@@ -23,6 +25,8 @@
 #include "core/batch/determinism_check.hpp"
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
+#include "core/batch/isolation_defaults.hpp"
+#include "core/batch/labelled_components.hpp"
 #include "core/batch/manifest.hpp"
 #include "core/batch/plugin_registry.hpp"
 #include "core/batch/progress.hpp"
@@ -31,6 +35,8 @@
 #include "core/batch/signal_test_hook.hpp"
 #include "core/batch/stop_signals.hpp"
 #include "core/batch/trace_writer.hpp"
+#include "core/batch/worker_pool.hpp"
+#include "core/batch/worker_process.hpp"
 #include "core/robot/input_error.hpp"
 #include "core/scenario/load.hpp"
 
@@ -51,13 +57,40 @@ struct RunArgs {
   int episode = 0;
   bool resume = false;
   bool check_determinism = false;
+  bool isolate = false;
+  bool no_isolate = false;
+  double episode_wall_limit_s = 0.0;
+  std::uint64_t worker_memory_mib = 0;
+  std::string isolated_worker;  // hidden: this process is a worker of an isolated batch
   // Which options were given (CLI11 fills the values only then).
   CLI::Option* episodes_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
   CLI::Option* jobs_opt = nullptr;
   CLI::Option* shard_opt = nullptr;
   CLI::Option* episode_opt = nullptr;
+  CLI::Option* wall_limit_opt = nullptr;
+  CLI::Option* worker_memory_opt = nullptr;
 };
+
+// Whether the episodes run in isolated workers unless --isolate/--no-isolate says: whenever
+// user code is loaded (a plugin library or a .py file), which can crash, hang or exhaust memory.
+bool userCodeLoaded(const PluginRegistry& registry) { return !registry.loaded().empty(); }
+
+// The worker's command line: this one with the hidden option right after "run" (so no option
+// that takes the rest of the line can swallow it); the pool fills in {setup}.
+std::vector<std::string> workerArgv(const std::vector<std::string>& command_line) {
+  std::vector<std::string> argv;
+  bool inserted = false;
+  for (const std::string& arg : command_line) {
+    argv.push_back(arg);
+    if (!inserted && arg == "run" && argv.size() > 1) {
+      argv.push_back("--isolated-worker");
+      argv.push_back("{setup}");
+      inserted = true;
+    }
+  }
+  return argv;
+}
 
 std::uint64_t parseSeed(const std::string& text) {
   std::uint64_t value = 0;
@@ -102,6 +135,9 @@ int resumeFinished(const RunArgs& args, const std::string& key) {
 }
 
 int runCommand(const RunArgs& args, const Context& context) {
+  // A worker ties itself to the parent and sets its limits before any user code is loaded.
+  std::optional<WorkerProcess> worker;
+  if (!args.isolated_worker.empty()) worker.emplace(parseWorkerSetup(args.isolated_worker));
   LoadOptions load;
   for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   if (*args.seed_opt) load.seed = parseSeed(args.seed);
@@ -118,10 +154,25 @@ int runCommand(const RunArgs& args, const Context& context) {
     (void)readTextFile(scenario);
   }
   const ScenarioSet set = loadScenario(scenario, load);
+  if (worker) {
+    labelUserComponents(registry.mutableComponents(), worker->crumbs());
+    TraceSink traces;
+    if (!args.trace_dir.empty())
+      traces = [&args](const EpisodeRow& row, const EpisodeTrace& t) {
+        writeEpisodeTrace(args.trace_dir, row.config, row.episode, t);
+      };
+    return worker->serve(set, runEpisode, traces, true);
+  }
+  if (args.isolate && !args.ompl_log.empty())
+    throw InputError("--ompl-log", 0, "",
+                     "cannot be combined with --isolate (the plans stay in "
+                     "the workers); use --no-isolate");
+  const bool isolated =
+      args.isolate || (!args.no_isolate && args.ompl_log.empty() && userCodeLoaded(registry));
 
   BatchOptions options;
   options.jobs = *args.jobs_opt ? args.jobs : 0;
-  if (!*args.jobs_opt && loadsPythonPlugins(registry)) {
+  if (!*args.jobs_opt && !isolated && loadsPythonPlugins(registry)) {
     // One interpreter: its calls take turns under the GIL, and two threads taking turns cost
     // more than they gain, so the default is one worker.
     options.jobs = 1;
@@ -178,6 +229,20 @@ int runCommand(const RunArgs& args, const Context& context) {
   ProgressMeter meter(total, ProgressMeter::stderrIsTerminal());
   options.progress = [&meter](std::size_t done, std::size_t) { meter.update(done); };
 
+  IsolationOptions isolation;
+  if (isolated) {
+    isolation.worker_argv = workerArgv(context.command_line);
+    const int workers = options.jobs == 0 ? defaultJobs() : options.jobs;
+    isolation.memory_limit_bytes =
+        *args.worker_memory_opt ? args.worker_memory_mib << 20 : defaultWorkerMemoryBytes(workers);
+    for (const Scenario& config : set.configs)
+      isolation.wall_limit_s.push_back(*args.wall_limit_opt ? args.episode_wall_limit_s
+                                                            : defaultEpisodeWallLimit_s(config));
+  }
+  const auto runRows = [&](const BatchOptions& batch) {
+    return isolated ? runIsolatedBatch(set, batch, isolation) : runBatch(set, runEpisode, batch);
+  };
+
   // Wall clock for the timing file and progress only; it never reaches the CSV or manifest.
   const auto start = std::chrono::steady_clock::now();
   BatchResult result;
@@ -186,7 +251,7 @@ int runCommand(const RunArgs& args, const Context& context) {
     const StopOnSignals stop("Resume with: " + resumeCommand(context.command_line) + "\n");
     options.stop = &stop.flag();
     options.row_sink = withSignalTestHook(std::move(options.row_sink), stop.flag());
-    result = runBatch(set, runEpisode, options);
+    result = runRows(options);
     stop_signal = stop.signal();
   }
   const double wall_s =
@@ -224,7 +289,7 @@ int runCommand(const RunArgs& args, const Context& context) {
     again.selection = options.selection;
     again.require_finite = true;
     again.reverse = true;
-    const BatchResult second = runBatch(set, runEpisode, again);
+    const BatchResult second = runRows(again);
     if (const std::optional<RowDifference> d = firstDifference(set, result.rows, second.rows)) {
       std::cerr << "aislebench: --check-determinism: config " << d->config << " episode "
                 << d->episode << " differs in column " << d->column << " ('" << d->first
@@ -264,10 +329,13 @@ Command addRunCommand(CLI::App& app, const Context& context) {
                                    "Scenario seed (overrides the file); episode seeds derive "
                                    "from it")
                        ->type_name("UINT64");
-  args->jobs_opt = sub->add_option("-j,--jobs", args->jobs,
-                                   "Worker threads (default: the number of cores); results do "
-                                   "not depend on it")
-                       ->check(atLeast(1));
+  args->jobs_opt =
+      sub->add_option(
+             "-j,--jobs", args->jobs,
+             "Workers (threads, or processes when isolated; default: the number of cores); "
+             "results do "
+             "not depend on it")
+          ->check(atLeast(1));
   args->shard_opt = sub->add_option("--shard", args->shard,
                                     "Run only shard K of N (rows whose index % N == K-1); "
                                     "join shards with 'aislebench merge'")
@@ -298,6 +366,29 @@ Command addRunCommand(CLI::App& app, const Context& context) {
   sub->add_flag("--check-determinism", args->check_determinism,
                 "Run every episode a second time (other workers, reverse order) and exit 1 "
                 "naming the first episode and column that differ");
+  sub->add_flag("--isolate", args->isolate,
+                "Run the episodes in worker processes, so a crash, hang or memory overrun in "
+                "user code costs its episode an error row, not the batch (the default whenever "
+                "a plugin or a .py file is loaded)")
+      ->excludes(sub->add_flag("--no-isolate", args->no_isolate,
+                               "Run the episodes in this process's threads even with user code "
+                               "loaded"));
+  args->wall_limit_opt =
+      sub->add_option("--episode-wall-limit", args->episode_wall_limit_s,
+                      "Isolated runs: kill an episode's worker after this many wall-clock "
+                      "seconds, its row an error (default: 60 + sim.max_time_s, i.e. the "
+                      "mission at real time). Without isolation nothing can stop a running "
+                      "call, and no limit applies")
+          ->type_name("SECONDS")
+          ->check(CLI::PositiveNumber);
+  args->worker_memory_opt =
+      sub->add_option("--worker-memory", args->worker_memory_mib,
+                      "Isolated runs: the memory (heap and private mappings) one worker may "
+                      "allocate, in MiB; past it the episode is an error row (default: 80 % of "
+                      "physical memory shared among the workers, at least 512)")
+          ->type_name("MIB")
+          ->check(CLI::PositiveNumber);
+  sub->add_option("--isolated-worker", args->isolated_worker)->group("");
   sub->add_flag("--resume", args->resume,
                 "Continue an interrupted run of the same command from OUT.csv.journal: only "
                 "the missing rows run, and the CSV equals an uninterrupted run's");

@@ -67,19 +67,6 @@ class AnnotatedBody {
   const RunRow* run_;
 };
 
-EpisodeRow errorRow(const ScenarioSet& set, RowRef ref, std::string message) {
-  EpisodeRow row;
-  row.config = ref.config;
-  row.episode = ref.episode;
-  row.seed = deriveEpisodeSeed(set.configs[static_cast<std::size_t>(ref.config)].seed,
-                               static_cast<std::uint64_t>(ref.config),
-                               static_cast<std::uint64_t>(ref.episode));
-  row.status = EpisodeStatus::Error;
-  row.message = std::move(message);
-  row.metrics.assign(metricRegistry().size(), std::numeric_limits<double>::quiet_NaN());
-  return row;
-}
-
 // The first infinite metric, named, or "" when every metric is finite or NaN.
 std::string infiniteMetric(const EpisodeRow& row) {
   const auto registry = metricRegistry();
@@ -95,6 +82,19 @@ bool BatchResult::anyError() const {
   for (const EpisodeRow& row : rows)
     if (row.status == EpisodeStatus::Error) return true;
   return false;
+}
+
+EpisodeRow errorRow(const ScenarioSet& set, RowRef ref, std::string message) {
+  EpisodeRow row;
+  row.config = ref.config;
+  row.episode = ref.episode;
+  row.seed = deriveEpisodeSeed(set.configs[static_cast<std::size_t>(ref.config)].seed,
+                               static_cast<std::uint64_t>(ref.config),
+                               static_cast<std::uint64_t>(ref.episode));
+  row.status = EpisodeStatus::Error;
+  row.message = std::move(message);
+  row.metrics.assign(metricRegistry().size(), std::numeric_limits<double>::quiet_NaN());
+  return row;
 }
 
 int defaultJobs() { return std::max(1, tbb::info::default_concurrency()); }
@@ -131,16 +131,18 @@ EpisodeRow runRow(const ScenarioSet& set, RowRef ref, const EpisodeFn& episode,
   return row;
 }
 
-BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
-                     const BatchOptions& options) {
+PlannedRows planRows(const ScenarioSet& set, const BatchOptions& options) {
   if (options.jobs < 0)
     throw InputError("-j", 0, "", "jobs must be at least 1, got " + std::to_string(options.jobs));
-  const std::vector<RowRef> plan = selectRows(set, options.selection);
+  PlannedRows rows;
+  std::vector<RowRef>& plan = rows.plan;
+  plan = selectRows(set, options.selection);
   std::map<std::pair<int, int>, std::size_t> slot_of;
   for (std::size_t i = 0; i < plan.size(); ++i) slot_of[{plan[i].config, plan[i].episode}] = i;
 
   // Slots in plan order; a slot stays empty when `stop` skipped its row.
-  std::vector<std::optional<EpisodeRow>> slots(plan.size());
+  std::vector<std::optional<EpisodeRow>>& slots = rows.slots;
+  slots.resize(plan.size());
   for (const EpisodeRow& row : options.done_rows) {
     const auto it = slot_of.find({row.config, row.episode});
     const std::string name =
@@ -150,10 +152,18 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
     if (slots[it->second]) throw InputError("--resume", 0, "", "row " + name + " given twice");
     slots[it->second] = row;
   }
-  std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < plan.size(); ++i)
-    if (!slots[i]) todo.push_back(i);
-  if (options.reverse) std::reverse(todo.begin(), todo.end());
+    if (!slots[i]) rows.todo.push_back(i);
+  if (options.reverse) std::reverse(rows.todo.begin(), rows.todo.end());
+  return rows;
+}
+
+BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
+                     const BatchOptions& options) {
+  PlannedRows planned = planRows(set, options);
+  const std::vector<RowRef>& plan = planned.plan;
+  std::vector<std::optional<EpisodeRow>>& slots = planned.slots;
+  const std::vector<std::size_t>& todo = planned.todo;
 
   const int jobs = options.jobs == 0 ? defaultJobs() : options.jobs;
   std::atomic<std::size_t> done{plan.size() - todo.size()};

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/batch/episode.hpp"
@@ -71,6 +73,19 @@ int defaultJobs();
 EpisodeRow runRow(const ScenarioSet& set, RowRef ref, const EpisodeFn& episode,
                   const TraceSink& trace_sink, bool require_finite = false,
                   WorkerResources* resources = nullptr);
+
+// A status=error row for `ref` (its seed derived as the episode's would be, every metric NaN).
+EpisodeRow errorRow(const ScenarioSet& set, RowRef ref, std::string message);
+
+// The rows of a batch before it runs: the plan, one slot per planned row (done_rows already in
+// theirs) and the plan indices still to run, in start order (reversed with options.reverse).
+// Throws InputError as runBatch does.
+struct PlannedRows {
+  std::vector<RowRef> plan;
+  std::vector<std::optional<EpisodeRow>> slots;
+  std::vector<std::size_t> todo;
+};
+PlannedRows planRows(const ScenarioSet& set, const BatchOptions& options);
 
 // Runs the selected rows that done_rows lacks. Throws InputError for a bad selection, jobs < 0
 // or a done row outside the selection (or given twice).

@@ -1,0 +1,43 @@
+// The worker side of an isolated batch: a copy of the tool the pool started with the batch's
+// own arguments. It ties its life to the parent's, keeps its breadcrumbs, limits its memory,
+// then runs the episodes the parent sends, one at a time, and hands back each row.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/batch/batch_runner.hpp"
+#include "core/batch/breadcrumbs.hpp"
+
+namespace ab {
+
+// What the pool puts on the worker's command line (the hidden --isolated-worker value).
+struct WorkerSetup {
+  long parent_pid = 0;
+  std::uint64_t memory_limit_bytes = 0;  // 0 = no limit
+};
+std::string workerSetupText(const WorkerSetup& setup);
+// Throws InputError for a malformed value.
+WorkerSetup parseWorkerSetup(const std::string& text);
+
+class WorkerProcess {
+ public:
+  // First thing in the worker, before any user code is loaded: dies with the parent, maps the
+  // breadcrumbs, sets the memory limit and a new-handler that records an exhausted limit and
+  // exits with kWorkerOutOfMemoryExit.
+  explicit WorkerProcess(const WorkerSetup& setup);
+  WorkerProcess(const WorkerProcess&) = delete;
+  WorkerProcess& operator=(const WorkerProcess&) = delete;
+  ~WorkerProcess();
+
+  Breadcrumbs& crumbs() { return crumbs_; }
+
+  // Runs the rows the parent asks for until it closes the channel; returns the exit status.
+  int serve(const ScenarioSet& set, const EpisodeFn& episode, const TraceSink& trace_sink,
+            bool require_finite);
+
+ private:
+  Breadcrumbs crumbs_;
+};
+
+}  // namespace ab

@@ -1,0 +1,46 @@
+// What an isolated batch's parent and its worker processes say to each other over one Unix
+// stream socket: length-prefixed frames (4 bytes little-endian, then the payload). The parent
+// sends a task ("T <config> <episode>"); the worker answers with the row ("R " + the row's
+// resume-journal record, whose exact hexadecimal floats make it the same bytes in the CSV).
+// The parent closes its end when there is no more work; the worker then exits 0.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/batch/episode_row.hpp"
+#include "core/batch/row_plan.hpp"
+
+namespace ab {
+
+// The descriptors an isolated worker finds open (the pool dup2s them there).
+inline constexpr int kWorkerChannelFd = 3;
+inline constexpr int kWorkerCrumbsFd = 4;
+// A worker's exit status after an allocation failed under --worker-memory.
+inline constexpr int kWorkerOutOfMemoryExit = 86;
+
+std::string taskPayload(RowRef ref);
+std::optional<RowRef> parseTaskPayload(std::string_view payload);
+std::string rowPayload(const EpisodeRow& row);
+std::optional<EpisodeRow> parseRowPayload(std::string_view payload);
+
+// Sends one frame whole (blocking; no SIGPIPE). False when the other end is gone.
+bool sendFrame(int fd, std::string_view payload);
+// Reads one frame (blocking). Nullopt at end of stream or on an error.
+std::optional<std::string> receiveFrame(int fd);
+
+// The non-blocking side (the parent's poll loop): collects bytes and cuts frames.
+class FrameBuffer {
+ public:
+  // Reads what is available. False once the stream has ended (or failed).
+  bool readFrom(int fd);
+  // The next complete frame, if one has arrived.
+  std::optional<std::string> next();
+  void clear() { bytes_.clear(); }
+
+ private:
+  std::string bytes_;
+};
+
+}  // namespace ab
