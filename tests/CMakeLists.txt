@@ -59,6 +59,11 @@ foreach(kind BAD_ABI DUPLICATE NOT_A_PLUGIN THROWING NAN RANDOM)
   target_compile_definitions(ab_test_plugin_${lower} PRIVATE AB_${kind})
   list(APPEND ab_test_plugins ab_test_plugin_${lower})
 endforeach()
+# The fault-injection program for isolation's tests and scripts/chaos.
+add_library(ab_test_plugin_chaos MODULE plugins/chaos_plugin.cpp)
+target_include_directories(ab_test_plugin_chaos PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(ab_test_plugin_chaos PRIVATE Eigen3::Eigen)
+list(APPEND ab_test_plugins ab_test_plugin_chaos)
 add_dependencies(plugin_loading_test ${ab_test_plugins})
 target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")
