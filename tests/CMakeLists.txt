@@ -7,7 +7,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # sanitizer build's suite (scripts/sanitize: ninja ab_unit_tests, ctest -LE tool).
 set(ab_tool_tests e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_webots_mission_test
                   compare_e2e_test cli_messages_test cli_reach_test report_cli_test
-                  plugin_loading_test)
+                  plugin_loading_test e2e_faults_test)
 add_custom_target(ab_unit_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -64,6 +64,9 @@ add_library(ab_test_plugin_chaos MODULE plugins/chaos_plugin.cpp)
 target_include_directories(ab_test_plugin_chaos PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ab_test_plugin_chaos PRIVATE Eigen3::Eigen)
 list(APPEND ab_test_plugins ab_test_plugin_chaos)
+add_dependencies(e2e_faults_test ab_test_plugin_chaos)
+target_compile_definitions(e2e_faults_test PRIVATE
+  AB_CHAOS_PLUGIN="$<TARGET_FILE:ab_test_plugin_chaos>")
 add_dependencies(plugin_loading_test ${ab_test_plugins})
 target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")

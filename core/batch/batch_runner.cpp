@@ -102,6 +102,15 @@ int defaultJobs() { return std::max(1, tbb::info::default_concurrency()); }
 EpisodeRow runRow(const ScenarioSet& set, RowRef ref, const EpisodeFn& episode,
                   const TraceSink& trace_sink, bool require_finite, WorkerResources* resources) {
   const Scenario& scenario = set.configs[static_cast<std::size_t>(ref.config)];
+  // The episode's GL context leaves this thread with it, however the episode ends (the batch
+  // destroys the resources on another thread; --check-determinism's second pass once crashed
+  // on a thread still pointing at a context the first pass had destroyed).
+  struct Release {
+    WorkerResources* resources;
+    ~Release() {
+      if (resources) resources->releaseThread();
+    }
+  } release{resources};
   EpisodeRow row;
   try {
     EpisodeOutput out =

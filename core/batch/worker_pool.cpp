@@ -58,6 +58,8 @@ struct Worker {
   std::optional<std::size_t> row;  // the plan index it is running
   Clock::time_point deadline = Clock::time_point::max();
   bool closed = false;  // no more work sent: it exits once its row is in
+  bool ready = false;   // it has loaded the scenario (said hello): its row's clock runs
+  double limit_s = 0;   // its row's wall-clock limit
 };
 
 class Pool {
@@ -95,6 +97,7 @@ class Pool {
     w.frames.clear();
     w.row.reset();
     w.closed = false;
+    w.ready = false;
     int sv[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
       throw std::runtime_error("cannot make a worker's socket");
@@ -153,15 +156,18 @@ class Pool {
     }
     const std::size_t i = planned_.todo[next_++];
     w.row = i;
-    const double limit_s =
-        isolation_.wall_limit_s.empty()
-            ? 0.0
-            : isolation_.wall_limit_s[static_cast<std::size_t>(planned_.plan[i].config)];
-    if (limit_s > 0)
-      w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(limit_s));
+    w.limit_s = isolation_.wall_limit_s.empty()
+                    ? 0.0
+                    : isolation_.wall_limit_s[static_cast<std::size_t>(planned_.plan[i].config)];
+    if (w.ready) startClock(w);
     // A worker already gone is noticed by the loop (its socket ends), and its row is charged.
     (void)sendFrame(w.fd, taskPayload(planned_.plan[i]));
+  }
+
+  void startClock(Worker& w) {
+    if (w.limit_s > 0)
+      w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(w.limit_s));
   }
 
   void finish(std::size_t i, EpisodeRow row) {
@@ -180,6 +186,11 @@ class Pool {
 
   void takeFrames(Worker& w) {
     while (std::optional<std::string> payload = w.frames.next()) {
+      if (*payload == kHelloPayload) {
+        w.ready = true;
+        if (w.row) startClock(w);
+        continue;
+      }
       std::optional<EpisodeRow> row = parseRowPayload(*payload);
       if (!row || !w.row) throw std::runtime_error("a worker sent a malformed row");
       const std::size_t i = *w.row;
@@ -265,8 +276,7 @@ class Pool {
       const Clock::time_point now = Clock::now();
       for (Worker& w : workers_)
         if (w.pid > 0 && w.row && now >= w.deadline) {
-          const double limit_s =
-              isolation_.wall_limit_s[static_cast<std::size_t>(planned_.plan[*w.row].config)];
+          const double limit_s = w.limit_s;
           kill9(w);
           reap(w, wallLimitMessage(limit_s, w.crumbs.label()));
         }

@@ -23,7 +23,7 @@ struct IsolationOptions {
   std::vector<double> wall_limit_s;
   // After a stop (SIGINT/SIGTERM), how long running episodes may still finish before their
   // workers are killed and their rows left to --resume.
-  double stop_grace_s = 30.0;
+  double stop_grace_s = 10.0;
 };
 
 // As runBatch (the same selection, done_rows, stop, row_sink, progress and result), with the

@@ -75,6 +75,7 @@ int WorkerProcess::serve(const ScenarioSet& set, const EpisodeFn& episode,
                          const TraceSink& trace_sink, bool require_finite) {
   // One set of resources (the camera's GL context, the reach analyses) for every row it runs.
   WorkerResources resources(std::make_shared<ReachCache>());
+  if (!sendFrame(kWorkerChannelFd, kHelloPayload)) return 0;
   for (;;) {
     const std::optional<std::string> task = receiveFrame(kWorkerChannelFd);
     if (!task) return 0;  // the parent has no more work (or is gone)

@@ -2,6 +2,8 @@
 // stream socket: length-prefixed frames (4 bytes little-endian, then the payload). The parent
 // sends a task ("T <config> <episode>"); the worker answers with the row ("R " + the row's
 // resume-journal record, whose exact hexadecimal floats make it the same bytes in the CSV).
+// A worker first says "H" once it has loaded the scenario and its plugins: an episode's
+// wall-clock limit counts from then, not from the worker's start.
 // The parent closes its end when there is no more work; the worker then exits 0.
 #pragma once
 
@@ -20,6 +22,7 @@ inline constexpr int kWorkerCrumbsFd = 4;
 // A worker's exit status after an allocation failed under --worker-memory.
 inline constexpr int kWorkerOutOfMemoryExit = 86;
 
+inline constexpr const char* kHelloPayload = "H";
 std::string taskPayload(RowRef ref);
 std::optional<RowRef> parseTaskPayload(std::string_view payload);
 std::string rowPayload(const EpisodeRow& row);

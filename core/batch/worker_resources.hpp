@@ -28,6 +28,12 @@ class WorkerResources {
     return *renderer_;
   }
 
+  // Called on the worker's thread after each episode: the GL context is then current nowhere,
+  // so these resources may be destroyed, or used next, on any thread.
+  void releaseThread() {
+    if (renderer_) renderer_->release();
+  }
+
   // blocks_reachable for the store and robot `key` describes (reachKey()): computed by
   // `compute` unless the batch already has it (or, without a shared cache, unless the previous
   // episode of this worker had the same key).

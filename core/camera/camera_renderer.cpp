@@ -96,6 +96,12 @@ void CameraRenderer::makeCurrent() {
   bound_ = buffer_.data();
 }
 
+void CameraRenderer::release() {
+  if (context_ && OSMesaGetCurrentContext() == ctx(context_))
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  bound_ = nullptr;
+}
+
 void CameraRenderer::loadScene(const World& world, const std::vector<Block>& blocks) {
   mesh_ = buildStoreMesh(world, blocks);
   makeCurrent();

@@ -1,6 +1,7 @@
 // Headless OpenGL rendering of the store from the head camera, through OSMesa (Mesa's llvmpipe
 // software rasteriser). One renderer owns one GL context and is used by one thread at a time:
-// the batch runner keeps one per worker thread and reuses it across episodes.
+// the batch runner keeps one per worker thread and reuses it across episodes, releasing it from
+// the thread after each (release()), so it may be destroyed on another thread.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -43,6 +44,13 @@ class CameraRenderer {
   // drawing everything (part_culling.hpp and draw_runs.hpp say why).
   void render(const PinholeIntrinsics& k, const Eigen::Isometry3d& world_camera,
               RenderedFrame& out);
+
+  // Makes the context current on no thread (it is current on the calling thread after any
+  // other call). Mesa keeps a pointer to each thread's current context and touches it at that
+  // thread's next bind: a context destroyed while current on another thread leaves that thread
+  // a dangling pointer, and its next renderer crashes in OSMesaGetCurrentContext. The next call
+  // binds the context again.
+  void release();
 
   // Culling is on by default; off draws every part (tests compare the two).
   void setCulling(bool on) { culling_ = on; }
