@@ -13,7 +13,7 @@ int ReachCache::count(const std::string& key, const std::function<int()>& comput
   }
   // Outside the map's lock: a long analysis of one key does not hold up the others.
   std::call_once(entry->once, [&] {
-    entry->count = compute();
+    entry->count = fetch_ ? fetch_(key, compute) : compute();
     const std::lock_guard<std::mutex> lock(mutex_);
     ++computed_;
   });

@@ -9,11 +9,18 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 
 namespace ab {
 
 class ReachCache {
  public:
+  // Where a key this cache lacks comes from: `compute` here by default; an isolated worker asks
+  // its batch's parent instead (which has the count from another worker, or has one compute it
+  // while the others wait, as threads do here).
+  using Fetch = std::function<int(const std::string& key, const std::function<int()>& compute)>;
+  explicit ReachCache(Fetch fetch = {}) : fetch_(std::move(fetch)) {}
+
   // The count for `key`: `compute`'s result, from the first call with this key. A compute that
   // throws leaves the key unknown (the next call computes it again).
   int count(const std::string& key, const std::function<int()>& compute);
@@ -27,6 +34,7 @@ class ReachCache {
   mutable std::mutex mutex_;  // guards entries_ (not the computations)
   std::map<std::string, std::shared_ptr<Entry>> entries_;
   int computed_ = 0;
+  Fetch fetch_;
 };
 
 }  // namespace ab

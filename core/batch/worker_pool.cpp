@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -60,6 +61,15 @@ struct Worker {
   bool closed = false;  // no more work sent: it exits once its row is in
   bool ready = false;   // it has loaded the scenario (said hello): its row's clock runs
   double limit_s = 0;   // its row's wall-clock limit
+  std::string computing;  // the reach key it was told to compute ("" = none)
+};
+
+// A reach analysis as the batch knows it: its count, or which worker computes it and which
+// wait for it (indices into the pool's workers).
+struct ReachState {
+  std::optional<int> count;
+  std::optional<std::size_t> computing;
+  std::vector<std::size_t> waiting;
 };
 
 class Pool {
@@ -72,6 +82,7 @@ class Pool {
     done_ = planned_.plan.size() - planned_.todo.size();
     const std::size_t n =
         std::min<std::size_t>(static_cast<std::size_t>(jobs), planned_.todo.size());
+    workers_.reserve(n);
     for (std::size_t j = 0; j < n; ++j) {
       workers_.emplace_back(Breadcrumbs::create());
       start(workers_.back());
@@ -98,6 +109,7 @@ class Pool {
     w.row.reset();
     w.closed = false;
     w.ready = false;
+    w.computing.clear();
     int sv[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
       throw std::runtime_error("cannot make a worker's socket");
@@ -191,6 +203,14 @@ class Pool {
         if (w.row) startClock(w);
         continue;
       }
+      if (payload->rfind("Q ", 0) == 0) {
+        askReach(w, payload->substr(2));
+        continue;
+      }
+      if (const std::optional<int> count = parseReachComputed(*payload)) {
+        reachComputed(w, *count);
+        continue;
+      }
       std::optional<EpisodeRow> row = parseRowPayload(*payload);
       if (!row || !w.row) throw std::runtime_error("a worker sent a malformed row");
       const std::size_t i = *w.row;
@@ -202,9 +222,58 @@ class Pool {
     }
   }
 
+  std::size_t indexOf(const Worker& w) const {
+    return static_cast<std::size_t>(&w - workers_.data());
+  }
+
+  void askReach(Worker& w, const std::string& key) {
+    ReachState& state = reach_[key];
+    if (state.count) {
+      (void)sendFrame(w.fd, reachAnswerPayload(*state.count));
+    } else if (state.computing) {
+      state.waiting.push_back(indexOf(w));
+    } else {
+      state.computing = indexOf(w);
+      w.computing = key;
+      (void)sendFrame(w.fd, kReachComputePayload);
+    }
+  }
+
+  void reachComputed(Worker& w, int count) {
+    const auto it = reach_.find(w.computing);
+    if (w.computing.empty() || it == reach_.end())
+      throw std::runtime_error("a worker reported a reach analysis it was not asked for");
+    w.computing.clear();
+    ReachState& state = it->second;
+    state.count = count;
+    state.computing.reset();
+    for (const std::size_t j : state.waiting) (void)sendFrame(workers_[j].fd, reachAnswerPayload(count));
+    state.waiting.clear();
+  }
+
+  // A worker that is gone waits for nothing, and what it was computing passes to a waiter.
+  void forgetReach(Worker& w) {
+    const std::size_t j = indexOf(w);
+    for (auto& [key, state] : reach_)
+      state.waiting.erase(std::remove(state.waiting.begin(), state.waiting.end(), j),
+                          state.waiting.end());
+    if (w.computing.empty()) return;
+    const std::string key = std::move(w.computing);
+    w.computing.clear();
+    ReachState& state = reach_[key];
+    state.computing.reset();
+    if (state.waiting.empty()) return;
+    const std::size_t next = state.waiting.front();
+    state.waiting.erase(state.waiting.begin());
+    state.computing = next;
+    workers_[next].computing = key;
+    (void)sendFrame(workers_[next].fd, kReachComputePayload);
+  }
+
   // The worker is gone (or killed): collect it, charge its row `message` (none: the row stays
   // missing), and start another if rows remain.
   void reap(Worker& w, const std::optional<std::string>& message) {
+    forgetReach(w);
     close(w.fd);
     w.fd = -1;
     const std::optional<std::size_t> row = w.row;
@@ -302,7 +371,8 @@ class Pool {
   const BatchOptions& options_;
   const IsolationOptions& isolation_;
   PlannedRows planned_;
-  std::vector<Worker> workers_;
+  std::vector<Worker> workers_;  // reserved once: indices and addresses stay
+  std::map<std::string, ReachState> reach_;
   std::size_t next_ = 0;      // into planned_.todo
   std::size_t finished_ = 0;  // rows of todo with a result
   std::size_t done_ = 0;      // rows of the plan with a result (for progress)

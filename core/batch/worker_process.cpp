@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <new>
@@ -74,7 +75,17 @@ WorkerProcess::~WorkerProcess() {
 int WorkerProcess::serve(const ScenarioSet& set, const EpisodeFn& episode,
                          const TraceSink& trace_sink, bool require_finite) {
   // One set of resources (the camera's GL context, the reach analyses) for every row it runs.
-  WorkerResources resources(std::make_shared<ReachCache>());
+  // The batch's reach analyses through the parent: each key is computed by one worker only.
+  const auto fetch = [](const std::string& key, const std::function<int()>& compute) {
+    if (!sendFrame(kWorkerChannelFd, reachQueryPayload(key))) return compute();
+    const std::optional<std::string> answer = receiveFrame(kWorkerChannelFd);
+    if (const std::optional<int> count = answer ? parseReachAnswer(*answer) : std::nullopt)
+      return *count;
+    const int count = compute();  // "C": this worker computes it
+    (void)sendFrame(kWorkerChannelFd, reachComputedPayload(count));
+    return count;
+  };
+  WorkerResources resources(std::make_shared<ReachCache>(fetch));
   if (!sendFrame(kWorkerChannelFd, kHelloPayload)) return 0;
   for (;;) {
     const std::optional<std::string> task = receiveFrame(kWorkerChannelFd);

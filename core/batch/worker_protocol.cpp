@@ -68,6 +68,28 @@ std::optional<EpisodeRow> parseRowPayload(std::string_view payload) {
   return row;
 }
 
+std::string reachQueryPayload(const std::string& key) { return "Q " + key; }
+std::string reachAnswerPayload(int count) { return "A " + std::to_string(count); }
+std::string reachComputedPayload(int count) { return "K " + std::to_string(count); }
+
+namespace {
+std::optional<int> countAfter(std::string_view payload, std::string_view tag) {
+  if (payload.substr(0, tag.size()) != tag) return std::nullopt;
+  const std::string text(payload.substr(tag.size()));
+  int count = 0;
+  int used = 0;
+  if (std::sscanf(text.c_str(), "%d%n", &count, &used) != 1 ||
+      used != static_cast<int>(text.size()))
+    return std::nullopt;
+  return count;
+}
+}  // namespace
+
+std::optional<int> parseReachAnswer(std::string_view payload) { return countAfter(payload, "A "); }
+std::optional<int> parseReachComputed(std::string_view payload) {
+  return countAfter(payload, "K ");
+}
+
 bool sendFrame(int fd, std::string_view payload) {
   const std::string bytes = header(payload.size()) + std::string(payload);
   std::size_t sent = 0;

@@ -4,6 +4,9 @@
 // resume-journal record, whose exact hexadecimal floats make it the same bytes in the CSV).
 // A worker first says "H" once it has loaded the scenario and its plugins: an episode's
 // wall-clock limit counts from then, not from the worker's start.
+// During an episode a worker may ask for a reach analysis ("Q <key>"): the parent answers with
+// the count ("A <count>") once it has it, or "C" when this worker is to compute it, which it
+// then reports ("K <count>"); other workers asking meanwhile wait for that report.
 // The parent closes its end when there is no more work; the worker then exits 0.
 #pragma once
 
@@ -27,6 +30,14 @@ std::string taskPayload(RowRef ref);
 std::optional<RowRef> parseTaskPayload(std::string_view payload);
 std::string rowPayload(const EpisodeRow& row);
 std::optional<EpisodeRow> parseRowPayload(std::string_view payload);
+
+std::string reachQueryPayload(const std::string& key);
+std::string reachAnswerPayload(int count);
+inline constexpr const char* kReachComputePayload = "C";
+std::string reachComputedPayload(int count);
+// The count of an "A" (or "K") payload; nullopt for anything else ("C").
+std::optional<int> parseReachAnswer(std::string_view payload);
+std::optional<int> parseReachComputed(std::string_view payload);
 
 // Sends one frame whole (blocking; no SIGPIPE). False when the other end is gone.
 bool sendFrame(int fd, std::string_view payload);

@@ -54,7 +54,10 @@ def test_seed_waypoints_8_seeds_byte_identical(tmp_path):
 
 
 def test_cli_defaults_to_one_worker_with_python_components(tool, short_waypoints, tmp_path):
-    done = subprocess.run([tool, "run", short_waypoints, "-n", "1", "--plugin", str(SEED_BEARING),
+    # In-process (--no-isolate) one interpreter serves every thread; isolated, each worker
+    # process has its own and -j keeps its default.
+    done = subprocess.run([tool, "run", short_waypoints, "-n", "1", "--no-isolate",
+                           "--plugin", str(SEED_BEARING),
                            "--set", "control.controller=py_seed_bearing", "-o",
                            str(tmp_path / "one.csv")], capture_output=True, text=True, check=True)
     assert "-j defaults to 1" in done.stderr
