@@ -11,6 +11,9 @@ set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
           -fno-omit-frame-pointer -g -O1)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+list(APPEND CMAKE_MODULE_PATH ${root}/cmake)
+find_package(OpenCVModules 4.6 REQUIRED COMPONENTS core imgproc)
+find_package(ompl 1.5 REQUIRED)
 
 # The scenario library as the main build makes it, grocery.yaml embedded.
 set(grocery_cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_grocery.cpp)
@@ -19,13 +22,33 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DINPUT=${root}/scenarios/grocery.yaml -DOUTPUT=${grocery_cpp}
           -P ${root}/core/scenario/embed_text.cmake
   DEPENDS ${root}/scenarios/grocery.yaml ${root}/core/scenario/embed_text.cmake VERBATIM)
-file(GLOB scenario_sources ${root}/core/scenario/*.cpp ${root}/core/rng/*.cpp)
+file(GLOB scenario_sources ${root}/core/scenario/*.cpp)
 add_library(fuzz_scenario_lib STATIC ${scenario_sources} ${grocery_cpp}
             ${root}/core/batch/csv_reader.cpp ${root}/core/batch/file_io.cpp)
 target_include_directories(fuzz_scenario_lib PUBLIC ${root})
 target_compile_options(fuzz_scenario_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
-target_link_libraries(fuzz_scenario_lib PUBLIC yaml-cpp Eigen3::Eigen)
+
+# Scenario validation checks component names and parameters against the built-in registry
+# (builtinComponents(), defined by the robot's software in core/stack), so the targets link the
+# robot's software as well. It is not the code under test: built without instrumentation, and
+# globbed per folder as the main build does, so a new source or folder dependency of the
+# registry shows here as a link error in CI (.ci/run builds and runs these targets).
+file(GLOB stack_sources ${root}/core/robot/*.cpp ${root}/core/score/*.cpp ${root}/core/arm/*.cpp
+     ${root}/core/perception/*.cpp ${root}/core/mapping/*.cpp ${root}/core/planning/*.cpp
+     ${root}/core/stack/*.cpp ${root}/core/camera/camera_model.cpp
+     ${root}/core/camera/head_kinematics.cpp)
+add_library(fuzz_rng_lib STATIC ${root}/core/rng/rng.cpp ${root}/core/rng/random_streams.cpp)
+target_include_directories(fuzz_rng_lib PUBLIC ${root})
+target_compile_options(fuzz_rng_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+add_library(fuzz_stack_lib STATIC ${stack_sources})
+target_include_directories(fuzz_stack_lib PUBLIC ${root} ${OMPL_INCLUDE_DIRS})
+target_compile_options(fuzz_stack_lib PRIVATE -O1)
+target_link_libraries(fuzz_stack_lib PUBLIC fuzz_rng_lib Eigen3::Eigen OpenCV::core
+                      OpenCV::imgproc ${OMPL_LIBRARIES})
+# Linked in this order: the scenario library, the robot's software, the seeding both use.
+target_link_libraries(fuzz_scenario_lib PUBLIC fuzz_stack_lib yaml-cpp Eigen3::Eigen)
 
 foreach(name fuzz_scenario_yaml fuzz_set_override fuzz_csv_reader fuzz_webots_import)
   add_executable(${name} ${name}.cpp)
