@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -58,9 +59,9 @@ struct Worker {
   FrameBuffer frames;
   std::optional<std::size_t> row;  // the plan index it is running
   Clock::time_point deadline = Clock::time_point::max();
-  bool closed = false;  // no more work sent: it exits once its row is in
-  bool ready = false;   // it has loaded the scenario (said hello): its row's clock runs
-  double limit_s = 0;   // its row's wall-clock limit
+  bool closed = false;    // no more work sent: it exits once its row is in
+  bool ready = false;     // it has loaded the scenario (said hello): its row's clock runs
+  double limit_s = 0;     // its row's wall-clock limit
   std::string computing;  // the reach key it was told to compute ("" = none)
 };
 
@@ -247,7 +248,8 @@ class Pool {
     ReachState& state = it->second;
     state.count = count;
     state.computing.reset();
-    for (const std::size_t j : state.waiting) (void)sendFrame(workers_[j].fd, reachAnswerPayload(count));
+    for (const std::size_t j : state.waiting)
+      (void)sendFrame(workers_[j].fd, reachAnswerPayload(count));
     state.waiting.clear();
   }
 
