@@ -277,9 +277,10 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
                                static_cast<std::uint64_t>(episode_index));
   row.metrics.assign(metricRegistry().size(), std::numeric_limits<double>::quiet_NaN());
   try {
-    const EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
     const std::unique_ptr<Mission> mission = makeMission(scenario.mission, *scenario.components);
     const MissionProtocol protocol = mission->protocol();
+    EpisodeSetup setup = drawEpisodeSetup(scenario, row.seed);
+    if (!protocol.camera_frames) setup.robot.camera.enabled = false;  // nothing to render
     const MissionScores& scores = protocol.scores;
     // Without a worker's resources (a single episode, a test) the episode makes its own.
     std::optional<WorkerResources> own;

@@ -58,6 +58,9 @@ struct MissionProtocol {
   bool back_to_mark = false;  // before each run the robot is put back on the episode's start
   MissionTask task = MissionTask::FollowRoute;
   MissionScores scores;
+  // The robot looks through its head camera when it has one (false: a planner study, which
+  // senses nothing; the episode then makes no camera).
+  bool camera_frames = true;
   ArmHold hold = ArmHold::Basket;
   // What the scenario must enable for it, checked when the scenario is loaded.
   bool needs_camera = false;

@@ -67,6 +67,7 @@ class PlanQueriesMission final : public Mission {
     p.task = MissionTask::PlanQueries;
     p.scores.trajectory = false;
     p.scores.store = false;
+    p.camera_frames = false;
     return p;
   }
   std::vector<RoutePoint> route(const RunStart&) const override { return {}; }
