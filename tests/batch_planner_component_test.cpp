@@ -122,7 +122,9 @@ TEST_F(PlannerComponent, UnknownPlannersAndParametersAreLoadErrors) {
 TEST_F(PlannerComponent, AThrowingPlannerIsAnErrorRowNamingIt) {
   const EpisodeRow row = run("  name: straight_line\n  params: {fail_after: 2}\n");
   EXPECT_EQ(row.status, EpisodeStatus::Error);
-  EXPECT_EQ(row.message, "planner 'straight_line': out of ideas");
+  // The planner study runs in the built-in stack, so the program is named first, as for any of
+  // its parts.
+  EXPECT_EQ(row.message, "robot program 'builtin_stack': planner 'straight_line': out of ideas");
 }
 
 }  // namespace
