@@ -1,12 +1,14 @@
 # bench/: the aislebench command line tool (bench/cli/) and the speed benchmarks (bench_*.cpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-# The pictures of `aislebench render` (map, plans, top view) and the scenario-name lookup as a
-# library of their own, so tests/cli_*_test.cpp can check them without the tool.
+# The pictures of `aislebench render` (map, plans, top view), the scenario-name lookup and the
+# run summary as a library of their own, so tests/cli_*_test.cpp can check them without the
+# tool.
 set(cli_drawing ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_canvas.cpp
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_map.cpp
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_plans.cpp
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_top_view.cpp
-                ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_name.cpp)
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_name.cpp
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_summary.cpp)
 list(REMOVE_ITEM cli_sources ${cli_drawing})
 add_library(ab_cli STATIC ${cli_drawing})
 target_link_libraries(ab_cli PUBLIC aislebench_core OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)

@@ -14,6 +14,9 @@ add_library(aislebench_robot INTERFACE)
 target_link_libraries(aislebench_robot INTERFACE ab_robot)
 set_target_properties(aislebench_robot PROPERTIES EXPORT_NAME robot)
 set_target_properties(aislebench_core PROPERTIES EXPORT_NAME aislebench)
+# An installed consumer compiles the headers with the standard they are written in (std::numbers).
+target_compile_features(aislebench_robot INTERFACE cxx_std_20)
+target_compile_features(aislebench_core INTERFACE cxx_std_20)
 add_library(aislebench::robot ALIAS aislebench_robot)
 add_library(aislebench::aislebench ALIAS aislebench_core)
 
@@ -38,3 +41,12 @@ install(FILES ${PROJECT_BINARY_DIR}/aislebenchConfig.cmake
               ${PROJECT_BINARY_DIR}/aislebenchConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/FindOpenCVModules.cmake
         DESTINATION ${ab_cmake_dir})
+
+# `installable`: everything `cmake --install` installs (the tool alone is what scripts/run
+# builds), so one command makes the install work: cmake --build build --target installable.
+# The Python module adds itself to it (python/CMakeLists.txt).
+add_custom_target(installable)
+add_dependencies(installable aislebench ${ab_installed})
+# `cmake --install` and cpack install what is built and do not build the tests first.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+include(${PROJECT_SOURCE_DIR}/cmake/package.cmake)

@@ -37,6 +37,11 @@ target_compile_definitions(ab_python_bindings PRIVATE
   AB_OMPL_VERSION="${OMPL_VERSION}" AB_OPENCV_VERSION="${OpenCVModules_VERSION}"
   AB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
+# pybind11 adds -flto unless the project chose: GCC then notes "using serial compilation of N
+# LTRANS jobs" on every build. The bindings are thin; the work is in the static libraries.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(_aislebench MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/extension_main.cpp)
 target_link_libraries(_aislebench PRIVATE ab_python_bindings)
 set_target_properties(_aislebench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ab_python_dir})
@@ -63,6 +68,7 @@ target_compile_definitions(ab_python_host PRIVATE AB_PYTHON_DIR="${ab_python_dir
 set(AISLEBENCH_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where cmake --install puts the aislebench Python package (relative to the prefix)")
 install(TARGETS _aislebench LIBRARY DESTINATION ${AISLEBENCH_PYTHON_INSTALL_DIR})
+add_dependencies(installable _aislebench)
 install(FILES ${ab_python_package} DESTINATION ${AISLEBENCH_PYTHON_INSTALL_DIR}/aislebench)
 
 # The tool loads .py plugins through the embedded host.

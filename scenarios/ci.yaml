@@ -3,7 +3,7 @@
 # velocity-matching fix, the head camera and the lidar map on, so CI sees every part that writes
 # a column in seconds (the autonomous mission takes minutes).
 base: grocery.yaml
-name: grocery-ci
+name: ci
 seed: 1
 # Twelve seeds per configuration: with fewer, a paired Wilcoxon test cannot reach p < 0.01, so
 # `check`'s relative bounds against results/baseline.csv could never fail.

@@ -15,7 +15,7 @@
 # half of it). fmt spends most of 2000 iterations on its 1000 samples and fails about 2 of 3
 # queries: give it more iterations, or fewer planner.fmt_samples, to study it on its own.
 base: grocery.yaml
-name: grocery-planners
+name: planners
 seed: 1
 episodes: 50
 # Planning only: no camera frames, no lidar map.

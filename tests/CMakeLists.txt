@@ -7,7 +7,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # sanitizer build's suite (scripts/sanitize: ninja ab_unit_tests, ctest -LE tool).
 set(ab_tool_tests e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_webots_mission_test
                   compare_e2e_test cli_messages_test cli_reach_test report_cli_test
-                  plugin_loading_test)
+                  plugin_loading_test cli_way_in_test)
 add_custom_target(ab_unit_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -62,3 +62,11 @@ endforeach()
 add_dependencies(plugin_loading_test ${ab_test_plugins})
 target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")
+
+# The Debian package (cpack -G DEB), unpacked in a throwaway root: tool, Python module, plugin.
+if(AISLEBENCH_PYTHON)
+  add_test(NAME package_deb
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package_deb PROPERTIES LABELS tool TIMEOUT 900)
+endif()

@@ -66,8 +66,8 @@ TEST(CliMessages, TheBareToolAndHelpListEveryCommand) {
 TEST(CliMessages, RunTakesTheNamesListScenariosPrints) {
   const Result list = tool("list scenarios");
   ASSERT_EQ(list.code, 0) << list.out;
-  EXPECT_NE(list.out.find("grocery-ci "), std::string::npos) << list.out;
-  // A name and a file stem get past the scenario lookup; the bad -n then stops them cheaply.
+  EXPECT_NE(list.out.find("\nci "), std::string::npos) << list.out;
+  // Listed names (and an old one) get past the scenario lookup; the bad -n then stops them.
   for (const char* name : {"grocery-ci", "ci", "grocery"}) {
     const Result r = tool(std::string("run ") + name + " --set episodes=0");
     EXPECT_EQ(r.code, 2) << name << "\n" << r.out;

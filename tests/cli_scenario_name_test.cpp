@@ -1,8 +1,9 @@
-// The SCENARIO argument of `run` and `render`: a path, the file name of a shipped scenario
-// without .yaml, or the NAME `aislebench list scenarios` prints; anything else is bad input
-// naming the argument and the shipped names.
+// The SCENARIO argument of `run` and `render`: a path, or a shipped scenario's name (its file
+// name without .yaml, what `aislebench list scenarios` prints, the one set of names); anything
+// else is bad input naming the argument, the nearest name and the shipped names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "bench/cli/scenario_name.hpp"
@@ -16,24 +17,46 @@ namespace fs = std::filesystem;
 
 const std::string kDir = std::string(AB_SOURCE_DIR) + "/scenarios";
 
-TEST(CliScenarioName, PathsStemsAndListedNamesResolve) {
+TEST(CliScenarioName, PathsAndListedNamesResolve) {
   EXPECT_EQ(resolveScenario("", kDir), "");
   EXPECT_EQ(resolveScenario(kDir + "/ci.yaml", kDir), kDir + "/ci.yaml");
   EXPECT_EQ(fs::path(resolveScenario("ci", kDir)), fs::path(kDir) / "ci.yaml");
-  // Every name `list scenarios` prints for a shipped file loads a scenario of that name.
-  int names = 0;
-  for (const auto& entry : fs::directory_iterator(kDir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string name = loadScenario(entry.path().string()).configs.front().name;
-    const std::string file = resolveScenario(name, kDir);
-    EXPECT_EQ(loadScenario(file).configs.front().name, name) << name;
-    EXPECT_EQ(fs::path(resolveScenario(entry.path().stem().string(), kDir)), entry.path());
-    ++names;
+  // Every listed name is its file's stem and the name the file gives itself.
+  const std::vector<std::string> names = shippedScenarioNames(kDir);
+  EXPECT_GT(names.size(), 3u);
+  for (const std::string& name : names) {
+    const fs::path file = resolveScenario(name, kDir);
+    EXPECT_EQ(file, fs::path(kDir) / (name + ".yaml"));
+    EXPECT_EQ(loadScenario(file.string()).configs.front().name, name) << file;
   }
-  EXPECT_GT(names, 3);
-  // The built-in store's name resolves too.
-  const std::string builtin = loadScenario("").configs.front().name;
-  EXPECT_EQ(loadScenario(resolveScenario(builtin, kDir)).configs.front().name, builtin);
+  // The built-in store is the shipped grocery.yaml, listed once under its name.
+  EXPECT_EQ(loadScenario("").configs.front().name, "grocery");
+  EXPECT_EQ(std::count(names.begin(), names.end(), "grocery"), 1);
+}
+
+TEST(CliScenarioName, TheOldNamesOfTheCiAutonomousAndPlannerScenariosStillResolve) {
+  EXPECT_EQ(fs::path(resolveScenario("grocery-ci", kDir)), fs::path(kDir) / "ci.yaml");
+  EXPECT_EQ(fs::path(resolveScenario("grocery-autonomous", kDir)),
+            fs::path(kDir) / "autonomous.yaml");
+  EXPECT_EQ(fs::path(resolveScenario("grocery-planners", kDir)), fs::path(kDir) / "planners.yaml");
+}
+
+TEST(CliScenarioName, ATypoGetsTheNearestName) {
+  for (const std::string& typo : {std::string("refernce-waypoints"), std::string("umbmrk"),
+                                  kDir + "/refernce-waypoints.yaml"}) {
+    try {
+      resolveScenario(typo, kDir);
+      FAIL() << "no error for " << typo;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    resolveScenario("zzzzzzzzzzzzzz", kDir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CliScenarioName, TheOldNameOfARenamedScenarioResolvesToItsFile) {

@@ -118,7 +118,7 @@ TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   EXPECT_TRUE(ci.configs[0].robot.camera.enabled);
   EXPECT_TRUE(ci.configs[0].mapping.enabled);
   EXPECT_EQ(ci.configs[0].world.blocks.size(), 10u);
-  EXPECT_EQ(ci.configs[0].name, "grocery-ci");
+  EXPECT_EQ(ci.configs[0].name, "ci");
   // The store's world driven along the reference project's route with the reference project's
   // stack.
   const Scenario& c = ci.configs[0];

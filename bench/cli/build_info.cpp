@@ -3,10 +3,12 @@
 #include "bench/cli/build_info.hpp"
 
 #include <box2d/b2_common.h>
+#include <dlfcn.h>
 #include <sundials/sundials_config.h>
 #include <tbb/version.h>
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #if __has_include(<ompl/config.h>)
@@ -95,6 +97,22 @@ BuildInfo buildInfo() {
   return info;
 }
 
-std::string scenarioDir() { return AB_SCENARIO_DIR; }
+// The object this function is linked into (the tool, or the Python extension), found by its own
+// address, so an installed copy looks under its own prefix whatever the current directory is.
+std::string scenarioDir() {
+  namespace fs = std::filesystem;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&scenarioDir), &info) != 0 && info.dli_fname) {
+    std::error_code ec;
+    fs::path dir = fs::weakly_canonical(fs::path(info.dli_fname), ec).parent_path();
+    // PREFIX/bin/aislebench or PREFIX/lib/python3/dist-packages/_aislebench*.so: a few levels up.
+    for (int up = 0; up < 4 && !dir.empty() && dir != dir.root_path();
+         ++up, dir = dir.parent_path())
+      if (const fs::path shipped = dir / "share" / "aislebench" / "scenarios";
+          fs::is_directory(shipped, ec))
+        return shipped.string();
+  }
+  return AB_SCENARIO_DIR;
+}
 
 }  // namespace ab::cli

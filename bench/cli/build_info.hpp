@@ -1,5 +1,5 @@
 // What the tool was built from (version, git commit, compiler, library versions) for the
-// manifest and --version, and where the source tree's scenarios/ directory is.
+// manifest and --version, and where the shipped scenarios are.
 #pragma once
 
 #include <string>
@@ -10,7 +10,8 @@ namespace ab::cli {
 
 BuildInfo buildInfo();
 
-// The source tree's scenarios/ directory as configured (AB_SCENARIO_DIR).
+// Where the shipped scenarios are: PREFIX/share/aislebench/scenarios beside an installed tool or
+// Python module, else the source tree's scenarios/ as configured (AB_SCENARIO_DIR).
 std::string scenarioDir();
 
 }  // namespace ab::cli

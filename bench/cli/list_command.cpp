@@ -1,6 +1,6 @@
-// `aislebench list metrics|planners|scenarios|components`: the CSV's metric columns with unit,
-// better direction and definition; the planners with optimality and determinism; the built-in
-// scenario and the scenario files shipped in the source tree.
+// `aislebench list metrics|planners|scenarios|components|keys`: the CSV's metric columns with
+// unit, better direction and definition; the planners with optimality and determinism; the
+// shipped scenarios by the names run takes; the components; every scenario key.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -12,12 +12,15 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/commands.hpp"
 #include "bench/cli/python_plugins.hpp"
+#include "bench/cli/scenario_name.hpp"
 #include "core/batch/plugin_registry.hpp"
 #include "core/batch/plugins.hpp"
 #include "core/planning/planner_registry.hpp"
 #include "core/robot/components.hpp"
 #include "core/robot/input_error.hpp"
+#include "core/scenario/key_reference.hpp"
 #include "core/scenario/load.hpp"
+#include "core/scenario/yaml_reader.hpp"
 #include "core/score/metrics.hpp"
 
 namespace ab::cli {
@@ -72,33 +75,31 @@ int listPlanners() {
   return kExitOk;
 }
 
-// One line per scenario: name, configs x episodes, where it comes from. A file that does not
+// One line per shipped scenario: its name (what run takes), configs x episodes, its file in the
+// shipped directory and what it is for (the file's first comment line). A file that does not
 // load is listed with its error instead (listing should not fail because of one bad file).
-std::vector<std::string> describe(const std::string& path, const std::string& shown) {
+std::vector<std::string> describe(const std::string& dir, const std::string& name) {
+  const std::string file = name + ".yaml";
+  const std::string path = (std::filesystem::path(dir) / file).string();
   try {
     const ScenarioSet set = loadScenario(path);
-    const std::string name = set.configs.empty() ? "" : set.configs.front().name;
     const int episodes = set.configs.empty() ? 0 : set.configs.front().episodes;
-    return {name, std::to_string(set.configs.size()) + " x " + std::to_string(episodes), shown};
+    return {name, std::to_string(set.configs.size()) + " x " + std::to_string(episodes),
+            name == "grocery" ? file + " (built in: run with no SCENARIO)" : file};
   } catch (const std::exception& e) {
-    return {"(invalid)", "-", shown + "  " + e.what()};
+    return {name, "-", file + "  (invalid) " + e.what()};
   }
 }
 
+// Relative names only, so the listing reads the same for every checkout and prefix.
 int listScenarios() {
-  std::vector<std::vector<std::string>> rows = {{"NAME", "CONFIGS x EPISODES", "SOURCE"}};
-  rows.push_back(describe("", "built-in (aislebench run with no SCENARIO)"));
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(scenarioDir(), ec)) {
-    const std::string ext = entry.path().extension().string();
-    if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml"))
-      files.push_back(entry.path().string());
-  }
-  std::sort(files.begin(), files.end());  // directory order is not stable across systems
-  for (const std::string& file : files) rows.push_back(describe(file, file));
+  const std::string dir = scenarioDir();
+  std::vector<std::vector<std::string>> rows = {{"NAME", "CONFIGS x EPISODES", "FILE"}};
+  for (const std::string& name : shippedScenarioNames(dir)) rows.push_back(describe(dir, name));
   printTable(rows);
-  if (ec) std::cerr << "aislebench: cannot read " << scenarioDir() << ": " << ec.message() << "\n";
+  std::cout << "\nThe files are in the shipped scenario directory (scenarios/ in the source tree, "
+               "PREFIX/share/aislebench/scenarios when installed).\n";
+  if (rows.size() == 1) std::cerr << "aislebench: no scenario files in " << dir << "\n";
   return kExitOk;
 }
 
@@ -129,12 +130,41 @@ int listComponents(const std::vector<std::string>& plugin_paths) {
   });
   printTable(rows);
   std::cout << "\nThe built-in components take their settings from their section's keys "
-               "(control.*, mapping.*, planner.*, ...; `aislebench run --help`, "
-               "scenarios/grocery.yaml).\n";
+               "(control.*, mapping.*, planner.*, ...): 'aislebench list keys control' lists "
+               "them with type, unit, default and range.\n";
   if (params.size() > 1) {
     std::cout << "\nComponent parameters:\n";
     printTable(params);
   }
+  return kExitOk;
+}
+
+// Every scenario key (or those under `prefix`) with type, unit, default, range and meaning,
+// from the schema tables the loader validates against.
+int listKeys(const std::string& prefix) {
+  const std::vector<KeyInfo> keys = keyReference(prefix);
+  if (keys.empty()) {
+    // Suggest among the keys' first parts as deep as the prefix (robot.whels: robot.wheels).
+    const auto depth = std::count(prefix.begin(), prefix.end(), '.');
+    std::vector<std::string> all;
+    for (const KeyInfo& k : keyReference()) {
+      std::size_t end = 0;
+      for (long d = 0; d <= depth && end != std::string::npos; ++d)
+        end = k.key.find('.', end == 0 && d == 0 ? 0 : end + 1);
+      all.push_back(k.key.substr(0, end));
+    }
+    const std::string hint = nearest(prefix, all);
+    throw InputError("list keys", 0, prefix,
+                     "no scenario key is or starts with this" +
+                         (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)") +
+                         "; 'aislebench list keys' lists them all");
+  }
+  std::vector<std::vector<std::string>> rows = {
+      {"KEY", "TYPE", "UNIT", "DEFAULT", "RANGE", "MEANING"}};
+  const auto dash = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
+  for (const KeyInfo& k : keys)
+    rows.push_back({k.key, k.type, dash(k.unit), dash(k.default_text), dash(k.range), k.meaning});
+  printTable(rows);
   return kExitOk;
 }
 
@@ -144,7 +174,8 @@ int listListables(const CLI::Option& what) {
       {"metrics", "the result CSV's metric columns: unit, better direction, definition"},
       {"planners", "the path planners: OMPL name, optimality, determinism"},
       {"scenarios", "the built-in store and the shipped scenario files, by the names run takes"},
-      {"components", "the registered components and their parameters"}};
+      {"components", "the registered components and their parameters"},
+      {"keys", "every scenario key: type, unit, default, range, meaning (list keys PREFIX: some)"}};
   std::vector<std::vector<std::string>> rows;
   std::string names = what.get_description();
   for (std::size_t start = 0; start < names.size();) {
@@ -168,18 +199,25 @@ int listListables(const CLI::Option& what) {
 
 Command addListCommand(CLI::App& app, const Context&) {
   auto what = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand(
-      "list", "List the metric columns, planners, shipped scenarios or registered components");
+  CLI::App* sub = app.add_subcommand("list",
+                                     "List the metric columns, planners, shipped scenarios, "
+                                     "registered components or scenario keys");
   auto plugins = std::make_shared<std::vector<std::string>>();
-  sub->add_option("what", *what, "metrics | planners | scenarios | components")
-      ->check(CLI::IsMember({"metrics", "planners", "scenarios", "components"}));
+  auto prefix = std::make_shared<std::string>();
+  sub->add_option("what", *what, "metrics | planners | scenarios | components | keys")
+      ->check(CLI::IsMember({"metrics", "planners", "scenarios", "components", "keys"}));
+  sub->add_option("prefix", *prefix,
+                  "With keys: only the keys under this one (control, robot.wheels)");
   sub->add_option("--plugin", *plugins, "With components: also list what this plugin adds")
       ->type_name("LIB.so");
-  return {sub, [what, sub, plugins] {
+  return {sub, [what, sub, plugins, prefix] {
+            if (!prefix->empty() && *what != "keys")
+              throw InputError("list " + *what, 0, *prefix, "a prefix goes with 'list keys' only");
             if (what->empty()) return listListables(*sub->get_option("what"));
             if (*what == "metrics") return listMetrics();
             if (*what == "planners") return listPlanners();
             if (*what == "components") return listComponents(*plugins);
+            if (*what == "keys") return listKeys(*prefix);
             return listScenarios();
           }};
 }

@@ -128,6 +128,9 @@ int runCommand(const RunArgs& args, const Context& context) {
     std::cerr << "aislebench: Python components run in one interpreter here, so -j defaults to "
                  "1; aislebench.run(..., jobs=N) from Python runs them in N processes\n";
   }
+  if (const int cores = defaultJobs(); options.jobs > cores)
+    std::cerr << "aislebench: -j " << options.jobs << " is more than the " << cores
+              << " cores here: " << options.jobs << " worker threads share them\n";
   if (*args.shard_opt) options.selection.shard = parseShard(args.shard);
   if (*args.episode_opt) options.selection.episode = args.episode;
   const std::size_t total = selectRows(set, options.selection).size();
@@ -211,13 +214,18 @@ int runCommand(const RunArgs& args, const Context& context) {
   manifest.batch_key = key;
   manifest.plugins = registry.loaded();
   writeFileAtomically(manifestPath(args.output), manifestText(manifest, set));
+  // Speeds of what this invocation ran: rows resumed from the journal took no time here.
+  const std::size_t resumed_rows = options.done_rows.size();
+  const RunSpeed speed{wall_s, result.rows.size() - resumed_rows,
+                       totalSimTime(result.rows) - totalSimTime(options.done_rows)};
   writeFileAtomically(timingPath(args.output),
-                      timingText({wall_s, result.rows.size(), totalSimTime(result.rows)}));
+                      timingText({wall_s, speed.computed_rows, speed.computed_sim_s}));
   // Last: until the CSV and manifest are in place, the journal can still finish the run.
   journal.reset();
   std::filesystem::remove(journal_path);
 
-  printRunSummary(std::cerr, set, result.rows, wall_s, {args.output, manifestPath(args.output)});
+  printRunSummary(std::cerr, args.scenario.empty() ? set.source : args.scenario, set, result.rows,
+                  speed, {args.output, manifestPath(args.output)});
   if (args.check_determinism) {
     BatchOptions again;
     again.jobs = options.jobs;
@@ -277,7 +285,8 @@ Command addRunCommand(CLI::App& app, const Context& context) {
       ->capture_default_str();
   // One value per --set, so a following positional is never taken for another override.
   sub->add_option("--set", args->sets,
-                  "Override a scenario key, e.g. --set robot.sway.enabled=false")
+                  "Override a scenario key, e.g. --set robot.sway.enabled=false ('aislebench list "
+                  "keys' lists every key)")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
   sub->add_option("--plugin", args->plugins,

@@ -38,12 +38,12 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
-void printRunSummary(std::ostream& out, const ScenarioSet& set, const std::vector<EpisodeRow>& rows,
-                     double wall_s, const RunFiles& files) {
+void printRunSummary(std::ostream& out, const std::string& shown, const ScenarioSet& set,
+                     const std::vector<EpisodeRow>& rows, const RunSpeed& speed,
+                     const RunFiles& files) {
   const bool has_reachable = metricIndex("blocks_reachable") >= 0;
   const char* of = has_reachable ? "blocks_reachable" : "blocks_total";
-  double sim_s = 0.0;
-  out << "Summary of " << set.source << " (" << set.configs.size() << " configuration"
+  out << "Summary of " << shown << " (" << set.configs.size() << " configuration"
       << (set.configs.size() == 1 ? "" : "s") << "):\n";
   for (std::size_t c = 0; c < set.configs.size(); ++c) {
     std::vector<const EpisodeRow*> mine;
@@ -55,7 +55,6 @@ void printRunSummary(std::ostream& out, const ScenarioSet& set, const std::vecto
       timeout += r.status == EpisodeStatus::Timeout;
       error += r.status == EpisodeStatus::Error;
     }
-    for (const double t : column(mine, "sim_time_s")) sim_s += t;
     std::string label;
     for (const auto& [key, value] : set.configs[c].swept)
       label += (label.empty() ? " (" : ", ") + key + "=" + value;
@@ -83,9 +82,13 @@ void printRunSummary(std::ostream& out, const ScenarioSet& set, const std::vecto
           << fixed(mean(column(mine, "plan_failures")), 2) << "\n";
     }
   }
-  out << "  wall time " << fixed(wall_s, 1) << " s for " << rows.size() << " episodes";
+  const double wall_s = speed.wall_s, sim_s = speed.computed_sim_s;
+  const bool resumed = speed.computed_rows != rows.size();
+  out << "  wall time " << fixed(wall_s, 1) << " s for " << speed.computed_rows
+      << (resumed ? " episodes run now" : " episodes");
   if (sim_s > 0.0 && wall_s > 0.0)
     out << " (" << fixed(sim_s / wall_s, 0) << " simulated s per wall s)";
+  if (resumed) out << "; " << rows.size() - speed.computed_rows << " came from the journal";
   out << "\n";
   out << "  results: " << files.csv << "; manifest: " << files.manifest << "\n";
 }

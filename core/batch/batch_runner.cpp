@@ -4,6 +4,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
@@ -164,6 +165,10 @@ BatchResult runBatch(const ScenarioSet& set, const EpisodeFn& episode,
     const auto reach = std::make_shared<ReachCache>();
     tbb::enumerable_thread_specific<WorkerResources> resources(
         [reach] { return WorkerResources(reach); });
+    // TBB caps its workers at the core count and says so on stderr in words of its own; a -j
+    // above the cores asks for that many threads, so the cap is lifted while this batch runs.
+    std::optional<tbb::global_control> allow;
+    if (jobs > defaultJobs()) allow.emplace(tbb::global_control::max_allowed_parallelism, jobs);
     tbb::task_arena arena(jobs);
     // Row k of `todo`. Everything it touches is released on `done` at its end, for the caller
     // to acquire once parallel_for returns.

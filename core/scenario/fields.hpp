@@ -22,6 +22,9 @@ struct Field {
   double* real = nullptr;  // numeric robot keys: where a per-episode draw lands
   int* integer = nullptr;
   Check check;  // the range for numbers, for reads and draws alike
+  // What the key takes and, for names, the allowed ones: `aislebench list keys` prints them.
+  std::string type;
+  std::string choices;  // "a | b | c" for an enum, "" otherwise
 };
 using Table = std::vector<Field>;
 
@@ -71,6 +74,7 @@ Field arrayField(std::string key, std::array<double, N>& ref, Check check) {
   Field f;
   f.key = key;
   f.check = check;
+  f.type = "list of " + std::to_string(N) + " numbers";
   f.read = [&ref, key, check](const YAML::Node& n, const Reader& r) {
     const std::vector<double> v = r.reals(n, key, check, N);
     for (std::size_t i = 0; i < N; ++i) ref[i] = v[i];
@@ -91,6 +95,8 @@ Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> 
                 std::vector<std::string> reserved) {
   Field f;
   f.key = key;
+  f.type = "name";
+  for (const auto& [name, value] : names) f.choices += (f.choices.empty() ? "" : " | ") + name;
   f.read = [&ref, key, names, reserved](const YAML::Node& n, const Reader& r) {
     const std::string s = r.text(n, key);
     std::string allowed;

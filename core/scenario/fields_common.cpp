@@ -31,6 +31,7 @@ std::pair<double, double> readUniform(const YAML::Node& n, const Reader& r, cons
 Field realField(std::string key, double& ref, Check check, bool drawable) {
   Field f;
   f.key = key;
+  f.type = drawable ? "number or {uniform: [lo, hi]}" : "number";
   f.check = check;
   if (drawable) f.real = &ref;
   f.read = [&ref, key, check, drawable](const YAML::Node& n, const Reader& r) {
@@ -49,6 +50,7 @@ Field realField(std::string key, double& ref, Check check, bool drawable) {
 Field intField(std::string key, int& ref, Check check, bool drawable) {
   Field f;
   f.key = key;
+  f.type = drawable ? "whole number or {uniform: [lo, hi]}" : "whole number";
   f.check = check;
   if (drawable) f.integer = &ref;
   f.read = [&ref, key, check, drawable](const YAML::Node& n, const Reader& r) {
@@ -70,6 +72,7 @@ Field intField(std::string key, int& ref, Check check, bool drawable) {
 Field boolField(std::string key, bool& ref) {
   Field f;
   f.key = key;
+  f.type = "true | false";
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) { ref = r.boolean(n, key); };
   f.text = [&ref] { return std::string(ref ? "true" : "false"); };
   return f;
@@ -78,6 +81,7 @@ Field boolField(std::string key, bool& ref) {
 Field seedField(std::string key, std::uint64_t& ref) {
   Field f;
   f.key = key;
+  f.type = "whole number (64 bit)";
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) { ref = r.unsignedInt(n, key); };
   f.text = [&ref] { return std::to_string(ref); };
   return f;
@@ -86,6 +90,7 @@ Field seedField(std::string key, std::uint64_t& ref) {
 Field textField(std::string key, std::string& ref) {
   Field f;
   f.key = key;
+  f.type = "text";
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) { ref = r.text(n, key); };
   f.text = [&ref] { return ref; };
   return f;
@@ -94,6 +99,7 @@ Field textField(std::string key, std::string& ref) {
 Field realsField(std::string key, std::vector<double>& ref, Check check) {
   Field f;
   f.key = key;
+  f.type = "list of numbers";
   f.check = check;
   f.read = [&ref, key, check](const YAML::Node& n, const Reader& r) {
     ref = r.reals(n, key, check, 0);
@@ -109,6 +115,7 @@ Field realsField(std::string key, std::vector<double>& ref, Check check) {
 Field componentParamsField(std::string key, ComponentParams& ref) {
   Field f;
   f.key = key;
+  f.type = "map of name: number";
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
     std::vector<std::pair<std::string, double>> given;
     if (!n.IsNull()) {

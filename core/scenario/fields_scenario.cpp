@@ -9,6 +9,7 @@ Field waypointsField(std::vector<Waypoint>& ref) {
   const std::string key = "mission.waypoints";
   Field f;
   f.key = key;
+  f.type = "list of [x_m, y_m, action(, heading_rad)]";
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
     ref.clear();
     if (n.IsNull()) return;
@@ -51,6 +52,7 @@ Field waypointsField(std::vector<Waypoint>& ref) {
 // (load.cpp); here they are only known keys.
 Field treeField(std::string key) {
   Field f;
+  f.type = key == "base" ? "file" : key == "plugins" ? "list of files" : "map of key: [values]";
   f.key = std::move(key);
   f.read = [](const YAML::Node&, const Reader&) {};
   f.text = [] { return std::string(); };
@@ -157,8 +159,8 @@ Table scenarioFields(Scenario& s) {
       realField("randomize.start_yaw_rad", rz.start_yaw_rad, closed(0.0, 3.141592653589793)),
   };
   for (Table part : {mappingFields(s.mapping, s.localization, s.exploration),
-                     plannerFields(s.planner), perceptionFields(s.perception), armFields(s.arm, s.arm_physics),
-                     robotFields(s.robot), worldFields(s.world)}) {
+                     plannerFields(s.planner), perceptionFields(s.perception),
+                     armFields(s.arm, s.arm_physics), robotFields(s.robot), worldFields(s.world)}) {
     for (Field& f : part) t.push_back(std::move(f));
   }
   return t;

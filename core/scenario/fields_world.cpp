@@ -16,6 +16,7 @@ template <class T, class EntryTable>
 Field listField(std::string key, std::vector<T>& ref, EntryTable entry) {
   Field f;
   f.key = key;
+  f.type = "list of entries (" + key + "[].*)";
   f.read = [&ref, key, entry](const YAML::Node& n, const Reader& r) {
     ref.clear();
     if (n.IsNull()) return;  // `walls:` with nothing = no walls

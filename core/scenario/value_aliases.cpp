@@ -8,7 +8,7 @@
 namespace ab {
 namespace {
 
-constexpr std::array<ValueAlias, 4> kAliases{{
+constexpr std::array<ValueAlias, 7> kAliases{{
     // The reference project's occupancy rule: every lidar hit adds to its cell, capped.
     {"mapping.rule", "seed", "hit_count"},
     // The reference project's smoother: drops a waypoint that makes no progress to the goal.
@@ -17,6 +17,10 @@ constexpr std::array<ValueAlias, 4> kAliases{{
     {"perception.detector", "seed", "rgb_box"},
     // The reference project's run: its waypoints, presets and wheel lag.
     {kScenarioNameKey, "seed-waypoints", "reference-waypoints"},
+    // The name fields these files had, when a shipped scenario went by two names.
+    {kScenarioNameKey, "grocery-ci", "ci"},
+    {kScenarioNameKey, "grocery-autonomous", "autonomous"},
+    {kScenarioNameKey, "grocery-planners", "planners"},
 }};
 
 }  // namespace

@@ -17,7 +17,7 @@ inline pybind11::array viewOf(const std::vector<double>& values, pybind11::handl
   pybind11::array_t<double> a({static_cast<pybind11::ssize_t>(values.size())}, {sizeof(double)},
                               values.data(), owner);
   pybind11::detail::array_proxy(a.ptr())->flags &= ~pybind11::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return std::move(a);
+  return a;  // moved: C++20 moves a local into a return of its base class
 }
 
 inline pybind11::array imageViewOf(const std::vector<std::uint8_t>& rgb, int height, int width,
@@ -27,7 +27,7 @@ inline pybind11::array imageViewOf(const std::vector<std::uint8_t>& rgb, int hei
                                     {w * 3, pybind11::ssize_t{3}, pybind11::ssize_t{1}}, rgb.data(),
                                     owner);
   pybind11::detail::array_proxy(a.ptr())->flags &= ~pybind11::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return std::move(a);
+  return a;  // moved: C++20 moves a local into a return of its base class
 }
 
 }  // namespace ab::python

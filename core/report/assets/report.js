@@ -7,6 +7,8 @@ const data = JSON.parse(document.getElementById('report-data').textContent);
 const el = (id) => document.getElementById(id);
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 const fmt = (v, d = 3) => (v === null || v === undefined ? '' : typeof v === 'number' ? Number(v.toFixed(d)).toString() : v);
+// p-values as `compare` prints them (3 significant digits, 1.78e-15), not rounded to 0.
+const fmtP = (v) => (v === null || v === undefined ? '' : Number(v.toPrecision(3)).toString());
 const MAIN_METRICS = ['blocks_collected', 'sim_time_s', 'time_to_last_block_s', 'distance_m', 'collisions',
   'drift_final_m', 'ate_rmse_m', 'loc_ate_rmse_m', 'map_coverage', 'map_accuracy', 'path_ratio',
   'plan_failures', 'grasp_failures', 'detections_fp', 'waypoints_reached'];
@@ -126,7 +128,7 @@ function comparison() {
         html += `<tr><td class="text">${esc(m.metric)}</td><td class="text">${esc(m.test)}</td>` +
           `<td>${m.paired ? m.n_base : m.n_base + '+' + m.n_candidate}</td><td>${fmt(m.base_mean, 4)}</td>` +
           `<td>${fmt(m.candidate_mean, 4)}</td><td>${fmt(m.diff, 4)} [${fmt(m.diff_ci[0], 4)}, ${fmt(m.diff_ci[1], 4)}]</td>` +
-          `<td>${m.rel_change === null ? '' : (100 * m.rel_change).toFixed(1) + '%'}</td><td>${fmt(m.p_value, 3)}</td>` +
+          `<td>${m.rel_change === null ? '' : (100 * m.rel_change).toFixed(1) + '%'}</td><td>${fmtP(m.p_value)}</td>` +
           `<td class="text ${cls}">${esc(m.verdict)}${m.note ? ' (' + esc(m.note) + ')' : ''}</td></tr>`;
       }
       html += '</table>';
