@@ -109,7 +109,8 @@ TEST(CliWayIn, AnInstalledToolReadsTheScenariosUnderItsPrefix) {
   for (const char* f : {"grocery.yaml", "umbmark.yaml"})
     fs::copy_file(fs::path(AB_SOURCE_DIR) / "scenarios" / f, shipped / f);
   std::ofstream(shipped / "installed-only.yaml") << "base: umbmark.yaml\nname: installed-only\n";
-  const std::string tool = (prefix / "bin" / "aislebench").string();
+  // Started from PATH, as an installed tool is: the loader then knows only its name.
+  const std::string tool = "PATH=" + (prefix / "bin").string() + ":/usr/bin:/bin aislebench";
   const std::string command = "cd / && " + tool + " list scenarios 2>&1 && " + tool +
                               " run installed-only" + kShort + " -o " +
                               (prefix / "r.csv").string() + " 2>&1";

@@ -99,19 +99,24 @@ BuildInfo buildInfo() {
 
 // The object this function is linked into (the tool, or the Python extension), found by its own
 // address, so an installed copy looks under its own prefix whatever the current directory is.
+// For the executable the loader may know only the name it was started by ("aislebench" from
+// PATH), so the kernel's /proc/self/exe names it; a shared object has its loaded path.
 std::string scenarioDir() {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path object;
   Dl_info info{};
-  if (dladdr(reinterpret_cast<const void*>(&scenarioDir), &info) != 0 && info.dli_fname) {
-    std::error_code ec;
-    fs::path dir = fs::weakly_canonical(fs::path(info.dli_fname), ec).parent_path();
-    // PREFIX/bin/aislebench or PREFIX/lib/python3/dist-packages/_aislebench*.so: a few levels up.
-    for (int up = 0; up < 4 && !dir.empty() && dir != dir.root_path();
-         ++up, dir = dir.parent_path())
-      if (const fs::path shipped = dir / "share" / "aislebench" / "scenarios";
-          fs::is_directory(shipped, ec))
-        return shipped.string();
-  }
+  if (dladdr(reinterpret_cast<const void*>(&scenarioDir), &info) != 0 && info.dli_fname &&
+      std::string_view(info.dli_fname).find(".so") != std::string_view::npos)
+    object = info.dli_fname;
+  else
+    object = fs::read_symlink("/proc/self/exe", ec);
+  fs::path dir = fs::weakly_canonical(object, ec).parent_path();
+  // PREFIX/bin/aislebench or PREFIX/lib/python3/dist-packages/_aislebench*.so: a few levels up.
+  for (int up = 0; up < 4 && !dir.empty() && dir != dir.root_path(); ++up, dir = dir.parent_path())
+    if (const fs::path shipped = dir / "share" / "aislebench" / "scenarios";
+        fs::is_directory(shipped, ec))
+      return shipped.string();
   return AB_SCENARIO_DIR;
 }
 

@@ -29,11 +29,12 @@ root="$work/root"
 dpkg-deb -x "$deb" "$root"
 # A scenario only the package's copy has: the tool and the module must read it from there.
 printf 'base: umbmark.yaml\nname: packaged-only\n' >"$root/usr/share/aislebench/scenarios/packaged-only.yaml"
-clean=(env -i HOME="$work" PATH=/usr/bin:/bin LANG=C.UTF-8)
+# The tool started from PATH, as apt's /usr/bin/aislebench is.
+clean=(env -i HOME="$work" PATH="$root/usr/bin:/usr/bin:/bin" LANG=C.UTF-8)
 cd "$work"
-"${clean[@]}" "$root/usr/bin/aislebench" list scenarios | grep -q '^packaged-only ' ||
+"${clean[@]}" aislebench list scenarios | grep -q '^packaged-only ' ||
   fail "the installed tool does not list the package's scenarios"
-"${clean[@]}" "$root/usr/bin/aislebench" run packaged-only -n 1 --episode 0 \
+"${clean[@]}" aislebench run packaged-only -n 1 --episode 0 \
   --set sim.max_time_s=2 -o tool.csv 2>/dev/null || fail "aislebench run"
 [ "$(wc -l <tool.csv)" -eq 2 ] || fail "aislebench run wrote no row"
 
@@ -50,7 +51,7 @@ print('python ok')" | grep -q 'python ok' || fail "import aislebench"
 "${clean[@]}" cmake -S "$src/examples/pid_controller" -B pid -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$root/usr" >/dev/null || fail "find_package(aislebench)"
 "${clean[@]}" cmake --build pid >/dev/null || fail "building the plugin"
-"${clean[@]}" "$root/usr/bin/aislebench" run reference-waypoints -n 1 --episode 0 \
+"${clean[@]}" aislebench run reference-waypoints -n 1 --episode 0 \
   --set sim.max_time_s=2 --plugin pid/libpid_controller.so --set control.controller=my_pid \
   -o pid.csv 2>/dev/null || fail "running the plugin"
 echo "deb_test: ok: $(basename "$deb"): tool, Python module and plugin from the unpacked package"
