@@ -98,6 +98,32 @@ TEST(CliWayIn, ListKeysIsTheReferenceTheOtherCommandsPointTo) {
   EXPECT_NE(runTool("run --help").out.find("aislebench list keys"), std::string::npos);
 }
 
+// Interrupted after 3 rows (the signal test hook: at a point defined by work), then resumed: the
+// summary's speed is that of the rows the second invocation ran, and it says how many it took
+// from the journal.
+TEST(CliWayIn, AResumedRunsSpeedCountsOnlyTheEpisodesItRan) {
+  const fs::path dir = scratch("resume");
+  const std::string run = std::string(AB_TOOL) +
+                          " run umbmark -n 8 -j 1 --set sim.max_time_s=2 -o " +
+                          (dir / "r.csv").string();
+  const std::string command = "AISLEBENCH_TEST_SIGNAL=3:INT " + run + " > /dev/null 2>&1; echo " +
+                              "first=$?; " + run + " --resume 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  for (int c; (c = std::fgetc(pipe)) != EOF;) out += static_cast<char>(c);
+  ASSERT_EQ(::pclose(pipe), 0) << out;
+  ASSERT_NE(out.find("first=130"), std::string::npos) << out;
+  const std::size_t at = out.find(" episodes run now (");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::size_t from = out.find(" came from the journal", at);
+  ASSERT_NE(from, std::string::npos) << out;
+  const int now = std::stoi(out.substr(out.rfind(' ', at - 1) + 1));
+  const int journal = std::stoi(out.substr(out.rfind(' ', from - 1) + 1));
+  EXPECT_GE(journal, 3) << out;
+  EXPECT_EQ(now + journal, 8) << out;
+}
+
 // A copy of the tool under PREFIX/bin reads PREFIX/share/aislebench/scenarios, whatever the
 // current directory: a scenario that exists only there is listed and runs.
 TEST(CliWayIn, AnInstalledToolReadsTheScenariosUnderItsPrefix) {
