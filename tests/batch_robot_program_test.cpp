@@ -145,7 +145,7 @@ TEST_F(RobotProgramTest, UnknownProgramsAndParametersAreLoadErrors) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 5);
     EXPECT_EQ(e.key(), "program.name");
-    EXPECT_NE(std::string(e.what()).find("registered: builtin_stack, straight_ahead"),
+    EXPECT_NE(std::string(e.what()).find("registered: builtin_stack, webots, straight_ahead"),
               std::string::npos)
         << e.what();
   }

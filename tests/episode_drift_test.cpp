@@ -113,11 +113,11 @@ TEST(EpisodeControl, SixfoldWheelLagBendsTheSeedControllerAndThePursuitControlle
   EXPECT_GT(plain.cross_track_m, 3.0 * equal.cross_track_m);
   // ... the PI wheel loops of the pursuit controller take the lag out ...
   EXPECT_LT(pursuit.cross_track_m, 1.5 * equal.cross_track_m);
-  // ... and the reference project's matching fix, as its report codes it, keeps the robot on the
-  // line (at least twice as close as without it) but takes a while: the faster wheel waits for
+  // ... and the reference project's matching fix, as its code committed it, keeps the robot
+  // nearer the line (0.100 against 0.147 m here) but takes a while: the faster wheel waits for
   // the weak one every time the drive starts, so the drive takes well over twice as long as with
   // equal motors.
-  EXPECT_LT(matched.cross_track_m, 0.5 * plain.cross_track_m);
+  EXPECT_LT(matched.cross_track_m, 0.8 * plain.cross_track_m);
   EXPECT_GT(matched.time_s, 2.0 * equal.time_s);
 }
 

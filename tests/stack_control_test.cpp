@@ -37,27 +37,29 @@ TEST(BearingController, TurnsTowardsTheTargetThenDrives) {
   EXPECT_GT(cmd.right_rad_s, 0.0);
 }
 
-TEST(VelocityMatching, RightWheelIsCommandedTheSlowerWheelsAbsoluteSpeedAsTheReportCodesIt) {
+TEST(VelocityMatching, TheFasterWheelIsCommandedTheSlowerOnesSpeedAsTheCodeCommittedIt) {
   ControlParams c;
   const WheelCommand equal{5.0, 5.0};
-  WheelCommand out = matchWheelSpeeds(equal, {1.0, 4.0}, c);  // right is faster: it waits
+  // Right faster: the right wheel gets the left's absolute measured speed plus 0.1.
+  WheelCommand out = matchWheelSpeeds(equal, {1.0, 4.0}, c);
   EXPECT_EQ(out.left_rad_s, 5.0);
   EXPECT_DOUBLE_EQ(out.right_rad_s, 1.1);
-  // Left faster: the report's second branch repeats the first one's test, so it is the right
-  // (slower) wheel again that gets the slower speed plus the offset; the left keeps the command.
+  // Left faster: the code's elif sends the left wheel the right's speed plus 0.1.
   out = matchWheelSpeeds(equal, {4.0, 1.0}, c);
-  EXPECT_EQ(out.left_rad_s, 5.0);
-  EXPECT_DOUBLE_EQ(out.right_rad_s, 1.1);
-  out = matchWheelSpeeds(equal, {3.0, 3.3}, c);  // within the 0.5 rad/s tolerance: unchanged
+  EXPECT_DOUBLE_EQ(out.left_rad_s, 1.1);
+  EXPECT_EQ(out.right_rad_s, 5.0);
+  out = matchWheelSpeeds(equal, {3.0, 3.05}, c);  // within the code's 0.1 rad/s: unchanged
   EXPECT_EQ(out.left_rad_s, 5.0);
   EXPECT_EQ(out.right_rad_s, 5.0);
+  out = matchWheelSpeeds(equal, {3.0, 3.2}, c);  // past it: matched
+  EXPECT_DOUBLE_EQ(out.right_rad_s, 3.1);
   out = matchWheelSpeeds({-2.0, 2.0}, {0.0, 2.0}, c);  // turning: not applied
   EXPECT_EQ(out.left_rad_s, -2.0);
   EXPECT_EQ(out.right_rad_s, 2.0);
   out = matchWheelSpeeds({0.0, 0.0}, {0.0, 2.0}, c);  // stopped: not applied
   EXPECT_EQ(out.right_rad_s, 0.0);
-  // Right after a spin the wheels turn opposite ways: the speeds compare by absolute value,
-  // so the right wheel gets 1.5 + 0.1, not the backward wheel's -1.5.
+  // Right after a spin the left wheel still turns backwards: it is the slower one (the signed
+  // comparison), and the right wheel gets its absolute speed, 1.5 + 0.1.
   out = matchWheelSpeeds(equal, {-1.5, 2.0}, c);
   EXPECT_EQ(out.left_rad_s, 5.0);
   EXPECT_DOUBLE_EQ(out.right_rad_s, 1.6);

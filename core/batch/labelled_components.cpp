@@ -59,21 +59,17 @@ class LabelledProgram final : public Labelled<RobotProgram> {
     const auto s = scope();
     return inner_->finished();
   }
-  Pose2 odometryPose() const override {
+  void report(StepReport& out) const override {
     const auto s = scope();
-    return inner_->odometryPose();
+    inner_->report(out);
   }
-  Pose2 worldPose() const override {
+  void reportBeliefs(BeliefReport& out) const override {
     const auto s = scope();
-    return inner_->worldPose();
+    inner_->reportBeliefs(out);
   }
-  int waypointsReached() const override {
+  std::string failure() const override {
     const auto s = scope();
-    return inner_->waypointsReached();
-  }
-  RobotStack* builtinStack() override {
-    const auto s = scope();
-    return inner_->builtinStack();
+    return inner_->failure();
   }
 };
 

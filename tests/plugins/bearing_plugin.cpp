@@ -26,12 +26,14 @@ class PluginBearing final : public ab::Controller {
     const double v = drive_gain_ * c_.drive_speed_rad_s;
     ab::WheelCommand out{v, v};
     if (!c_.velocity_matching) return out;
-    // The wheel-speed matching fix as the reference project coded it: the right wheel gets the
-    // smaller absolute measured speed + the offset while the two differ by more than the
-    // tolerance.
+    // The wheel-speed matching fix as the reference project's code committed it: the faster
+    // wheel gets the slower one's absolute measured speed + the offset while it lags by more
+    // than the tolerance.
     const double l = in.measured.left_rad_s, r = in.measured.right_rad_s;
-    if (std::abs(l - r) > c_.matching_tolerance_rad_s)
-      out.right_rad_s = std::min(std::abs(l), std::abs(r)) + c_.matching_offset_rad_s;
+    if (l < r - c_.matching_tolerance_rad_s)
+      out.right_rad_s = std::abs(l) + c_.matching_offset_rad_s;
+    else if (r < l - c_.matching_tolerance_rad_s)
+      out.left_rad_s = std::abs(r) + c_.matching_offset_rad_s;
     return out;
   }
   void beginSegment() override { driving_ = false; }

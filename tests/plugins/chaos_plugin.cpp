@@ -58,10 +58,9 @@ class Chaos final : public ab::RobotProgram {
     }
   }
   bool finished() const override { return inner_->finished(); }
-  ab::Pose2 odometryPose() const override { return inner_->odometryPose(); }
-  ab::Pose2 worldPose() const override { return inner_->worldPose(); }
-  int waypointsReached() const override { return inner_->waypointsReached(); }
-  ab::RobotStack* builtinStack() override { return inner_->builtinStack(); }
+  void report(ab::StepReport& out) const override { inner_->report(out); }
+  void reportBeliefs(ab::BeliefReport& out) const override { inner_->reportBeliefs(out); }
+  std::string failure() const override { return inner_->failure(); }
 
  private:
   ab::ComponentParams none_;  // the built-in stack's own parameters: none
