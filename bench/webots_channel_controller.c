@@ -18,7 +18,7 @@ int main(void) {
     speed = fmod(speed + 0.01, 5.0);
     const double reading = wb_position_sensor_get_value(encoder);
     wb_motor_set_velocity(left, speed);
-    wb_motor_set_velocity(right, isnan(reading) ? speed : speed - 0.001 * reading);
+    wb_motor_set_velocity(right, isnan(reading) ? speed : fmax(0.0, speed - 1e-6 * reading));
   }
   wb_robot_cleanup();
   return 0;
