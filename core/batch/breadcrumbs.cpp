@@ -3,6 +3,7 @@
 // of a write still leaves the previous label whole.
 #include "core/batch/breadcrumbs.hpp"
 
+#include <fcntl.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -34,7 +35,11 @@ void* mapPage(int fd) {
 }  // namespace
 
 Breadcrumbs Breadcrumbs::create() {
-  const int fd = memfd_create("aislebench-breadcrumbs", MFD_CLOEXEC);
+  const int low = memfd_create("aislebench-breadcrumbs", MFD_CLOEXEC);
+  // Above the descriptors a worker is handed its page and channel on: a page that happened to
+  // get number 4 would be "moved" onto itself when a worker starts and keep its close-on-exec.
+  const int fd = low < 0 ? -1 : fcntl(low, F_DUPFD_CLOEXEC, 10);
+  if (low >= 0) close(low);
   if (fd < 0 || ftruncate(fd, kPageBytes) != 0)
     throw std::runtime_error("cannot create the breadcrumb page");
   Breadcrumbs crumbs(fd, mapPage(fd));
