@@ -1,9 +1,9 @@
 // The simulated arm against the true world: a grasp succeeds with the block between the open
 // fingers, misses when the base stands 3 cm off, fails when a link went through a board, and a
 // held block dropped over the basket is collected.
-#include "core/sim/arm_sim.hpp"
-
 #include <gtest/gtest.h>
+
+#include "core/sim/arm_sim.hpp"
 
 namespace ab {
 namespace {
@@ -18,7 +18,10 @@ JointVector preset(const ArmPreset& p) {
 }
 
 ArmCommand commandOf(const ArmPreset& p, double finger_m) {
-  return {toJointArray(preset(p)), finger_m};
+  ArmCommand c;
+  c.joints = toJointArray(preset(p));
+  c.finger_m = finger_m;
+  return c;
 }
 
 // Steps until the arm has stopped and the fingers are at rest; returns the time.
@@ -117,6 +120,41 @@ TEST(ArmSim, ClosedGripperDoesNotGrasp) {
   settle(sim, t, f.base);
   ASSERT_EQ(sim.graspOutcomes().size(), 1u);
   EXPECT_EQ(sim.graspOutcomes()[0].reason, "not_open");
+}
+
+}  // namespace
+}  // namespace ab
+
+namespace ab {
+namespace {
+
+// Webots' motors (ArmCommand::joint_speed): each joint follows its own target on its own, at
+// most at its set speed and under the P controller (10/s x error), so a slow joint lags a fast
+// one instead of arriving with it, and both settle on their targets.
+TEST(ArmSim, TrackingMovesEachJointAtItsOwnSpeed) {
+  Fixture f;
+  const JointVector start = preset(f.params.arm_out);
+  ArmSim sim(f.model, f.physics, f.world, start, 0.045);
+  ArmCommand cmd;
+  cmd.joints = toJointArray(start);
+  cmd.joints[1] = start[1] + 1.0;  // arm_1: 1 rad at 0.5 rad/s
+  cmd.joints[4] = start[4] + 1.0;  // arm_4: 1 rad at 2 rad/s
+  cmd.finger_m = 0.045;
+  ArmJointArray speed{};
+  speed[1] = 0.5;
+  speed[4] = 2.0;
+  cmd.joint_speed = speed;
+  sim.command(cmd, 0.0);
+  double t = 0.0;
+  for (int k = 0; k < 16; ++k, t += kDt) sim.step(t, kDt, f.base);  // 0.512 s
+  // At their caps until near the target: arm_1 has covered 0.256 rad, arm_4 has nearly arrived.
+  EXPECT_NEAR(sim.joints()[1] - start[1], 0.5 * 0.512, 1e-9);
+  EXPECT_GT(sim.joints()[4] - start[4], 0.9);
+  EXPECT_TRUE(sim.reading().moving);
+  for (int k = 0; k < 200; ++k, t += kDt) sim.step(t, kDt, f.base);
+  EXPECT_NEAR(sim.joints()[1], start[1] + 1.0, 1e-3);
+  EXPECT_NEAR(sim.joints()[4], start[4] + 1.0, 1e-3);
+  EXPECT_EQ(sim.joints()[2], start[2]);  // speed 0: a joint not asked to move stays
 }
 
 }  // namespace
