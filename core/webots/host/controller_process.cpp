@@ -38,15 +38,16 @@ std::vector<std::string> controllerEnvironment(const ControllerLaunch& launch) {
     const char* old = std::getenv(name);
     return std::string(name) + "=" + dir + (old && *old ? ":" + std::string(old) : "");
   };
-  std::vector<std::string> env;
-  for (char** e = environ; *e; ++e) {
-    const std::string v = *e;
-    for (const char* drop : {ABWB_CHANNEL_ENV "=", "AISLEBENCH_WEBOTS_LIBRARY=", "PYTHONPATH=",
+  // The variables set below replace the parent's.
+  const auto replaced = [](const std::string& v) {
+    for (const char* name : {ABWB_CHANNEL_ENV "=", "AISLEBENCH_WEBOTS_LIBRARY=", "PYTHONPATH=",
                              "LD_LIBRARY_PATH=", "PYTHONHASHSEED=", "PYTHONUNBUFFERED="})
-      if (v.rfind(drop, 0) == 0) goto next;
-    env.push_back(v);
-  next:;
-  }
+      if (v.rfind(name, 0) == 0) return true;
+    return false;
+  };
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e)
+    if (!replaced(*e)) env.push_back(*e);
   env.push_back(std::string(ABWB_CHANNEL_ENV) + "=" + std::to_string(ABWB_CHANNEL_FD));
   env.push_back("AISLEBENCH_WEBOTS_LIBRARY=" + launch.library);
   env.push_back(prepend("PYTHONPATH", launch.python_path));
