@@ -1,4 +1,4 @@
-// Faults cost one row (issue 28), run through the tool: a plugin program that segfaults, loops
+// Faults cost one row, run through the tool: a plugin program that segfaults, loops
 // forever or allocates without bound in one episode gives that episode an error row naming the
 // fault and the component (isolated workers, on by default with a plugin), the other rows are
 // the fault-free run's bytes and the batch exits 3; SIGTERM ends an isolated batch with a hung

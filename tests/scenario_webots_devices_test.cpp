@@ -18,7 +18,7 @@ WebotsImport import(const std::string& body) {
   return importWebotsWorld("#VRML_SIM R2023a utf8\nFloor { size 30 16.1 }\n" + body, "d.wbt");
 }
 
-// The reference world's robot as facts.md describes it: the camera (fieldOfView 2, 240 x 135,
+// The reference world's robot as its world file gives it: the camera (fieldOfView 2, 240 x 135,
 // Recognition) and the display in cameraSlot; the basket, a Compass, a GPS and the Hokuyo in
 // lidarSlot.
 const char* kReferenceTiago =

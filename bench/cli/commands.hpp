@@ -18,7 +18,7 @@ struct Command {
   std::function<int()> run;  // returns the exit code; may throw InputError (exit 2)
 };
 
-// Exit codes of the command-line contract (DESIGN.md).
+// Exit codes of the command-line contract (scripts and CI rely on them).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRegression = 1;
 inline constexpr int kExitBadInput = 2;

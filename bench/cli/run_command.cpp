@@ -16,6 +16,7 @@
 #include "bench/cli/build_info.hpp"
 #include "bench/cli/cli_checks.hpp"
 #include "bench/cli/commands.hpp"
+#include "bench/cli/isolation_setup.hpp"
 #include "bench/cli/ompl_log_collector.hpp"
 #include "bench/cli/python_plugins.hpp"
 #include "bench/cli/run_summary.hpp"
@@ -26,7 +27,6 @@
 #include "core/batch/determinism_check.hpp"
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
-#include "core/batch/isolation_defaults.hpp"
 #include "core/batch/labelled_components.hpp"
 #include "core/batch/manifest.hpp"
 #include "core/batch/plugin_registry.hpp"
@@ -77,29 +77,6 @@ struct RunArgs {
   CLI::Option* wall_limit_opt = nullptr;
   CLI::Option* worker_memory_opt = nullptr;
 };
-
-// Whether the episodes run in isolated workers unless --isolate/--no-isolate says: whenever
-// user code is loaded (a plugin library, a .py file or a Webots controller), which can crash,
-// hang or exhaust memory.
-bool userCodeLoaded(const PluginRegistry& registry, const std::vector<LoadedPlugin>& controllers) {
-  return !registry.loaded().empty() || !controllers.empty();
-}
-
-// The worker's command line: this one with the hidden option right after "run" (so no option
-// that takes the rest of the line can swallow it); the pool fills in {setup}.
-std::vector<std::string> workerArgv(const std::vector<std::string>& command_line) {
-  std::vector<std::string> argv;
-  bool inserted = false;
-  for (const std::string& arg : command_line) {
-    argv.push_back(arg);
-    if (!inserted && arg == "run" && argv.size() > 1) {
-      argv.push_back("--isolated-worker");
-      argv.push_back("{setup}");
-      inserted = true;
-    }
-  }
-  return argv;
-}
 
 std::uint64_t parseSeed(const std::string& text) {
   std::uint64_t value = 0;
@@ -264,15 +241,12 @@ int runCommand(const RunArgs& args, const Context& context) {
   options.progress = [&meter](std::size_t done, std::size_t) { meter.update(done); };
 
   IsolationOptions isolation;
-  if (isolated) {
-    isolation.worker_argv = workerArgv(context.command_line);
-    const int workers = options.jobs == 0 ? defaultJobs() : options.jobs;
-    isolation.memory_limit_bytes =
-        *args.worker_memory_opt ? args.worker_memory_mib << 20 : defaultWorkerMemoryBytes(workers);
-    for (const Scenario& config : set.configs)
-      isolation.wall_limit_s.push_back(*args.wall_limit_opt ? args.episode_wall_limit_s
-                                                            : defaultEpisodeWallLimit_s(config));
-  }
+  if (isolated)
+    isolation = isolationOptions(
+        context.command_line, options.jobs, set,
+        *args.worker_memory_opt ? std::optional<std::uint64_t>(args.worker_memory_mib)
+                                : std::nullopt,
+        *args.wall_limit_opt ? std::optional<double>(args.episode_wall_limit_s) : std::nullopt);
   const auto runRows = [&](const BatchOptions& batch) {
     return isolated ? runIsolatedBatch(set, batch, isolation) : runBatch(set, runEpisode, batch);
   };

@@ -1,4 +1,4 @@
-// The TIAGo Steel arm data, copied from reference/tiago-webots.urdf (Webots' TIAGo export).
+// The TIAGo Steel arm data, copied from Webots' TIAGo Steel URDF export.
 #include "core/arm/arm_model.hpp"
 
 namespace ab {

@@ -51,7 +51,7 @@ struct ArmModel {
 // Trans(xyz) · Rz(yaw) Ry(pitch) Rx(roll), the URDF <origin> transform.
 Eigen::Isometry3d urdfOrigin(const Eigen::Vector3d& xyz_m, const Eigen::Vector3d& rpy_rad);
 
-// The TIAGo Steel arm of the Webots model (reference/tiago-webots.urdf).
+// The TIAGo Steel arm of the Webots model (its URDF export).
 ArmModel tiagoSteelArm();
 
 JointVector toJointVector(const ArmJointArray& a);

@@ -63,7 +63,7 @@ class GraspMachine {
   static constexpr double kClearExtra_m = 0.15;
 
   // `hold` is the arm command in force while the base moves (e.g. the basket preset);
-  // `ik_seed` seeds the IK restarts (the lead derives it from the episode's Stack stream).
+  // `ik_seed` seeds the IK restarts (the stack derives it from the episode's Stack stream).
   GraspMachine(const ArmModel& model, const ArmParams& params, const ArmCommand& hold,
                std::uint64_t ik_seed);
 

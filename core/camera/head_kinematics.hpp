@@ -1,6 +1,6 @@
 // Where the head camera is: the TIAGo joint chain base_link → Torso → torso_lift_joint →
 // head_1_joint (pan) → head_2_joint (tilt) → camera, with the numbers of the Webots TIAGo URDF
-// (reference/tiago-webots.urdf) written down as data.
+// (Webots' TIAGo Steel URDF export) written down as data.
 #pragma once
 
 #include <Eigen/Geometry>

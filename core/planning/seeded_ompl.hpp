@@ -1,4 +1,4 @@
-// OMPL objects whose random numbers all come from explicit per-plan seeds (DESIGN.md recipe):
+// OMPL objects whose random numbers all come from explicit per-plan seeds (every planner, sampler and simplifier RNG seeded locally):
 // the plane state space seeds every sampler it allocates, the path-length objective hands out
 // informed samplers built on those samplers, and planners and simplifier seed their own RNGs.
 #pragma once

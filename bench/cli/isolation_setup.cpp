@@ -1,0 +1,34 @@
+// The set-up of an isolated batch; see isolation_setup.hpp.
+#include "bench/cli/isolation_setup.hpp"
+
+#include "core/batch/batch_runner.hpp"
+#include "core/batch/isolation_defaults.hpp"
+
+namespace ab::cli {
+
+bool userCodeLoaded(const PluginRegistry& registry, const std::vector<LoadedPlugin>& controllers) {
+  return !registry.loaded().empty() || !controllers.empty();
+}
+
+IsolationOptions isolationOptions(const std::vector<std::string>& command_line, int jobs,
+                                  const ScenarioSet& set, std::optional<std::uint64_t> memory_mib,
+                                  std::optional<double> episode_wall_limit_s) {
+  IsolationOptions isolation;
+  bool inserted = false;
+  for (const std::string& arg : command_line) {
+    isolation.worker_argv.push_back(arg);
+    if (!inserted && arg == "run" && isolation.worker_argv.size() > 1) {
+      isolation.worker_argv.push_back("--isolated-worker");
+      isolation.worker_argv.push_back("{setup}");  // the pool fills in the worker's set-up
+      inserted = true;
+    }
+  }
+  const int workers = jobs == 0 ? defaultJobs() : jobs;
+  isolation.memory_limit_bytes = memory_mib ? *memory_mib << 20 : defaultWorkerMemoryBytes(workers);
+  for (const Scenario& config : set.configs)
+    isolation.wall_limit_s.push_back(episode_wall_limit_s ? *episode_wall_limit_s
+                                                          : defaultEpisodeWallLimit_s(config));
+  return isolation;
+}
+
+}  // namespace ab::cli

@@ -1,0 +1,29 @@
+// How `aislebench run` sets up an isolated batch: whether it isolates by default (user code is
+// loaded), the command line its workers are started with, and their limits (the options given,
+// else the documented defaults of core/batch/isolation_defaults.hpp).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/batch/plugin_registry.hpp"
+#include "core/batch/plugins.hpp"
+#include "core/batch/worker_pool.hpp"
+#include "core/scenario/scenario.hpp"
+
+namespace ab::cli {
+
+// Whenever user code is loaded (a plugin library, a .py file or a Webots controller), which can
+// crash, hang or exhaust memory.
+bool userCodeLoaded(const PluginRegistry& registry, const std::vector<LoadedPlugin>& controllers);
+
+// The pool's options for `jobs` workers (0: the default count) started from `command_line`
+// (this command's, with the hidden worker option inserted right after "run", so no option that
+// takes the rest of the line can swallow it). Limits not given are the defaults.
+IsolationOptions isolationOptions(const std::vector<std::string>& command_line, int jobs,
+                                  const ScenarioSet& set, std::optional<std::uint64_t> memory_mib,
+                                  std::optional<double> episode_wall_limit_s);
+
+}  // namespace ab::cli
