@@ -12,7 +12,7 @@ set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 list(APPEND CMAKE_MODULE_PATH ${root}/cmake)
-find_package(OpenCVModules 4.6 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCVModules 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ompl 1.5 REQUIRED)
 
 # The scenario library as the main build makes it, grocery.yaml embedded.
@@ -36,7 +36,7 @@ target_compile_options(fuzz_scenario_lib PRIVATE -fsanitize=fuzzer-no-link,addre
 # registry shows here as a link error in CI (.ci/run builds and runs these targets).
 file(GLOB stack_sources ${root}/core/robot/*.cpp ${root}/core/score/*.cpp ${root}/core/arm/*.cpp
      ${root}/core/perception/*.cpp ${root}/core/mapping/*.cpp ${root}/core/planning/*.cpp
-     ${root}/core/stack/*.cpp ${root}/core/camera/camera_model.cpp
+     ${root}/core/stack/*.cpp ${root}/core/webots/host/*.cpp ${root}/core/camera/camera_model.cpp
      ${root}/core/camera/head_kinematics.cpp)
 add_library(fuzz_rng_lib STATIC ${root}/core/rng/rng.cpp ${root}/core/rng/random_streams.cpp)
 target_include_directories(fuzz_rng_lib PUBLIC ${root})
@@ -45,8 +45,11 @@ target_compile_options(fuzz_rng_lib PRIVATE -fsanitize=fuzzer-no-link,address,un
 add_library(fuzz_stack_lib STATIC ${stack_sources})
 target_include_directories(fuzz_stack_lib PUBLIC ${root} ${OMPL_INCLUDE_DIRS})
 target_compile_options(fuzz_stack_lib PRIVATE -O1)
+# The "webots" robot program locates the controller libraries through these; never run here.
+target_compile_definitions(fuzz_stack_lib PRIVATE AB_WEBOTS_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}/webots"
+                           AB_INSTALL_LIBDIR="lib")
 target_link_libraries(fuzz_stack_lib PUBLIC fuzz_rng_lib Eigen3::Eigen OpenCV::core
-                      OpenCV::imgproc ${OMPL_LIBRARIES})
+                      OpenCV::imgproc OpenCV::imgcodecs ${OMPL_LIBRARIES})
 # Linked in this order: the scenario library, the robot's software, the seeding both use.
 target_link_libraries(fuzz_scenario_lib PUBLIC fuzz_stack_lib yaml-cpp Eigen3::Eigen)
 
