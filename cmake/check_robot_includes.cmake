@@ -3,12 +3,12 @@
 #   cmake -DSOURCE_DIR=<repository root> -P cmake/check_robot_includes.cmake
 # and fails listing each file:line that includes the simulator's side (scenario, sim, camera
 # renderer, batch, score, compare, ...). Two rings:
-# - the robot API (core/robot, core/io) sees only itself, plain geometry and seeded random
-#   numbers: what a plugin compiles against;
+# - the robot API (core/robot, core/io, core/geom, core/rng) sees only itself: what a plugin
+#   compiles against, and all the package's robot component installs;
 # - the robot's software (core/arm, perception, mapping, planning, stack) sees the API, its
 #   own modules and the camera's pinhole model and head kinematics (no renderer). It never
 #   grades itself: core/score is the simulator's side.
-set(api_dirs robot io)
+set(api_dirs robot io geom rng)
 set(api_allowed "^core/(io|robot|geom|rng)/[a-z0-9_]+\\.hpp$")
 # - the Webots controllers' host (core/webots/host) is robot software too: it sees the API, the
 #   arm's model and the controller channel.

@@ -1,9 +1,14 @@
 # `cmake --install`: the libraries, the headers, the tool, the shipped scenarios and a CMake
-# package, so that out-of-tree code says `find_package(aislebench)` and links
-#   aislebench::robot       the robot API a plugin or a RobotProgram is written against
-#                           (core/robot, core/io, core/geom, core/rng; position-independent, so a
-#                           plugin's shared library can link it)
-#   aislebench::aislebench  everything, for programs that load scenarios and run batches.
+# package of three components, so that out-of-tree code says `find_package(aislebench COMPONENTS
+# ...)` and finds only what that component needs:
+#   robot       aislebench::robot, the robot API a plugin or a RobotProgram is written against
+#               (core/robot, core/io, core/geom, core/rng: position-independent, so a plugin's
+#               shared library can link it); needs Eigen only, and only these headers
+#   webots      aislebench::Controller and aislebench::CppController, Webots' controller API
+#               (core/webots/controller); needs nothing
+#   aislebench  aislebench::aislebench, everything, for programs that load scenarios and run
+#               batches; needs every library the tool is built with
+# Without COMPONENTS, all three.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -20,18 +25,34 @@ target_compile_features(aislebench_core INTERFACE cxx_std_20)
 add_library(aislebench::robot ALIAS aislebench_robot)
 add_library(aislebench::aislebench ALIAS aislebench_core)
 
-set(ab_installed ab_camera_model ${ab_present} aislebench_core aislebench_robot)
+# The robot component's folders; their sources include only each other (the robot_wall test
+# checks it) and Eigen.
+set(ab_robot_folders robot io geom rng)
+set(ab_robot_installed aislebench_robot)
+foreach(folder ${ab_robot_folders})
+  list(APPEND ab_robot_installed ab_${folder})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${folder}/
+          DESTINATION include/aislebench/core/${folder} FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(TARGETS ${ab_robot_installed} EXPORT aislebenchRobotTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+set(ab_installed ab_camera_model ${ab_present} aislebench_core)
+list(REMOVE_ITEM ab_installed ${ab_robot_installed})
 install(TARGETS ${ab_installed} EXPORT aislebenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aislebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION include/aislebench/core
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" REGEX "/core/webots/include$" EXCLUDE
+        REGEX "/core/(robot|io|geom|rng)$" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/aislebench/scenarios)
 
 set(ab_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/aislebench)
-install(EXPORT aislebenchTargets NAMESPACE aislebench:: DESTINATION ${ab_cmake_dir})
+foreach(set aislebenchRobotTargets aislebenchWebotsTargets aislebenchTargets)
+  install(EXPORT ${set} NAMESPACE aislebench:: DESTINATION ${ab_cmake_dir})
+endforeach()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/aislebenchConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/aislebenchConfig.cmake
                               INSTALL_DESTINATION ${ab_cmake_dir})
@@ -46,7 +67,7 @@ install(FILES ${PROJECT_BINARY_DIR}/aislebenchConfig.cmake
 # builds), so one command makes the install work: cmake --build build --target installable.
 # The Python module adds itself to it (python/CMakeLists.txt).
 add_custom_target(installable)
-add_dependencies(installable aislebench ${ab_installed})
+add_dependencies(installable aislebench ${ab_installed} ${ab_robot_installed})
 # `cmake --install` and cpack install what is built and do not build the tests first.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 include(${PROJECT_SOURCE_DIR}/cmake/package.cmake)

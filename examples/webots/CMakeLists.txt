@@ -1,9 +1,10 @@
 # The C and C++ Webots controllers of examples/webots, built against the installed aislebench
-# package as a user's would be: a C controller links aislebench::Controller (libController), a
-# C++ one aislebench::CppController too, as they would link Webots' own libraries.
+# package's `webots` component (it needs no other package) as a user's would be: a C controller
+# links aislebench::Controller (libController), a C++ one aislebench::CppController too, as they
+# would link Webots' own libraries.
 cmake_minimum_required(VERSION 3.22)
 project(aislebench_webots_examples C CXX)
-find_package(aislebench REQUIRED)
+find_package(aislebench REQUIRED COMPONENTS webots)
 
 add_executable(route_driver route_driver/route_driver.c)
 target_link_libraries(route_driver PRIVATE aislebench::Controller m)

@@ -52,8 +52,9 @@ set(ABWB_INSTALL_LIBRARY ${CMAKE_INSTALL_LIBDIR}/libController.so)
 set(ABWB_INSTALL_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/aislebench/python)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/abwb_paths.h.in ${abwb_build_dir}/abwb_paths.h @ONLY)
 
-# Exported as aislebench::Controller and aislebench::CppController (find_package(aislebench)).
-install(TARGETS Controller CppController EXPORT aislebenchTargets
+# Exported as aislebench::Controller and aislebench::CppController, the package's `webots`
+# component (find_package(aislebench COMPONENTS webots)).
+install(TARGETS Controller CppController EXPORT aislebenchWebotsTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${abwb_include_dir}/webots DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${abwb_python_files} DESTINATION ${ABWB_INSTALL_PYTHON_DIR}/controller)
