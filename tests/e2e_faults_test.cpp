@@ -109,6 +109,11 @@ TEST_F(Faults, SigtermEndsAnIsolatedBatchWithAHungEpisodeAndResumeFinishesIt) {
   const Result term = tool(args);
   unsetenv("AISLEBENCH_TEST_SIGNAL");
   EXPECT_EQ(term.code, 128 + 15) << term.out;
+  // The stop message says what happens to the hung episode, not that it will finish.
+  EXPECT_NE(term.out.find("the running ones have 10 s to finish and be saved, then are stopped, "
+                          "and --resume reruns them"),
+            std::string::npos)
+      << term.out;
   EXPECT_FALSE(std::filesystem::exists(out("term.csv")));
   const Result resumed = tool(args + " --resume --episode-wall-limit 8");
   EXPECT_EQ(resumed.code, 3) << resumed.out;

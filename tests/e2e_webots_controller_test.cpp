@@ -71,6 +71,21 @@ TEST_F(WebotsE2e, FaultsCostTheirOwnRowsAndSayWhatHappened) {
   }
 }
 
+TEST_F(WebotsE2e, AnIsolatedEpisodePastItsWallLimitNamesTheController) {
+  // The controller hangs between steps; the episode's wall-clock limit (2 s) comes before the
+  // step's (100 s), so the worker is killed while the Webots program waits on the controller.
+  const fs::path csv = out("wall_limit.csv");
+  const auto r = runTool("run reference-waypoints -n 1 --set sim.max_time_s=4 --controller " +
+                         source("tests/webots/controllers/hangs.py").string() +
+                         " --isolate --episode-wall-limit 2 --step-wall-limit 100 -o " +
+                         csv.string());
+  ASSERT_EQ(r.code, 3) << r.out;
+  const ab::CsvTable table = ab::readCsvFile(csv.string());
+  ASSERT_EQ(table.rows.size(), 1u) << r.out;
+  EXPECT_EQ(table.rows[0][table.requireColumn("message")],
+            "wall-clock limit exceeded (2 s) in Webots controller 'hangs.py'");
+}
+
 TEST_F(WebotsE2e, FaultRowsAreTheSameForAnyJobs) {
   const fs::path one = out("faults_j1.csv");
   const fs::path two = out("faults_j2.csv");

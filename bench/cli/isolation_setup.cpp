@@ -1,6 +1,8 @@
 // The set-up of an isolated batch; see isolation_setup.hpp.
 #include "bench/cli/isolation_setup.hpp"
 
+#include <cstdio>
+
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/isolation_defaults.hpp"
 
@@ -29,6 +31,13 @@ IsolationOptions isolationOptions(const std::vector<std::string>& command_line, 
     isolation.wall_limit_s.push_back(episode_wall_limit_s ? *episode_wall_limit_s
                                                           : defaultEpisodeWallLimit_s(config));
   return isolation;
+}
+
+std::string stopGraceNote(const IsolationOptions& isolation) {
+  char grace[32];
+  std::snprintf(grace, sizeof grace, "%g", isolation.stop_grace_s);
+  return "the running ones have " + std::string(grace) +
+         " s to finish and be saved, then are stopped, and --resume reruns them";
 }
 
 }  // namespace ab::cli

@@ -26,4 +26,8 @@ IsolationOptions isolationOptions(const std::vector<std::string>& command_line, 
                                   const ScenarioSet& set, std::optional<std::uint64_t> memory_mib,
                                   std::optional<double> episode_wall_limit_s);
 
+// What a first Ctrl-C or SIGTERM does to the isolated episodes in flight: they get the stop
+// grace to finish and be saved, then their workers are killed and --resume reruns them.
+std::string stopGraceNote(const IsolationOptions& isolation);
+
 }  // namespace ab::cli

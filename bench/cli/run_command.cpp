@@ -256,7 +256,9 @@ int runCommand(const RunArgs& args, const Context& context) {
   BatchResult result;
   int stop_signal = 0;
   {
-    const StopOnSignals stop("Resume with: " + resumeCommand(context.command_line) + "\n");
+    const StopOnSignals stop("Resume with: " + resumeCommand(context.command_line) + "\n",
+                             isolated ? stopGraceNote(isolation)
+                                      : "the running ones finish and are saved");
     options.stop = &stop.flag();
     options.row_sink = withSignalTestHook(std::move(options.row_sink), stop.flag());
     result = runRows(options);

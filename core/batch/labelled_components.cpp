@@ -4,8 +4,12 @@
 #include "core/batch/labelled_components.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <type_traits>
 #include <utility>
+
+#include "core/webots/host/webots_component.hpp"
 
 namespace ab {
 namespace {
@@ -129,23 +133,45 @@ class LabelledMission final : public Labelled<Mission> {
   }
 };
 
+// For a built-in entry (by name) that runs user code: the label of what the one made from
+// `context` runs; "" for an entry that runs only aislebench's code.
+template <class Context>
+using UserCodeLabel = std::function<std::string(const std::string& name, const Context&)>;
+
+// The label a made component shares with its wrapper (which may outlive the factory's call).
+template <class Made, class Context, class Wrapper>
+std::unique_ptr<Made> makeLabelled(const std::function<std::unique_ptr<Made>(const Context&)>& make,
+                                   const Context& context, std::shared_ptr<const std::string> label,
+                                   Breadcrumbs& crumbs) {
+  std::unique_ptr<Made> made;
+  {
+    const CrumbScope scope(&crumbs, label.get());
+    made = make(context);
+  }
+  if (!made) return made;
+  return std::unique_ptr<Made>(std::make_unique<Wrapper>(std::move(made), label, crumbs));
+}
+
 template <class Wrapper, class Made, class Context>
-void wrapTable(ComponentTable<Made, Context>& table, const char* kind, Breadcrumbs& crumbs) {
+void wrapTable(ComponentTable<Made, Context>& table, const char* kind, Breadcrumbs& crumbs,
+               const std::type_identity_t<UserCodeLabel<Context>>& built_in_user_code = {}) {
   // The table has no way to replace an entry, so it is rebuilt with the wrapped factories, in
   // the same order (listings and error messages stay the same).
   std::vector<ComponentEntry<Made, Context>> entries = table.entries();
   table = ComponentTable<Made, Context>();
   for (ComponentEntry<Made, Context>& e : entries) {
-    if (e.origin != "built-in") {
+    if (e.origin == "built-in" && built_in_user_code) {
+      e.make = [make = std::move(e.make), name = e.name, built_in_user_code,
+                &crumbs](const Context& context) {
+        const std::string label = built_in_user_code(name, context);
+        if (label.empty()) return make(context);
+        return makeLabelled<Made, Context, Wrapper>(
+            make, context, std::make_shared<const std::string>(label), crumbs);
+      };
+    } else if (e.origin != "built-in") {
       auto label = std::make_shared<const std::string>(componentLabel(kind, e.name, e.origin));
       e.make = [make = std::move(e.make), label, &crumbs](const Context& context) {
-        std::unique_ptr<Made> made;
-        {
-          const CrumbScope scope(&crumbs, label.get());
-          made = make(context);
-        }
-        if (!made) return made;
-        return std::unique_ptr<Made>(std::make_unique<Wrapper>(std::move(made), label, crumbs));
+        return makeLabelled<Made, Context, Wrapper>(make, context, label, crumbs);
       };
     }
     table.add(std::move(e));
@@ -162,7 +188,14 @@ std::string componentLabel(const std::string& kind, const std::string& name,
 
 void labelUserComponents(Components& c, Breadcrumbs& crumbs) {
   wrapTable<LabelledMission>(c.missions, "mission", crumbs);
-  wrapTable<LabelledProgram>(c.programs, "robot program", crumbs);
+  // The Webots program is built in, but what it runs is the user's controller.
+  wrapTable<LabelledProgram>(
+      c.programs, "robot program", crumbs,
+      [](const std::string& name, const ProgramContext& context) {
+        return name == webots::kWebotsProgramName
+                   ? webots::webotsControllerLabel(context.params)
+                   : std::string();
+      });
   wrapTable<LabelledController>(c.controllers, "controller", crumbs);
   wrapTable<LabelledPlanner>(c.planners, "planner", crumbs);
   wrapTable<LabelledLocalizer>(c.localizers, "localizer", crumbs);

@@ -44,7 +44,8 @@ void say(const std::string& text) {
 
 }  // namespace
 
-StopOnSignals::StopOnSignals(std::string abandon_note) : abandon_note_(std::move(abandon_note)) {
+StopOnSignals::StopOnSignals(std::string abandon_note, std::string running_note)
+    : abandon_note_(std::move(abandon_note)), running_note_(std::move(running_note)) {
   if (g_installed.exchange(true)) throw std::logic_error("StopOnSignals: one at a time");
   const sigset_t set = stopSignals();
   pthread_sigmask(SIG_BLOCK, &set, &old_mask_);
@@ -78,8 +79,8 @@ void StopOnSignals::watch() {
     if (!stop_) {
       signal_ = sig;
       stop_ = true;
-      say("\naislebench: stopping: no new episodes start; the running ones finish and are saved "
-          "(signal again to abandon them)\n");
+      say("\naislebench: stopping: no new episodes start; " + running_note_ +
+          " (signal again to abandon them)\n");
       continue;
     }
     // Every finished row is already in the journal, one whole record each.

@@ -3,8 +3,9 @@
 // starts later) and taken by one watcher thread with sigtimedwait, which only raises a flag the
 // runner reads. Threads that libraries started before main (OpenBLAS starts its workers from a
 // shared-library constructor) do not block them; for those a handler forwards the signal to the
-// watcher, so a Ctrl-C behaves the same wherever it lands. A second signal abandons the rows in
-// flight at once and prints `abandon_note` (the command that resumes the run).
+// watcher, so a Ctrl-C behaves the same wherever it lands. The first signal prints what happens
+// to the episodes in flight (`running_note`); a second abandons them at once and prints
+// `abandon_note` (the command that resumes the run).
 #pragma once
 
 #include <atomic>
@@ -18,7 +19,8 @@ class StopOnSignals {
  public:
   // Blocks SIGINT and SIGTERM in the calling thread and installs the forwarding handler until
   // destruction. At most one instance may live at a time (the handler needs to find it).
-  explicit StopOnSignals(std::string abandon_note = {});
+  explicit StopOnSignals(std::string abandon_note = {},
+                         std::string running_note = "the running ones finish and are saved");
   ~StopOnSignals();
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
@@ -31,6 +33,7 @@ class StopOnSignals {
   void watch();
 
   std::string abandon_note_;
+  std::string running_note_;
   std::atomic<bool> stop_{false};
   std::atomic<int> signal_{0};
   std::atomic<bool> finished_{false};

@@ -1,6 +1,8 @@
 // The "webots" program's entry in the registry; see webots_component.hpp.
 #include "core/webots/host/webots_component.hpp"
 
+#include <filesystem>
+
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -43,7 +45,7 @@ void addWebotsProgram(ProgramTable& programs) {
   specs.push_back({"camera_recognition", "", 1, 0, 1, "the camera has a Recognition node"});
   specs.push_back({"step_wall_limit_s", "s", 60.0, 0.001, 1e9,
                    "wall time the controller may take between two steps before it is killed"});
-  programs.add({"webots",
+  programs.add({std::string(kWebotsProgramName),
                 "a Webots controller (Python, C or C++) run unchanged, one process per episode, "
                 "stepped in lockstep over Webots' controller API",
                 specs, [](const ProgramContext& k) -> std::unique_ptr<RobotProgram> {
@@ -72,6 +74,11 @@ void addWebotsProgram(ProgramTable& programs) {
                   return std::make_unique<WebotsProgram>(k.knowledge, std::move(devices),
                                                          withRuntime(launch), options);
                 }});
+}
+
+std::string webotsControllerLabel(const ComponentParams& params) {
+  return "Webots controller '" +
+         std::filesystem::path(params.text("controller")).filename().string() + "'";
 }
 
 }  // namespace ab::webots
