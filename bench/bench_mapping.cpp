@@ -140,7 +140,7 @@ std::vector<RoutePoint> seedRouteWorld(const Scenario& s) {
 
 void BM_MapUpdate(benchmark::State& state) {
   Scenario s = store();
-  s.mapping.rule = state.range(0) == 0 ? MapRule::Seed : MapRule::LogOdds;
+  s.mapping.rule = state.range(0) == 0 ? MapRule::HitCount : MapRule::LogOdds;
   const LidarScan scan = firstScan(s);
   OccupancyGrid map(floorGeometry(s.world, s.mapping.resolution_m), s.mapping);
   for (auto _ : state) map.integrate(scan, s.robot.start);
@@ -153,7 +153,7 @@ BENCHMARK(BM_MapUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // predictor, as in an episode.
 void BM_MapUpdateRoute(benchmark::State& state) {
   Scenario s = store();
-  s.mapping.rule = state.range(0) == 0 ? MapRule::Seed : MapRule::LogOdds;
+  s.mapping.rule = state.range(0) == 0 ? MapRule::HitCount : MapRule::LogOdds;
   Drive d(s, 1, false);
   d.record();
   d.follow(seedRouteWorld(s), 30.0);
@@ -250,7 +250,7 @@ void report(benchmark::State& state, const Drive& d) {
 // The reference route with encoder odometry at default noise; arg: 0 seed rule, 1 log-odds.
 void BM_StoreRouteMap(benchmark::State& state) {
   Scenario s = store();
-  s.mapping.rule = state.range(0) == 0 ? MapRule::Seed : MapRule::LogOdds;
+  s.mapping.rule = state.range(0) == 0 ? MapRule::HitCount : MapRule::LogOdds;
   for (auto _ : state) {
     Drive d(s, 1, false);
     d.follow(seedRouteWorld(s), s.sim.max_time_s);

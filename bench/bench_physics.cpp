@@ -35,7 +35,7 @@ WheelCommand wavyCommand(long step) {
 }
 
 Scenario benchScenario() {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.start = {-8.0, -2.0, 0.0};
   return s;
 }

@@ -116,7 +116,7 @@ int table(int pairs, const char* ompl_log) {
   const Store& s = store();
   const std::vector<Vector2d> pts = storePoints();
   const ab::SmootherKind smoothers[] = {ab::SmootherKind::None, ab::SmootherKind::Shortcut,
-                                        ab::SmootherKind::BSpline, ab::SmootherKind::Seed};
+                                        ab::SmootherKind::BSpline, ab::SmootherKind::GoalProgress};
   const char* smoother_names[] = {"none", "shortcut", "bspline", "seed"};
   std::string experiment = "aislebench store pairs ";  // appended: GCC 12 -Wrestrict
   experiment += std::to_string(pairs);

@@ -18,7 +18,7 @@ struct RefCase {
   RefPose arm_3_link, arm_7_link, grasp;
 };
 
-// Derived with core/arm/urdf_fk_reference.py, which parses reference/tiago-webots.urdf itself
+// Derived with tests/urdf_fk_reference.py, which parses the Webots TIAGo's URDF itself
 // (xml.etree) and composes every joint's <origin> (Trans(xyz)·Rz(y)Ry(p)Rx(r)) and its motion
 // about the normalised <axis> (Rodrigues) in plain Python floats, independent of this code and
 // of Eigen:

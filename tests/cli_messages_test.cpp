@@ -135,7 +135,7 @@ TEST(CliMessages, AnUnknownPlannerIsBadInputAtLoad) {
 TEST(CliMessages, EveryNamedValueIsCheckedAtLoad) {
   for (const char* key :
        {"control.controller", "mission.strategy", "exploration.strategy", "localization.method",
-        "localization.map", "mapping.rule", "mapping.source", "planner.smoother",
+        "localization.map", "mapping.rule", "planner.smoother",
         "perception.detector", "arm.strategy", "odometry.source", "odometry.heading"}) {
     const Result r = tool(std::string("run -n 1 --set ") + key + "=nosuch -o /dev/null");
     EXPECT_EQ(r.code, 2) << key << "\n" << r.out;

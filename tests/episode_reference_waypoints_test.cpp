@@ -35,7 +35,7 @@ Scenario seedScenario(const std::vector<Override>& sets = {}) {
   return loadScenario(kFile, options).configs.front();
 }
 
-TEST(SeedWaypointsEpisode, EveryGrabStopEndsOnItsPoseWithinTheTolerances) {
+TEST(ReferenceWaypointsEpisode, EveryGrabStopEndsOnItsPoseWithinTheTolerances) {
   const Scenario s = seedScenario();
   const EpisodeOutput out = runEpisode(s, 0, 0, true);
   ASSERT_EQ(out.row.status, EpisodeStatus::Ok) << out.row.message;
@@ -62,7 +62,7 @@ TEST(SeedWaypointsEpisode, EveryGrabStopEndsOnItsPoseWithinTheTolerances) {
   EXPECT_EQ(grab_stops, 6);
 }
 
-TEST(SeedWaypointsEpisode, TightStopsTakeAllSixBlocks) {
+TEST(ReferenceWaypointsEpisode, TightStopsTakeAllSixBlocks) {
   // The grab poses themselves, with rigid tyres: the odometry's drift from the load moving
   // between the wheels in the turns (a few cm over the route) is not the route's error.
   const EpisodeOutput out =

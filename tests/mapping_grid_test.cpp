@@ -100,9 +100,9 @@ TEST(MappingGrid, LogOddsClampsAndFreesAgain) {
   EXPECT_FALSE(map.occupied(10, 5));
 }
 
-TEST(MappingGrid, SeedRuleNeedsMoreThan200HitsAndNeverFrees) {
+TEST(MappingGrid, HitCountRuleNeedsMoreThan200HitsAndNeverFrees) {
   MappingParams p;
-  p.rule = MapRule::Seed;
+  p.rule = MapRule::HitCount;
   OccupancyGrid map(grid20x10(), p);
   for (int k = 0; k < 199; ++k) map.integrate(oneBeam(1.0), {0.05, 0.55, 0.0});
   EXPECT_NEAR(map.value(10, 5), 199 * 0.003, 1e-12);

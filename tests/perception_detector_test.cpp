@@ -26,7 +26,7 @@ void paint(CameraImage& img, int col, int row, std::uint8_t r, std::uint8_t g, s
   p[2] = b;
 }
 
-TEST(SeedDetector, MaskMatchesTheThresholdsCheckedByHand) {
+TEST(RgbBoxDetector, MaskMatchesTheThresholdsCheckedByHand) {
   CameraImage img = blank(6, 2);
   // Row 0: inside at the box's corners, then one channel just outside each bound.
   paint(img, 0, 0, 255, 255, 0);
@@ -43,13 +43,13 @@ TEST(SeedDetector, MaskMatchesTheThresholdsCheckedByHand) {
   paint(img, 4, 1, 250, 240, 0);
   paint(img, 5, 1, 211, 211, 29);
   const std::uint8_t expected[2][6] = {{255, 255, 0, 0, 0, 255}, {0, 0, 0, 0, 255, 255}};
-  const cv::Mat mask = seedMask(img);
+  const cv::Mat mask = rgbBoxMask(img);
   ASSERT_EQ(mask.type(), CV_8UC1);
   for (int r = 0; r < 2; ++r)
     for (int c = 0; c < 6; ++c) EXPECT_EQ(mask.at<std::uint8_t>(r, c), expected[r][c]) << r << c;
 }
 
-TEST(SeedDetector, FourConnectedBlobsOfMoreThanFivePixels) {
+TEST(RgbBoxDetector, FourConnectedBlobsOfMoreThanFivePixels) {
   CameraImage img = blank(20, 10);
   // A 3 x 2 block at columns 2..4, rows 1..2: 6 pixels, centroid (3.5, 2.0) in pixel centres.
   for (int c = 2; c <= 4; ++c)

@@ -66,7 +66,7 @@ TEST(PlanningPlanners, ValidAndNeverBelowOptimal) {
       EXPECT_EQ(r.raw_path_m.back(), c.goal);
       EXPECT_EQ(r.smoothed_path_m, r.raw_path_m);  // smoother none
       for (SmootherKind s : {SmootherKind::None, SmootherKind::Shortcut, SmootherKind::BSpline,
-                             SmootherKind::Seed}) {
+                             SmootherKind::GoalProgress}) {
         SCOPED_TRACE(static_cast<int>(s));
         CheckCounters counters;
         const std::vector<Vector2d> smoothed =

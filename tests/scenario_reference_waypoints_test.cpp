@@ -14,7 +14,7 @@ namespace {
 
 const std::string kFile = std::string(AB_SOURCE_DIR) + "/scenarios/reference-waypoints.yaml";
 
-TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
+TEST(ReferenceWaypoints, LoadsWithTheReferenceRouteControllerPresetsAndNoise) {
   const ScenarioSet set = loadScenario(kFile);
   ASSERT_EQ(set.configs.size(), 1u);
   const Scenario& s = set.configs.front();
@@ -53,7 +53,7 @@ TEST(SeedWaypoints, LoadsWithTheSeedsRouteControllerPresetsAndNoise) {
 // the torso only moves it up and down) less the window's centre offset (along, left; measured by
 // running the grasp on a 2 mm grid of base poses, see the scenario file) lands within 1 mm of a
 // block centre on that preset's board.
-TEST(SeedWaypoints, GrabWaypointsStandInTheMiddleOfAGraspWindow) {
+TEST(ReferenceWaypoints, GrabWaypointsStandInTheMiddleOfAGraspWindow) {
   const Scenario s = loadScenario(kFile).configs.front();
   EXPECT_EQ(s.arm.torso_m, 0.315);  // the height the windows were measured at
   const double scale = s.robot.base.wheel_radius_m / s.odometry.wheel_radius_m;

@@ -1,6 +1,7 @@
 // The old spellings of scenario values (mapping.rule, planner.smoother, perception.detector:
-// seed) and of the renamed shipped scenario (seed-waypoints): each is read as its primary name
-// from a file, --set and a matrix alike, and an unknown value's message lists them.
+// seed), of keys (mapping.seed.*) and of the renamed shipped scenario (seed-waypoints): each is
+// read as its primary name from a file, --set and a matrix alike, and an unknown value's message
+// lists them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -66,6 +67,27 @@ TEST(ScenarioValueAliases, AMatrixColumnShowsThePrimaryName) {
   EXPECT_EQ(set.configs[1].swept.front().second, "goal_progress");
   EXPECT_EQ(set.configs[2].swept.front().second, "shortcut");
   EXPECT_EQ(set.configs[0].planner.smoother, set.configs[1].planner.smoother);
+}
+
+TEST(ScenarioKeyAliases, TheOldKeysSetTheHitCountRuleInFileSetAndMatrix) {
+  EXPECT_EQ(canonicalKey("mapping.seed.cap"), "mapping.hit_count.cap");
+  EXPECT_EQ(canonicalKey("mapping.seed"), "mapping.hit_count");
+  EXPECT_EQ(canonicalKey("mapping.seeds.cap"), "mapping.seeds.cap");  // whole names only
+  EXPECT_EQ(canonicalKey("seed"), "seed");
+  const ScenarioSet set =
+      withSets({"mapping.seed.threshold=0.7"},
+               "mapping: {seed: {cap: 2.5}}\nmatrix: {mapping.seed.increment: [0.01, 0.02]}\n");
+  ASSERT_EQ(set.configs.size(), 2u);
+  for (const Scenario& s : set.configs) {
+    EXPECT_DOUBLE_EQ(s.mapping.hit_count.cap, 2.5);
+    EXPECT_DOUBLE_EQ(s.mapping.hit_count.threshold, 0.7);
+    EXPECT_EQ(s.swept.front().first, "mapping.hit_count.increment");  // the primary key
+  }
+  EXPECT_DOUBLE_EQ(set.configs[0].mapping.hit_count.increment, 0.01);
+  EXPECT_DOUBLE_EQ(set.configs[1].mapping.hit_count.increment, 0.02);
+  // An old key and its new spelling in one matrix are one key given twice.
+  EXPECT_THROW(withSets({}, "matrix: {mapping.seed.cap: [1], mapping.hit_count.cap: [2]}\n"),
+               InputError);
 }
 
 TEST(ScenarioValueAliases, AnUnknownValueListsTheOldSpellings) {

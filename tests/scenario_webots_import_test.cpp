@@ -39,7 +39,7 @@ std::string cabinet(const std::string& name, double y, double yaw) {
          "    \"Shelf (2, 1, 0, 3)\"\n  ]\n}\n";
 }
 
-std::string seedStoreWorld() {
+std::string referenceStoreWorld() {
   const double half_pi = 1.5707963267948966;
   std::string w =
       "#VRML_SIM R2023a utf8\n\n"
@@ -90,7 +90,7 @@ std::string seedStoreWorld() {
 }
 
 TEST(WebotsSeedStore, MatchesTheBuiltinGroceryStore) {
-  const WebotsImport in = importWebotsWorld(seedStoreWorld(), "seed.wbt");
+  const WebotsImport in = importWebotsWorld(referenceStoreWorld(), "seed.wbt");
   const World grocery =
       loadScenarioText(std::string(builtinGroceryYaml()), "grocery.yaml").configs[0].world;
   const World& w = in.world;

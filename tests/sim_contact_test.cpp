@@ -8,7 +8,7 @@ namespace ab {
 namespace {
 
 TEST(SimContact, DrivingIntoAWallCountsOneCollision) {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.noise_enabled = false;
   s.robot.start = {-13.0, 5.0, 3.14159265358979};  // facing the wall at x = -15 (face -14.75)
   SimWorld sim(s, fixtureSetup(s, 1));
@@ -27,7 +27,7 @@ TEST(SimContact, DrivingIntoAWallCountsOneCollision) {
 }
 
 TEST(SimContact, OpenSpaceHasNoCollisions) {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.start = {-8.0, -2.0, 0.0};
   SimWorld sim(s, fixtureSetup(s, 1));
   sim.command({3.0, 3.5});

@@ -13,7 +13,7 @@ namespace {
 
 // Every double of an episode's truth and readings, in order.
 std::vector<double> record(std::uint64_t seed) {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.start = {-8.0, -2.0, 0.0};
   s.robot.encoders.noise_std_rad = 1e-3;
   s.robot.wheels.tau_left_s = 0.3;

@@ -105,7 +105,7 @@ TEST(SimDriveOdeFailure, StopTimeInThePastIsIllegalInput) {
 TEST(SimDriveOdeFailure, AbsurdWheelLagStopsCvodeWithItsErrorAndNotErkStep) {
   for (const DriveIntegrator integrator :
        {DriveIntegrator::CvodeAdams, DriveIntegrator::ArkodeErk3}) {
-    Scenario s = seedStoreScenario();
+    Scenario s = referenceStoreScenario();
     s.robot.noise_enabled = false;
     s.robot.wheels.tau_left_s = 1e-9;
     s.sim.drive_integrator = integrator;

@@ -27,7 +27,7 @@ std::vector<Pose2> poses() {
 
 TEST(SimLidarRangeLimit, ALimitedSweepReadsTheNearReturnsOnly) {
   b2World world(b2Vec2(0.0f, 0.0f));
-  addStaticGeometry(world, seedStoreGeometry());
+  addStaticGeometry(world, referenceStoreGeometry());
   StaticRayCaster caster(world);
   LidarParams params;
   LidarModel full(params, false, 3), limited(params, false, 3);
@@ -63,7 +63,7 @@ TEST(SimLidarRangeLimit, ALimitedSweepReadsTheNearReturnsOnly) {
 
 TEST(SimLidarRangeLimit, LimitedSweepsLeaveTheFullSweepsNoiseAlone) {
   b2World world(b2Vec2(0.0f, 0.0f));
-  addStaticGeometry(world, seedStoreGeometry());
+  addStaticGeometry(world, referenceStoreGeometry());
   StaticRayCaster caster(world);
   LidarParams params;
   ASSERT_GT(params.noise_std_m, 0.0);

@@ -66,7 +66,7 @@ TEST(LoadTransfer, ALoadedWheelRollsSmaller) {
 // only load changes are the turn's and the torso's lean) and returns the heading the wheel
 // angles give minus the true heading.
 double encoderHeadingError_rad(double lift_m, double stiffness_n_per_m) {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.start = {-9.0, 0.0, 0.0};
   s.robot.noise_enabled = true;
   s.robot.sway.enabled = true;
@@ -98,7 +98,7 @@ TEST(LoadTransfer, OnACurveTheOuterWheelsLoadTurnsTheBaseLessThanItsEncodersSay)
   // The lifted torso acts higher up and moves more load. In the steady turn the base's
   // centripetal acceleration a loads the outer wheel by a (m_b h_b + m_t h_t + m_t^2 g / k) / track
   // (the last term: the torso leaning out by m_t a / k), so the error grows in that ratio.
-  const Scenario s = seedStoreScenario();
+  const Scenario s = referenceStoreScenario();
   const RobotParams& r = s.robot;
   const double k = r.sway.mass_kg * std::pow(2.0 * std::numbers::pi * r.sway.frequency_hz, 2);
   const double lean = r.sway.mass_kg * r.sway.mass_kg * 9.81 / k;

@@ -18,7 +18,7 @@ namespace {
 
 // The store plus a few rotated boxes, so that the general (non axis-aligned) path is tested.
 World testWorld() {
-  World w = seedStoreGeometry();
+  World w = referenceStoreGeometry();
   for (int i = 0; i < 6; ++i) {
     BoxObstacle b;
     b.name = "crate" + std::to_string(i);

@@ -12,7 +12,7 @@ namespace ab {
 namespace {
 
 Scenario sensorScenario(bool noise) {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.noise_enabled = noise;
   s.robot.start = {-8.0, -2.0, 0.0};
   return s;

@@ -13,7 +13,7 @@ namespace ab {
 namespace {
 
 Scenario swayScenario() {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.start = {-8.0, -2.0, 0.0};
   s.robot.sway.enabled = true;
   return s;

@@ -13,7 +13,7 @@ namespace {
 
 // The store, noise off, nominal kinematics; the robot in the open space west of the shelves.
 Scenario quietScenario() {
-  Scenario s = seedStoreScenario();
+  Scenario s = referenceStoreScenario();
   s.robot.noise_enabled = false;
   s.robot.start = {-8.0, -2.0, 0.0};
   return s;

@@ -78,7 +78,7 @@ void print(const char* what, const VisionRun& r) {
       r.map.false_entries, r.map.loc_err_mean_m);
 }
 
-TEST(VisionAisle, SeedRouteDetectsAndLocalisesBlocks) {
+TEST(VisionAisle, ReferenceRouteDetectsAndLocalisesBlocks) {
   applyLlvmpipeSettings();
   // The reference project's route through the store (the CI scenario's first configuration).
   const Scenario s = loadScenario(std::string(AB_SOURCE_DIR) + "/scenarios/ci.yaml").configs.at(0);

@@ -48,7 +48,7 @@ void traceSweep(const GridGeometry& g, const LidarScan& scan, const Pose2& base_
 }  // namespace
 
 double OccupancyGrid::threshold() const {
-  return params_.rule == MapRule::Seed ? params_.seed.threshold : params_.logodds.threshold;
+  return params_.rule == MapRule::HitCount ? params_.hit_count.threshold : params_.logodds.threshold;
 }
 
 const BeamDirections& BeamDirections::of(const LidarScan& scan) {
@@ -73,8 +73,8 @@ void OccupancyGrid::integrate(const LidarScan& scan, const Pose2& base_pose) {
   double* value = value_.data();
   std::uint8_t* observed = observed_.data();
   std::uint64_t touched = 0;
-  if (params_.rule == MapRule::Seed) {
-    const SeedRuleParams p = params_.seed;
+  if (params_.rule == MapRule::HitCount) {
+    const HitCountRuleParams p = params_.hit_count;
     traceSweep(geometry_, scan, base_pose, beams, [=, &touched](std::size_t i, bool hit) {
       ++touched;
       observed[i] = 1;  // passed cells keep their value

@@ -18,7 +18,7 @@ cv::Mat rgbView(const CameraImage& image) {
 
 }  // namespace
 
-cv::Mat seedMask(const CameraImage& image) {
+cv::Mat rgbBoxMask(const CameraImage& image) {
   cv::Mat mask;
   cv::inRange(rgbView(image), cv::Scalar(210, 210, 0), cv::Scalar(255, 255, 30), mask);
   return mask;
@@ -58,7 +58,7 @@ std::vector<Blob> maskBlobs(const cv::Mat& mask, int min_px) {
 void addBuiltinDetectors(DetectorTable& table) {
   table.add({"rgb_box", "the reference project's RGB box: R, G in [210, 255] and B in [0, 30]", {},
              [](const BlockDetectorContext& c) {
-               return std::make_unique<MaskDetector>(&seedMask, c.perception.min_blob_px);
+               return std::make_unique<MaskDetector>(&rgbBoxMask, c.perception.min_blob_px);
              }});
   table.add({"hsv",
              "hue 54..66 degrees, saturation >= 200/255, value >= 90/255, then a 3x3 closing: "

@@ -13,7 +13,7 @@
 namespace ab {
 
 // The reference project's mask: 255 where R,G in [210,255] and B in [0,30] (cv::inRange), else 0.
-cv::Mat seedMask(const CameraImage& image);
+cv::Mat rgbBoxMask(const CameraImage& image);
 // The HSV mask: hue 54..66 degrees (yellow is 60), saturation >= 200/255, value >= 90/255, then a
 // 3x3 morphological closing that fills single pixels knocked out by noise. Hue does not change
 // with exposure, so darker or brighter frames still pass, while honey jars and amber bottles

@@ -9,7 +9,7 @@
 
 namespace ab {
 
-std::vector<Eigen::Vector2d> seedSmooth(
+std::vector<Eigen::Vector2d> goalProgressSmooth(
     const std::vector<Eigen::Vector2d>& path,
     const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& segment_free) {
   if (path.size() < 3) return path;
@@ -30,8 +30,8 @@ std::vector<Eigen::Vector2d> smoothPath(const BinaryGrid& cspace,
                                         const PlannerParams& params, std::uint32_t simplifier_seed,
                                         CheckCounters& counters) {
   if (kind == SmootherKind::None || path.size() < 3) return path;
-  if (kind == SmootherKind::Seed) {
-    return seedSmooth(path, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  if (kind == SmootherKind::GoalProgress) {
+    return goalProgressSmooth(path, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
       ++counters.motions;
       return segmentFreeWorld(cspace, a, b);
     });

@@ -17,14 +17,14 @@ namespace ab {
 // the goal or not. If it is, it plots that point"): walk the path and drop every vertex that is not
 // closer to the goal than the last kept one, provided the segment that replaces it is free.
 // Start and goal are always kept.
-std::vector<Eigen::Vector2d> seedSmooth(
+std::vector<Eigen::Vector2d> goalProgressSmooth(
     const std::vector<Eigen::Vector2d>& path,
     const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& segment_free);
 
 // Smooths `path` (world metres) on `cspace` with `params.smoother`:
 //   shortcut: PathSimplifier::reduceVertices then shortcutPath (params.smoother_steps, 0 = auto);
 //   bspline:  PathSimplifier::smoothBSpline (params.bspline_steps passes);
-//   seed:     seedSmooth above.
+//   goal_progress: goalProgressSmooth above.
 // Randomness only from `simplifier_seed`; checks are added to `counters`.
 std::vector<Eigen::Vector2d> smoothPath(const BinaryGrid& cspace,
                                         const std::vector<Eigen::Vector2d>& path, SmootherKind kind,

@@ -8,14 +8,13 @@
 
 namespace ab {
 
-enum class MapSource { Lidar, GroundTruth };
-enum class MapRule { Seed, LogOdds };
+enum class MapRule { HitCount, LogOdds };
 enum class LocalizationMap { Known, Built };  // MCL's likelihood field: true map or built map
 enum class ExplorationKind { NearestFrontier, InformationGain, RrtWander };
 
 // The reference project's rule: every lidar hit adds `increment` to its cell, capped at `cap`;
 // a cell is an obstacle above `threshold`. No free-space update.
-struct SeedRuleParams {
+struct HitCountRuleParams {
   double increment = 0.003;
   double cap = 1.0;
   double threshold = 0.6;
@@ -37,7 +36,6 @@ struct MappingParams {
   // that plan on the built map need it; the reference project's waypoint run does not, so it is off
   // there.
   bool enabled = false;
-  MapSource source = MapSource::Lidar;
   MapRule rule = MapRule::LogOdds;
   double resolution_m = 0.05;
   // A sweep is added only after the believed pose has moved this far or turned this much since
@@ -48,7 +46,7 @@ struct MappingParams {
   // whether an episode collides (0.990 median over 50 seeds once collisions were fixed).
   double update_min_d_m = 0.1;
   double update_min_a_rad = 0.1;
-  SeedRuleParams seed;
+  HitCountRuleParams hit_count;
   LogOddsParams logodds;
 };
 

@@ -9,7 +9,7 @@
 
 namespace ab {
 
-enum class SmootherKind { None, Shortcut, BSpline, Seed };
+enum class SmootherKind { None, Shortcut, BSpline, GoalProgress };
 
 struct PlannerParams {
   std::string name = "rrtconnect";  // a registered planner (`aislebench list components`)

@@ -40,10 +40,9 @@ Field realsField(std::string key, std::vector<double>& ref, Check check);  // no
 Field componentParamsField(std::string key, ComponentParams& ref);
 template <std::size_t N>
 Field arrayField(std::string key, std::array<double, N>& ref, Check check);
-// An enum spelled as text. `reserved`: names the design knows but this build does not implement.
+// An enum spelled as text.
 template <class E>
-Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names,
-                std::vector<std::string> reserved = {});
+Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names);
 
 // Section tables, bound to `s`.
 Table robotFields(RobotParams& robot);  // keys "robot.*"
@@ -91,13 +90,12 @@ Field arrayField(std::string key, std::array<double, N>& ref, Check check) {
 }
 
 template <class E>
-Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names,
-                std::vector<std::string> reserved) {
+Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names) {
   Field f;
   f.key = key;
   f.type = "name";
   for (const auto& [name, value] : names) f.choices += (f.choices.empty() ? "" : " | ") + name;
-  f.read = [&ref, key, names, reserved](const YAML::Node& n, const Reader& r) {
+  f.read = [&ref, key, names](const YAML::Node& n, const Reader& r) {
     const std::string s = r.text(n, key);
     std::string allowed;
     for (const auto& [name, value] : names) {
@@ -106,9 +104,6 @@ Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> 
         return;
       }
       allowed += (allowed.empty() ? "" : ", ") + name;
-    }
-    for (const std::string& name : reserved) {
-      if (name == s) r.fail(n, key, "'" + s + "' is not implemented yet; allowed: " + allowed);
     }
     const std::string old = aliasesOf(key);
     r.fail(n, key,

@@ -12,7 +12,7 @@ Table plannerFields(PlannerParams& p) {
                 {{"none", SmootherKind::None},
                  {"shortcut", SmootherKind::Shortcut},
                  {"bspline", SmootherKind::BSpline},
-                 {"goal_progress", SmootherKind::Seed}}),
+                 {"goal_progress", SmootherKind::GoalProgress}}),
       intField("planner.max_iterations", p.max_iterations, closed(1, 100000000)),
       intField("planner.max_collision_checks", p.max_collision_checks, closed(1, 2000000000)),
       realField("planner.margin_m", p.margin_m, nonNegative()),

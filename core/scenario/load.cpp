@@ -144,8 +144,10 @@ YAML::Node fileTree(const std::string& text, const std::string& source, ParseSta
 YAML::Node buildTree(const std::string& text, const LoadOptions& options, ParseState& state) {
   YAML::Node root = fileTree(text, state.file, state, 0);
   const Origin set_origin{"--set", false};
-  for (const Override& o : options.overrides) {
-    if (!knownKey(o.key)) throw InputError("--set", 0, o.key, unknownKeyMessage(o.key));
+  for (const Override& given : options.overrides) {
+    Override o = given;
+    o.key = canonicalKey(o.key);
+    if (!knownKey(o.key)) throw InputError("--set", 0, given.key, unknownKeyMessage(given.key));
     if (o.key == "base") throw InputError("--set", 0, o.key, "base can only be set in a file");
     YAML::Node value;
     try {
@@ -200,10 +202,10 @@ std::vector<MatrixEntry> readMatrix(const YAML::Node& root, ParseState& state) {
     const std::string where = "matrix." + key;
     if (!kv.first.IsScalar() || key.empty())
       cr.fail(kv.first, "matrix", "a matrix key must be a dotted key");
-    if (key == "matrix" || key == "base" || !knownKey(key))
+    if (key == "matrix" || key == "base" || !knownKey(canonicalKey(key)))
       cr.fail(kv.first, where, unknownKeyMessage(key));
     for (const MatrixEntry& e : entries) {
-      if (e.key == key) cr.fail(kv.first, where, "duplicate key");
+      if (canonicalKey(e.key) == canonicalKey(key)) cr.fail(kv.first, where, "duplicate key");
     }
     if (!kv.second.IsSequence() || kv.second.size() == 0) {
       cr.fail(kv.second, where, "expected a non-empty list of values to sweep");
@@ -248,9 +250,10 @@ Scenario loadConfig(const std::string& text, const std::string& source, const Lo
     for (const auto& [n, o] : state.origins) {
       if (!origin && croot["matrix"].is(n)) origin = o;
     }
-    setPath(root, matrix[i].key, value, state, origin ? &*origin : nullptr);
+    const std::string key = canonicalKey(matrix[i].key);
+    setPath(root, key, value, state, origin ? &*origin : nullptr);
     // The CSV column shows the primary name, so an old spelling gives the same bytes.
-    s.swept.emplace_back(matrix[i].key, canonicalValue(matrix[i].key, valueText(value)));
+    s.swept.emplace_back(key, canonicalValue(key, valueText(value)));
   }
   walkMap(root, "", scenarioFields(s), Reader(state));
   s.randomize.params = state.draws;

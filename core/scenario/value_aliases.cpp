@@ -1,5 +1,5 @@
-// The alias table of scenario values; see value_aliases.hpp. The old spellings named the
-// reference project's methods by "seed", which also means a random seed everywhere else.
+// The alias tables of scenario values and keys; see value_aliases.hpp. The old spellings named
+// the reference project's methods by "seed", which also means a random seed everywhere else.
 #include "core/scenario/value_aliases.hpp"
 
 #include <array>
@@ -23,9 +23,25 @@ constexpr std::array<ValueAlias, 7> kAliases{{
     {kScenarioNameKey, "grocery-planners", "planners"},
 }};
 
+constexpr std::array<KeyAlias, 1> kKeyAliases{{
+    // The hit-count rule's constants, once named after the reference project.
+    {"mapping.seed", "mapping.hit_count"},
+}};
+
 }  // namespace
 
 std::span<const ValueAlias> valueAliases() { return kAliases; }
+
+std::span<const KeyAlias> keyAliases() { return kKeyAliases; }
+
+std::string canonicalKey(std::string_view key) {
+  for (const KeyAlias& a : kKeyAliases) {
+    if (key.substr(0, a.alias.size()) != a.alias) continue;
+    const std::string_view rest = key.substr(a.alias.size());
+    if (rest.empty() || rest.front() == '.') return std::string(a.name) + std::string(rest);
+  }
+  return std::string(key);
+}
 
 std::string canonicalValue(std::string_view key, std::string_view value) {
   for (const ValueAlias& a : kAliases) {

@@ -31,4 +31,16 @@ std::string renamedScenarioPath(const std::string& path);
 // "seed = hit_count" style list of the aliases of `key` ("" when it has none), for messages.
 std::string aliasesOf(std::string_view key);
 
+// Old spellings of scenario keys: a key, or any key under it, renamed to the same place under
+// `name` (mapping.seed.cap reads as mapping.hit_count.cap). Applied to file keys, --set and
+// matrix keys; the swept column is named by the primary key.
+struct KeyAlias {
+  std::string_view alias;  // the old dotted key
+  std::string_view name;   // the key it became
+};
+std::span<const KeyAlias> keyAliases();
+
+// `key` with an old prefix replaced by the key it became; `key` itself when it has none.
+std::string canonicalKey(std::string_view key);
+
 }  // namespace ab

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/scenario/value_aliases.hpp"
+
 namespace ab {
 namespace {
 
@@ -25,7 +27,7 @@ void walk(const YAML::Node& node, const std::string& prefix, const Table& table,
     const Reader cr = r.child(kv.second);
     if (!kv.first.IsScalar()) cr.fail(kv.first, prefix, "a key must be a plain name");
     const std::string name = kv.first.Scalar();
-    const std::string key = join(prefix, name);
+    const std::string key = canonicalKey(join(prefix, name));
     if (std::find(here.begin(), here.end(), name) != here.end()) {
       cr.fail(kv.first, key, "duplicate key");
     }

@@ -9,7 +9,7 @@
 namespace ab {
 
 // Walls, the 8 shelf units and the table of the reference project's store; no blocks or items.
-inline World seedStoreGeometry() {
+inline World referenceStoreGeometry() {
   World w;
   auto box = [](const std::string& name, double cx, double cy, double sx, double sy) {
     BoxObstacle b;
@@ -38,10 +38,10 @@ inline World seedStoreGeometry() {
 }
 
 // A scenario in that store with the robot at (-5, 0) facing +x, and its episode set-up.
-inline Scenario seedStoreScenario() {
+inline Scenario referenceStoreScenario() {
   Scenario s;
   s.name = "sim-fixture";
-  s.world = seedStoreGeometry();
+  s.world = referenceStoreGeometry();
   s.robot.start = {-5.0, 0.0, 0.0};
   return s;
 }

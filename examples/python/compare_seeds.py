@@ -18,8 +18,8 @@ def main():
     builtin = aislebench.run("seed-waypoints", episodes=20, set=matching,
                              out=os.path.join(out, "builtin.csv"))
     python = aislebench.run("seed-waypoints", episodes=20,
-                            set={**matching, "control.controller": "py_seed_bearing"},
-                            plugins=[os.path.join(HERE, "seed_bearing.py")],
+                            set={**matching, "control.controller": "py_reference_bearing"},
+                            plugins=[os.path.join(HERE, "reference_bearing.py")],
                             out=os.path.join(out, "python.csv"))
     print(aislebench.compare(builtin, python))
     same = builtin.csv == python.csv

@@ -7,10 +7,10 @@ one wheel's measured speed falls more than TOLERANCE (0.1 rad/s in their code) b
 other's, the faster wheel is sent the slower one's absolute measured speed + 0.1 (the team's code;
 in their robot the left wheel was the slow one, so the faster wheel waits for the slower).
 
-Registered as ``py_seed_bearing``; name it in a scenario (``control: {controller:
-py_seed_bearing}``) or with ``--set control.controller=py_seed_bearing``, and load this file with
-``aislebench run --plugin examples/python/seed_bearing.py`` or ``aislebench.run(...,
-plugins=["examples/python/seed_bearing.py"])``. It gives the same bytes as the built-in
+Registered as ``py_reference_bearing``; name it in a scenario (``control: {controller:
+py_reference_bearing}``) or with ``--set control.controller=py_reference_bearing``, and load this file with
+``aislebench run --plugin examples/python/reference_bearing.py`` or ``aislebench.run(...,
+plugins=["examples/python/reference_bearing.py"])``. It gives the same bytes as the built-in
 ``bearing`` controller with ``control.velocity_matching: true``: the same floating-point
 operations in the same order (Python floats are IEEE doubles; math calls the same libm).
 """
@@ -29,10 +29,10 @@ def angle_check(error_rad: float) -> float:
     return a + _TWO_PI if a <= -math.pi else a
 
 
-@aislebench.register("py_seed_bearing",
+@aislebench.register("py_reference_bearing",
                      summary="the original team's bearing controller with wheel-speed matching, "
                              "in Python")
-class SeedBearing(aislebench.Controller):
+class ReferenceBearing(aislebench.Controller):
     def __init__(self, context):
         super().__init__()
         c = context.control

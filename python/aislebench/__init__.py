@@ -2,7 +2,7 @@
 the command line tool's CSVs), compare runs, and write robot software components in Python.
 
     import aislebench
-    result = aislebench.run("seed-waypoints", episodes=8, jobs=2, out="runs/a.csv")
+    result = aislebench.run("reference-waypoints", episodes=8, jobs=2, out="runs/a.csv")
     print(aislebench.compare("runs/base.csv", result))
 """
 from _aislebench import (  # noqa: F401  (the C++ types a component reads and writes)

@@ -1,8 +1,8 @@
 """aislebench.Env: one episode at a time, stepped by a learning loop, with Gymnasium's
 signature (no Gymnasium needed):
 
-    env = aislebench.Env("seed-waypoints")
-    obs, info = env.reset(seed=3)
+    env = aislebench.Env("reference-waypoints")
+    obs, info = env.reset(episode=3)
     obs, reward, terminated, truncated, info = env.step(np.array([2.0, 2.0]))
 
 Each step's action is the two wheel speed set-points (rad/s, within the robot's limit). The
@@ -14,8 +14,10 @@ agent is either
     stack keeps its mission, planner, stops and arm, and asks the agent whenever it follows its
     route; the observation is the controller's input (pose belief, route segment, measured
     wheel speeds, stop flag, whether the route moved on to a new segment, control step).
-The episode runs in the same loop as a batch's; `reset(seed=k)` plays episode k (its world and
-noise are the batch's episode k), and the last step's info carries the episode's CSV row.
+The episode runs in the same loop as a batch's; `reset(episode=k)` plays episode k (its world
+and noise are the batch's episode k, seeded from the scenario's seed), and the last step's info
+carries the episode's CSV row. `reset(seed=k)`, Gymnasium's spelling, is the same call: it names
+the episode index, not a random seed.
 
 Reward, from the simulator's truth:
     10 x (blocks dropped in the basket) - 1 x (new base collisions) - 0.01 x (simulated seconds)
@@ -48,7 +50,7 @@ class Env:
     metadata = {"render_modes": []}
     render_mode = None
 
-    def __init__(self, scenario: Any = "seed-waypoints", set: Any = None, *, config: int = 0,
+    def __init__(self, scenario: Any = "reference-waypoints", set: Any = None, *, config: int = 0,
                  seed: Optional[int] = None, plugins: Sequence[Any] = (), agent: str = "program"):
         if agent not in ("program", "controller"):
             raise ValueError("agent is 'program' or 'controller'")
@@ -107,13 +109,20 @@ class Env:
         blocks, collisions = self._stepper.truth()
         return blocks, collisions, float(self._stepper.observation()["t_s"])
 
-    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
-        """seed = the episode index to play (its world, noise and row are the batch's); without
-        one, the episode after the last. options={"config": i} picks a configuration."""
+    def reset(self, *, episode: Optional[int] = None, seed: Optional[int] = None,
+              options: Optional[dict] = None):
+        """episode = the episode index to play (its world, noise and row are the batch's);
+        without one, the episode after the last. seed is Gymnasium's name for the same argument
+        (an episode index too). options={"config": i} picks a configuration."""
+        if episode is not None and seed is not None and int(episode) != int(seed):
+            raise ValueError("reset(episode=..., seed=...) name two different episodes; "
+                             "seed is another name for episode")
         if options and "config" in options:
             self._config = int(options["config"])
         if seed is not None:
-            self._next_episode = int(seed)
+            episode = seed
+        if episode is not None:
+            self._next_episode = int(episode)
         self.episode = self._next_episode
         self._next_episode += 1
         self._running = self._stepper.reset(self._config, self.episode)

@@ -7,7 +7,7 @@ import pathlib
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SEED_BEARING = ROOT / "examples" / "python" / "seed_bearing.py"
+REFERENCE_BEARING = ROOT / "examples" / "python" / "reference_bearing.py"
 WAYPOINTS = "seed-waypoints"  # scenarios/reference-waypoints.yaml by its old name
 
 

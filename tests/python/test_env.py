@@ -15,8 +15,8 @@ def env(short_waypoints):
     e.close()
 
 
-def play(env, seed, action, steps=None):
-    obs, info = env.reset(seed=seed)
+def play(env, episode, action, steps=None):
+    obs, info = env.reset(episode=episode)
     trajectory = [obs]
     while True:
         obs, reward, terminated, truncated, info = env.step(action)
@@ -27,7 +27,7 @@ def play(env, seed, action, steps=None):
 
 def test_spaces_describe_what_reset_and_step_return(env):
     assert env.action_space.shape == (2,) and env.action_space.high[0] > 5.0
-    obs, info = env.reset(seed=0)
+    obs, info = env.reset(episode=0)
     assert env.observation_space.contains(obs), obs
     assert info["episode"] == 0 and obs["t_s"][0] == 0.0
     obs, reward, terminated, truncated, info = env.step(env.action_space.high * 0.3)
@@ -47,16 +47,26 @@ def test_the_time_limit_truncates_with_the_episode_row(env):
         env.step([0.0, 0.0])
 
 
-def test_a_seed_replays_its_episode_and_another_differs(env):
+def test_an_episode_index_replays_its_episode_and_another_differs(env):
     first = play(env, 5, [1.0, 3.0], steps=60)[0]
     again = play(env, 5, [1.0, 3.0], steps=60)[0]
     other = play(env, 6, [1.0, 3.0], steps=60)[0]
     for key in ("wheel_angles_rad", "compass_yaw_rad", "lidar_ranges_m", "odometry"):
         assert all(np.array_equal(a[key], b[key]) for a, b in zip(first, again)), key
-    # The wheels follow the same commands the same way under every seed (this scenario's encoders
+    # The wheels follow the same commands the same way in every episode (this scenario's encoders
     # are noise-free), and so does the odometry integrated from them; the noisy sensors differ.
     for key in ("compass_yaw_rad", "lidar_ranges_m"):
         assert any(not np.array_equal(a[key], b[key]) for a, b in zip(first, other)), key
+
+
+def test_gymnasiums_seed_names_the_same_episode_index(env):
+    by_episode = play(env, 3, [1.0, 3.0], steps=20)[0]
+    obs, info = env.reset(seed=3)
+    assert info["episode"] == 3
+    for key in ("compass_yaw_rad", "lidar_ranges_m"):
+        assert np.array_equal(obs[key], by_episode[0][key]), key
+    with pytest.raises(ValueError, match="two different episodes"):
+        env.reset(episode=3, seed=4)
 
 
 def test_the_row_seed_is_the_batch_episode_seed(env, short_waypoints):
@@ -65,10 +75,10 @@ def test_the_row_seed_is_the_batch_episode_seed(env, short_waypoints):
     assert info["row"]["seed"] == batch[1]["seed"]
 
 
-def seed_bearing_policy():
+def reference_bearing_policy():
     """The reference project's bearing controller with its matching fix, as a policy over the
     controller agent's observation (the reference scenario's settings). Written out here:
-    importing examples/python/seed_bearing.py as a module would register its controller in
+    importing examples/python/reference_bearing.py as a module would register its controller in
     this process for every later run."""
     def angle_check(a):
         a = math.remainder(a, 2.0 * math.pi)
@@ -101,7 +111,7 @@ def seed_bearing_policy():
 def test_a_controller_agent_replays_the_batch_row(short_waypoints):
     env = aislebench.Env(short_waypoints, agent="controller")
     assert set(env.observation_space.spaces) >= {"pose", "segment", "measured_rad_s"}
-    act = seed_bearing_policy()
+    act = reference_bearing_policy()
     obs, info = env.reset(seed=1)
     total = 0.0
     while True:
