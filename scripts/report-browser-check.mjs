@@ -1,8 +1,10 @@
 // Opens an aislebench report (index.html) in headless Chromium, driven over the DevTools
 // protocol on a pipe (no extra package), and fails on any console error, uncaught exception or
 // failed request; checks that every plot rendered a non-empty SVG, that clicking an episode
-// opens its replay and that the replay's clock advances; saves screenshots and prints the page's
-// load time. Usage: node report-browser-check.mjs REPORT.html OUT_DIR [CHROMIUM]
+// opens its replay (loaded from its side file when not embedded) and that the replay's clock
+// advances; saves screenshots and writes the page's timings to OUT_DIR/timing.json: load event,
+// first contentful paint and every plot rendered (from navigation start), and click to replay.
+// Usage: node report-browser-check.mjs REPORT.html OUT_DIR [CHROMIUM]
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -59,7 +61,7 @@ async function main() {
   const { sessionId } = await send('Target.attachToTarget', { targetId, flatten: true });
   const s = (method, params) => send(method, params, sessionId);
   const problems = [];
-  let loaded = null;
+  let loaded = null, replayMs = null;
   listeners.push((m) => {
     if (m.sessionId !== sessionId) return;
     if (m.method === 'Runtime.consoleAPICalled' && (m.params.type === 'error' || m.params.type === 'assert'))
@@ -91,7 +93,11 @@ async function main() {
   };
   const plotCount = await evaluate('window.reportReady');
   const readyMs = Date.now() - started;
-  console.log(`load event after ${loadMs} ms, every plot rendered after ${readyMs} ms (${plotCount} plots)`);
+  // The browser's own clock from navigation start: when text or a picture was first painted.
+  const paintMs = await evaluate(`(() => { const p = performance.getEntriesByName('first-contentful-paint')[0];
+      return p ? Math.round(p.startTime) : null; })()`);
+  console.log(`load event after ${loadMs} ms, first contentful paint after ${paintMs} ms, ` +
+    `every plot rendered after ${readyMs} ms (${plotCount} plots)`);
   check(plotCount > 0, `the page has plots (${plotCount})`);
   const empty = await evaluate(`[...document.querySelectorAll('.plot')].filter((d) => {
       const svg = d.querySelector('svg'); if (!svg) return true;
@@ -109,8 +115,13 @@ async function main() {
       return { x: b.left + 40, y: b.top + b.height / 2, key: tr.dataset.key }; })()`);
   check(target !== null, 'an episode row has a replay');
   if (target) {
+    const clicked = Date.now();
     for (const type of ['mousePressed', 'mouseReleased'])
       await s('Input.dispatchMouseEvent', { type, x: target.x, y: target.y, button: 'left', clickCount: 1 });
+    // A page that loads its replays on demand says when the one clicked is playing.
+    await evaluate('window.replayOpened || null');
+    replayMs = Date.now() - clicked;
+    console.log(`replay of ${target.key} playing ${replayMs} ms after the click`);
     await sleep(300);
     const t0 = await evaluate('document.getElementById("replay-time").textContent');
     await sleep(1500);
@@ -146,7 +157,8 @@ async function main() {
   check(problems.length === 0, 'no console error, exception or failed request' +
     (problems.length ? ':\n  ' + problems.join('\n  ') : ''));
   clearTimeout(timeout);
-  writeFileSync(join(outDir, 'timing.json'), JSON.stringify({ load_ms: loadMs, plots_ready_ms: readyMs, plots: plotCount }) + '\n');
+  writeFileSync(join(outDir, 'timing.json'), JSON.stringify({ load_ms: loadMs, first_paint_ms: paintMs,
+    plots_ready_ms: readyMs, plots: plotCount, replay_open_ms: replayMs }) + '\n');
 }
 
 main().catch((e) => { failures.push(String(e.stack || e)); console.log('FAIL ' + e); }).finally(async () => {
