@@ -1,7 +1,8 @@
 // The report page and its data: every asset marker is replaced (the Vega libraries and the
 // page's scripts are inside, nothing is loaded from elsewhere), no data string can end a script
 // element, source-map comments are dropped, and the default replay selection takes the worst
-// episodes by blocks collected and every cut-short one, while --replay items name rows.
+// episodes by blocks collected and every cut-short one up to its limit (errors first, spread over
+// the configurations), while --replay items name rows.
 #include "core/report/report_page.hpp"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,27 @@ TEST(ReportPage, DefaultReplaysAreTheWorstAndTheCutShort) {
   EXPECT_EQ(selectReplayRows(run(), {"2", "0:7"}), (std::vector<std::size_t>{2, 7}));
   EXPECT_THROW(selectReplayRows(run(), {"9"}), InputError);
   EXPECT_THROW(selectReplayRows(run(), {"x:1"}), InputError);
+}
+
+TEST(ReportPage, DefaultReplaysStopAtTheLimitErrorsFirstOverEveryConfiguration) {
+  // Twelve rows in configurations 0, 1, 2 (row % 3): rows 0 and 1 ok, 2 and 7 errors, the rest
+  // timeouts.
+  CsvBuilder b({}, {"blocks_collected"});
+  for (int i = 0; i < 12; ++i)
+    b.row({}, testing_support::seedName("s", i), {i < 2 ? double(i) : NAN},
+          i < 2              ? "ok"
+          : i == 2 || i == 7 ? "error"
+                             : "timeout");
+  RunTable t = b.table("run.csv");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) t.rows[i].config = std::to_string(i % 3);
+  EXPECT_EQ(defaultReplayRows(t, 1).size(), 11u);  // no limit: the worst and all ten cut short
+  // Limit 6: the worst (row 0), both errors, then the first timeout of configurations 0, 1, 2
+  // (rows 3, 4, 5), in file order.
+  EXPECT_EQ(defaultReplayRows(t, 1, 6), (std::vector<std::size_t>{0, 2, 3, 4, 5, 7}));
+  // Limit 3: the worst and the errors.
+  EXPECT_EQ(defaultReplayRows(t, 1, 3), (std::vector<std::size_t>{0, 2, 7}));
+  EXPECT_EQ(defaultReplayRows(t, 5, 1), (std::vector<std::size_t>{0}));
+  EXPECT_TRUE(defaultReplayRows(t, 5, 0).empty());
 }
 
 TEST(ReportPage, DataCarriesRowsComparisonsAndRliable) {

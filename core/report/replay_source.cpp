@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "core/batch/file_io.hpp"
 #include "core/batch/manifest.hpp"
@@ -29,6 +31,28 @@ std::vector<std::string> setOptions(const std::vector<std::string>& argv) {
 
 bool isNumber(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The rows whose status is not ok, errors before timeouts (a crash says more than a slow run),
+// each kind ordered by its rank within its configuration, then by file order.
+std::vector<std::size_t> cutShortByPriority(const RunTable& run) {
+  struct Key {
+    bool timeout;
+    std::size_t rank, row;
+  };
+  std::vector<Key> keys;
+  std::map<std::pair<bool, std::string>, std::size_t> seen;  // (kind, config) -> rows so far
+  for (std::size_t r = 0; r < run.rows.size(); ++r) {
+    if (run.rows[r].status == "ok") continue;
+    const bool timeout = run.rows[r].status != "error";
+    keys.push_back({timeout, seen[{timeout, run.rows[r].config}]++, r});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return std::tie(a.timeout, a.rank, a.row) < std::tie(b.timeout, b.rank, b.row);
+  });
+  std::vector<std::size_t> out;
+  for (const Key& k : keys) out.push_back(k.row);
+  return out;
 }
 
 }  // namespace
@@ -71,7 +95,8 @@ ScenarioSet scenarioOfRun(const std::string& csv_path, PluginRegistry& registry)
   return set;
 }
 
-std::vector<std::size_t> defaultReplayRows(const RunTable& run, std::size_t worst) {
+std::vector<std::size_t> defaultReplayRows(const RunTable& run, std::size_t worst,
+                                           std::size_t limit) {
   std::vector<std::size_t> ok, out;
   const int blocks = run.metricColumn("blocks_collected");
   for (std::size_t r = 0; r < run.rows.size(); ++r)
@@ -82,11 +107,13 @@ std::vector<std::size_t> defaultReplayRows(const RunTable& run, std::size_t wors
     return run.rows[a].values[static_cast<std::size_t>(blocks)] <
            run.rows[b].values[static_cast<std::size_t>(blocks)];
   });
-  ok.resize(std::min(ok.size(), worst));
+  ok.resize(std::min({ok.size(), worst, limit}));
   std::sort(ok.begin(), ok.end());
   out = ok;
-  for (std::size_t r = 0; r < run.rows.size(); ++r)
-    if (run.rows[r].status != "ok") out.push_back(r);
+  std::vector<std::size_t> cut = cutShortByPriority(run);
+  cut.resize(std::min(cut.size(), limit - out.size()));
+  std::sort(cut.begin(), cut.end());
+  out.insert(out.end(), cut.begin(), cut.end());
   return out;
 }
 

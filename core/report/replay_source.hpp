@@ -20,8 +20,12 @@ namespace ab {
 ScenarioSet scenarioOfRun(const std::string& csv_path, PluginRegistry& registry);
 
 // The `worst` rows with the fewest blocks collected among those that ended ok (ties in file
-// order), then every row whose status is not ok, in file order.
-std::vector<std::size_t> defaultReplayRows(const RunTable& run, std::size_t worst = 5);
+// order), then every row whose status is not ok, in file order; at most `limit` rows in all, so
+// a batch of many timeouts does not cost a re-simulation each. Past the limit the cut-short rows
+// kept are the errors before the timeouts, each kind spread over the configurations (every
+// configuration's first, then every one's second, ...): the worst rows come first.
+std::vector<std::size_t> defaultReplayRows(const RunTable& run, std::size_t worst = 5,
+                                           std::size_t limit = static_cast<std::size_t>(-1));
 
 // Rows named by "K" (episode K of every configuration) or "C:K" (configuration C, episode K).
 // Throws InputError naming --replay for a malformed item or one that matches no row.
