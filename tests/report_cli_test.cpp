@@ -1,8 +1,9 @@
 // The built tool's report and replay commands on a real short batch: the report re-simulates the
-// episodes of a run from its manifest (the default selection and --replay), a task changed since
-// the run is refused by name, a robot setting changed since makes a note, and replay writes a WebM
-// video and a PNG frame (with the head camera's inset when asked), refusing other file types
-// with exit 2.
+// episodes of a run from its manifest (the default selection and --replay) into side files, keeps
+// its page's size and its number of replays bounded for a batch of many timeouts with the same
+// bytes every time, a task changed since the run is refused by name, a robot setting changed
+// since makes a note, and replay writes a WebM video and a PNG frame (with the head camera's
+// inset when asked), refusing other file types with exit 2.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -59,7 +60,10 @@ TEST_F(ReportCli, ReportReplaysEpisodesFromTheRunsManifest) {
   ASSERT_EQ(tool("report run.csv -o rep --replay 0:2", out), 0) << out;
   const std::string page = read("rep/index.html");
   EXPECT_NE(page.find("\"0:0:2\":{"), std::string::npos);  // the replay of episode 2
+  EXPECT_NE(page.find("\"replays/0-0-2.js\""), std::string::npos);
+  EXPECT_NE(read("rep/replays/0-0-2.js").find("aislebenchReplay(\"0:0:2\""), std::string::npos);
   EXPECT_EQ(page.find("\"0:0:1\":{"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("rep/replays/0-0-1.js")));
   // Three episodes: the default's five worst are all of them.
   ASSERT_EQ(tool("report run.csv -o rep2", out), 0) << out;
   const std::string all = read("rep2/index.html");
@@ -83,6 +87,36 @@ TEST_F(ReportCli, ReportReplaysEpisodesFromTheRunsManifest) {
   EXPECT_EQ(tool("report run.csv -o rep3 --replay 1", out), 2);
   EXPECT_NE(out.find("run.csv.json"), std::string::npos) << out;
   EXPECT_NE(out.find("changed since the run"), std::string::npos) << out;
+}
+
+TEST_F(ReportCli, ThePageStaysBoundedForABatchOfManyTimeouts) {
+  std::string out;
+  // Every episode of the route stopped after 6 s: 30 timeouts, each a default replay.
+  ASSERT_EQ(tool("run reference-waypoints -n 30 -j 2 -o run.csv" + kShort, out), 0) << out;
+  ASSERT_EQ(tool("report run.csv -o bare --no-replays", out), 0) << out;
+  ASSERT_EQ(tool("report run.csv -o rep", out), 0) << out;
+  EXPECT_NE(out.find("10 of its 30 timeouts and errors not replayed"), std::string::npos) << out;
+  std::size_t files = 0, side_bytes = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(path("rep/replays"))) {
+    ++files;
+    side_bytes += e.file_size();
+  }
+  EXPECT_EQ(files, 20u);  // --max-replays' default
+  const std::string page = read("rep/index.html");
+  // The page grows by the replays' names and a note, not by the replays themselves.
+  EXPECT_LT(page.size(), read("bare/index.html").size() + 20 * 100 + 300);
+  EXPECT_GT(side_bytes, 20u * 5000u);
+  EXPECT_NE(page.find("not replayed"), std::string::npos);
+  // The same bytes again, and a report into the same folder keeps only its own replays.
+  const std::string side = read("rep/replays/0-0-19.js");
+  ASSERT_EQ(tool("report run.csv -o rep", out), 0) << out;
+  EXPECT_EQ(read("rep/index.html"), page);
+  EXPECT_EQ(read("rep/replays/0-0-19.js"), side);
+  ASSERT_EQ(tool("report run.csv -o rep --max-replays 3 --embed-replays 1", out), 0) << out;
+  EXPECT_FALSE(fs::exists(path("rep/replays/0-0-19.js")));
+  EXPECT_TRUE(fs::exists(path("rep/replays/0-0-1.js")));
+  EXPECT_TRUE(fs::exists(path("rep/replays/0-0-2.js")));
+  EXPECT_NE(read("rep/index.html").find("id=\"replay-0:0:0\""), std::string::npos);
 }
 
 TEST_F(ReportCli, ReplayWritesAVideoAndAFrame) {

@@ -1,7 +1,8 @@
 // `aislebench report RUN.csv [OTHER.csv...] -o DIR [--replay K,...]`: one HTML page,
 // DIR/index.html, that opens offline: per configuration the distributions of the metrics, for
 // several runs the comparison against the first with rliable's summaries, the planner x smoother
-// table, the episode table and animated replays of episodes re-simulated from their seeds.
+// table, the episode table and animated replays of episodes re-simulated from their seeds, each
+// in a side file DIR/replays/R-C-E.js the page loads when the episode is opened (or embedded).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "bench/cli/python_plugins.hpp"
 #include "core/batch/episode.hpp"
 #include "core/compare/run_compare.hpp"
+#include "core/report/replay_files.hpp"
 #include "core/report/replay_json.hpp"
 #include "core/report/replay_source.hpp"
 #include "core/report/report_data.hpp"
@@ -28,6 +30,8 @@ struct ReportArgs {
   std::string output;
   std::vector<std::string> replay;  // empty: the default selection
   int worst = 5;
+  int max_replays = 20;   // per run, of the default selection
+  int embed_replays = 0;  // in the page; the others are side files
   bool no_replays = false;
   bool force = false;
 };
@@ -51,12 +55,33 @@ std::string rowMismatch(const RunTable& run, const RunRow& row, const EpisodeRow
   return "";
 }
 
-// Re-simulates the selected episodes of run `index` into input.replays.
-void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
+// Why the default selection left cut-short rows of `run` out ("" when it did not).
+std::string cappedNote(const ReportArgs& args, const RunTable& run,
+                       const std::vector<std::size_t>& rows) {
+  std::size_t cut = 0, chosen = 0;
+  for (const RunRow& r : run.rows) cut += r.status != "ok";
+  for (std::size_t r : rows) chosen += run.rows[r].status != "ok";
+  if (chosen == cut) return "";
+  return run.path + ": " + std::to_string(cut - chosen) + " of its " + std::to_string(cut) +
+         " timeouts and errors not replayed (at most --max-replays " +
+         std::to_string(args.max_replays) +
+         " episodes per run by default); name them with --replay C:K";
+}
+
+// Re-simulates the selected episodes of run `index`; each replay goes to its side file (or, while
+// `embed_left` lasts, into the page) as soon as it is made, so one is in memory at a time.
+void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input,
+                std::size_t& embed_left) {
   const RunTable& run = input.runs[index];
   const std::vector<std::size_t> rows =
-      args.replay.empty() ? defaultReplayRows(run, static_cast<std::size_t>(args.worst))
+      args.replay.empty() ? defaultReplayRows(run, static_cast<std::size_t>(args.worst),
+                                              static_cast<std::size_t>(args.max_replays))
                           : selectReplayRows(run, args.replay);
+  if (args.replay.empty())
+    if (const std::string note = cappedNote(args, run, rows); !note.empty()) {
+      input.notes.push_back(note);
+      std::cerr << "aislebench: note: " << note << "\n";
+    }
   if (rows.empty()) return;
   ScenarioSet set;
   PluginRegistry registry;  // the plugins the run loaded, for as long as its episodes replay
@@ -88,8 +113,10 @@ void addReplays(const ReportArgs& args, std::size_t index, ReportInput& input) {
                             row.episode + " does not reproduce its row (" + why +
                             "): the scenario's robot settings or the tool changed since the run");
     const std::vector<Block> blocks = drawEpisodeSetup(s, ep.row.seed).blocks;
-    input.replays[replayKey(index, row.config, row.episode)] =
-        replayJson(s, ep.row, blocks, ep.trace);
+    const std::string key = replayKey(index, row.config, row.episode);
+    input.replays[key] = storeReplay(args.output, key, replayFileName(index, config, episode),
+                                     replayJson(s, ep.row, blocks, ep.trace), embed_left > 0);
+    if (embed_left > 0) --embed_left;
   }
 }
 
@@ -104,11 +131,13 @@ int reportCommand(const ReportArgs& args) {
   std::filesystem::create_directories(args.output, ec);
   if (ec || !std::filesystem::is_directory(args.output))
     throw InputError(args.output, 0, "-o", "cannot create the output directory");
+  clearReplayFiles(args.output);
+  std::size_t embed_left = static_cast<std::size_t>(args.embed_replays);
   if (!args.no_replays)
-    for (std::size_t i = 0; i < input.runs.size(); ++i) addReplays(args, i, input);
+    for (std::size_t i = 0; i < input.runs.size(); ++i) addReplays(args, i, input, embed_left);
   const std::filesystem::path file = std::filesystem::path(args.output) / "index.html";
   std::ofstream out(file, std::ios::binary);
-  out << reportPage(reportData(input));
+  writeReportPage(out, reportData(input), input.replays);
   if (!out.flush()) throw InputError(file.string(), 0, "", "cannot write the report");
   std::cout << file.string() << "\n";
   return kExitOk;
@@ -130,6 +159,16 @@ Command addReportCommand(CLI::App& app, const Context&) {
       ->delimiter(',')
       ->type_name("K|C:K,...");
   sub->add_option("--worst", args->worst, "Worst episodes replayed by default")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--max-replays", args->max_replays,
+                  "Episodes per run the default selection re-simulates at most (the worst first, "
+                  "then errors, then timeouts)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--embed-replays", args->embed_replays,
+                  "Replays written into index.html itself (the first selected); the others are "
+                  "side files in DIR/replays/ that the page loads when their episode is opened")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_flag("--no-replays", args->no_replays, "Re-simulate no episode");

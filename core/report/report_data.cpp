@@ -66,7 +66,9 @@ json reportData(const ReportInput& input) {
   for (const RunComparison& c : input.compared)
     compared.push_back(json::parse(compareReport(c, ReportFormat::Json)));
   json replays = json::object();
-  for (const auto& [key, replay] : input.replays) replays[key] = replay;
+  for (const auto& [key, replay] : input.replays)
+    replays[key] = replay.file.empty() ? json{{"embedded", true}, {"bytes", replay.bytes}}
+                                       : json{{"file", replay.file}, {"bytes", replay.bytes}};
   return {{"tool", "aislebench report"},
           {"runs", runs},
           {"comparisons", compared},

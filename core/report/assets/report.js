@@ -1,6 +1,7 @@
 // The report page's logic: reads the inlined data (core/report/report_data.cpp), builds the
 // Vega-Lite specs of every plot (rendered by vega-embed as SVG), the status, comparison and
-// planner tables, the sortable and filterable episode table, and opens episode replays.
+// planner tables, the sortable and filterable episode table, and opens episode replays, loading
+// each from its side file or its embedded element only when it is opened.
 'use strict';
 
 const data = JSON.parse(document.getElementById('report-data').textContent);
@@ -50,12 +51,18 @@ function embed(container, spec) {
   plots.push({ id: div.id, promise });
 }
 
+function replayCount(run) {
+  const keys = Object.keys(data.replays).filter((k) => k.startsWith(run + ':'));
+  const embedded = keys.filter((k) => data.replays[k].embedded).length;
+  return keys.length + (embedded ? ` (${embedded} in the page)` : '');
+}
+
 function header() {
   el('runs').innerHTML = '<table><tr><th class="text">run</th><th class="text">file</th><th>episodes</th>' +
     '<th class="text">scenario digest</th><th>replays</th></tr>' + data.runs.map((r) =>
     `<tr><td class="text">${esc(r.label)}</td><td class="text">${esc(r.path)}</td><td>${r.rows.length}</td>` +
     `<td class="text">${esc(r.digest || 'no manifest')}</td>` +
-    `<td>${Object.keys(data.replays).filter((k) => k.startsWith(r.index + ':')).length}</td></tr>`).join('') + '</table>';
+    `<td>${replayCount(r.index)}</td></tr>`).join('') + '</table>';
   el('notes').innerHTML = data.notes.map((n) => `<p class="note">${esc(n)}</p>`).join('');
 }
 
@@ -238,7 +245,29 @@ function episodeTable() {
   el('episode-count').textContent = rows.length + ' of ' + episodes.length + ' episodes';
 }
 
-let player = null;
+// A side file is a script that calls aislebenchReplay(key, replay): a <script src> loads from a
+// file:// page, where fetch() of a sibling file is refused. Embedded replays are JSON elements,
+// parsed on demand so that opening the page does not parse them all.
+const replayWaiting = new Map();  // key -> resolve, while its side file loads
+window.aislebenchReplay = (key, replay) => { const done = replayWaiting.get(key); if (done) done(replay); };
+function loadReplay(key) {
+  const where = data.replays[key];
+  if (where.embedded) return Promise.resolve(JSON.parse(el('replay-' + key).textContent));
+  return new Promise((resolve, reject) => {
+    const script = document.createElement('script');
+    replayWaiting.set(key, resolve);
+    const finish = () => { replayWaiting.delete(key); script.remove(); };
+    script.onload = finish;
+    script.onerror = () => {
+      finish();
+      reject(new Error(`the replay's file ${where.file} is not beside this page: keep the report's folder whole`));
+    };
+    script.src = where.file;
+    document.body.appendChild(script);
+  });
+}
+
+let player = null, opening = null;
 function openEpisode(key) {
   const e = episodes.find((x) => x.key === key);
   for (const tr of document.querySelectorAll('#episode-table tr.selected')) tr.classList.remove('selected');
@@ -250,9 +279,15 @@ function openEpisode(key) {
       (e ? e.config + ':' + e.episode : key);
     return;
   }
-  player.load(data.replays[key], title);
+  opening = key;
+  el('replay-title').textContent = title + ': loading its replay';
   el('replay').scrollIntoView();
-  player.play();
+  // For tests and scripts: resolves when the replay opened last is playing.
+  window.replayOpened = loadReplay(key).then((replay) => {
+    if (opening !== key) return;  // another episode was opened meanwhile
+    player.load(replay, title);
+    player.play();
+  }, (error) => { el('replay-title').textContent = title + ': ' + error.message; });
 }
 
 header();
