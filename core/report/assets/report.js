@@ -252,7 +252,7 @@ const replayWaiting = new Map();  // key -> resolve, while its side file loads
 window.aislebenchReplay = (key, replay) => { const done = replayWaiting.get(key); if (done) done(replay); };
 function loadReplay(key) {
   const where = data.replays[key];
-  if (where.embedded) return Promise.resolve(JSON.parse(el('replay-' + key).textContent));
+  if (where.embedded) return new Promise((resolve) => resolve(JSON.parse(el('replay-' + key).textContent)));
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
     replayWaiting.set(key, resolve);
@@ -269,6 +269,7 @@ function loadReplay(key) {
 
 let player = null, opening = null;
 function openEpisode(key) {
+  opening = key;
   const e = episodes.find((x) => x.key === key);
   for (const tr of document.querySelectorAll('#episode-table tr.selected')) tr.classList.remove('selected');
   const tr = document.querySelector(`#episode-table tr[data-key="${key}"]`);
@@ -279,7 +280,6 @@ function openEpisode(key) {
       (e ? e.config + ':' + e.episode : key);
     return;
   }
-  opening = key;
   el('replay-title').textContent = title + ': loading its replay';
   el('replay').scrollIntoView();
   // For tests and scripts: resolves when the replay opened last is playing.
@@ -287,7 +287,7 @@ function openEpisode(key) {
     if (opening !== key) return;  // another episode was opened meanwhile
     player.load(replay, title);
     player.play();
-  }, (error) => { el('replay-title').textContent = title + ': ' + error.message; });
+  }, (error) => { if (opening === key) el('replay-title').textContent = title + ': ' + error.message; });
 }
 
 header();
