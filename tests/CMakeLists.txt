@@ -42,13 +42,16 @@ add_test(NAME robot_abi
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_robot_abi.cmake)
 
-# A test-only preload for e2e_resume_test: a thread started before main with signals unblocked
-# (what a multi-threaded OpenBLAS does), to show Ctrl-C still reaches the runner.
+# A test-only preload: a thread started before main with signals unblocked (what a
+# multi-threaded OpenBLAS does), to show Ctrl-C still reaches the runner (e2e_resume_test) and
+# that isolated workers are then started afresh instead of forked (e2e_faults_test).
 add_library(ab_test_foreign_thread SHARED support/foreign_thread_preload.cpp)
 target_link_libraries(ab_test_foreign_thread PRIVATE Threads::Threads)
-add_dependencies(e2e_resume_test ab_test_foreign_thread)
-target_compile_definitions(e2e_resume_test PRIVATE
-  AB_FOREIGN_THREAD_PRELOAD="$<TARGET_FILE:ab_test_foreign_thread>")
+foreach(test e2e_resume_test e2e_faults_test)
+  add_dependencies(${test} ab_test_foreign_thread)
+  target_compile_definitions(${test} PRIVATE
+    AB_FOREIGN_THREAD_PRELOAD="$<TARGET_FILE:ab_test_foreign_thread>")
+endforeach()
 
 # Test plugins (shared libraries built from the robot API's headers only, as a user's would be)
 # for tests/plugin_loading_test.cpp.

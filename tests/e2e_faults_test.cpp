@@ -1,7 +1,8 @@
 // Faults cost one row, run through the tool: a plugin program that segfaults, loops
 // forever or allocates without bound in one episode gives that episode an error row naming the
 // fault and the component (isolated workers, on by default with a plugin), the other rows are
-// the fault-free run's bytes and the batch exits 3; SIGTERM ends an isolated batch with a hung
+// the fault-free run's bytes (a replacement worker's too, forked or started afresh) and the
+// batch exits 3; SIGTERM ends an isolated batch with a hung
 // episode and --resume finishes it; --check-determinism passes the default scenario (its second
 // pass once crashed in OSMesa) and one scenario of every mission.
 #include <gtest/gtest.h>
@@ -75,6 +76,26 @@ TEST_F(Faults, ASegfaultCostsItsEpisodeOneRowNamingTheComponent) {
   const Result r = faulty("segfault", "-j 2", "segv.csv");
   EXPECT_EQ(r.code, 3) << r.out;
   expectOnlyEpisodeOne("segv.csv", "worker killed by SIGSEGV in robot program 'chaos'");
+}
+
+TEST_F(Faults, AReplacementWorkerAfterACrashGivesTheFirstWorkersBytes) {
+  // -j 1: episode 2 runs in the worker forked after episode 1's crash.
+  const Result r = faulty("segfault", "-j 1", "again.csv");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_EQ(r.out.find("starts the tool afresh"), std::string::npos) << r.out;
+  expectOnlyEpisodeOne("again.csv", "worker killed by SIGSEGV in robot program 'chaos'");
+}
+
+TEST_F(Faults, WithAThreadStartedBeforeMainTheWorkersStartAfreshWithTheSameBytes) {
+  // A thread a library started (the preload's) rules out forking: the workers are the tool
+  // started again, which must give the same rows, a replacement's included.
+  const std::string args = faultyArgs("segfault", "-j 1", "afresh.csv");
+  setenv("LD_PRELOAD", AB_FOREIGN_THREAD_PRELOAD, 1);
+  const Result r = tool(args);
+  unsetenv("LD_PRELOAD");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("each isolated worker starts the tool afresh"), std::string::npos) << r.out;
+  expectOnlyEpisodeOne("afresh.csv", "worker killed by SIGSEGV in robot program 'chaos'");
 }
 
 TEST_F(Faults, AnInfiniteLoopMeetsTheWallClockLimit) {

@@ -4,7 +4,10 @@
 #include <cstdio>
 
 #include "core/batch/batch_runner.hpp"
+#include "core/batch/episode.hpp"
 #include "core/batch/isolation_defaults.hpp"
+#include "core/batch/labelled_components.hpp"
+#include "core/batch/trace_writer.hpp"
 
 namespace ab::cli {
 
@@ -38,6 +41,27 @@ std::string stopGraceNote(const IsolationOptions& isolation) {
   std::snprintf(grace, sizeof grace, "%g", isolation.stop_grace_s);
   return "the running ones have " + std::string(grace) +
          " s to finish and be saved, then are stopped, and --resume reruns them";
+}
+
+int serveRows(WorkerProcess& worker, PluginRegistry& registry, const ScenarioSet& set,
+              const std::string& trace_dir) {
+  labelUserComponents(registry.mutableComponents(), worker.crumbs());
+  TraceSink traces;
+  if (!trace_dir.empty())
+    traces = [&trace_dir](const EpisodeRow& row, const EpisodeTrace& t) {
+      writeEpisodeTrace(trace_dir, row.config, row.episode, t);
+    };
+  return worker.serve(set, runEpisode, traces, true);
+}
+
+std::unique_ptr<ForkServer> startForkServer(PluginRegistry& registry, const ScenarioSet& set,
+                                            const std::string& trace_dir) {
+  // The references stay valid in every copy: the server never returns from its fork, and
+  // neither does a worker from its own.
+  return ForkServer::start([&registry, &set, &trace_dir](const WorkerSetup& setup) {
+    WorkerProcess worker(setup);
+    return serveRows(worker, registry, set, trace_dir);
+  });
 }
 
 }  // namespace ab::cli

@@ -1,16 +1,20 @@
 // How `aislebench run` sets up an isolated batch: whether it isolates by default (user code is
-// loaded), the command line its workers are started with, and their limits (the options given,
-// else the documented defaults of core/batch/isolation_defaults.hpp).
+// loaded), the fork server its workers come from, the command line they are started with when
+// there is none, their limits (the options given, else the documented defaults of
+// core/batch/isolation_defaults.hpp), and a worker's life.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/batch/fork_server.hpp"
 #include "core/batch/plugin_registry.hpp"
 #include "core/batch/plugins.hpp"
 #include "core/batch/worker_pool.hpp"
+#include "core/batch/worker_process.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace ab::cli {
@@ -29,5 +33,17 @@ IsolationOptions isolationOptions(const std::vector<std::string>& command_line, 
 // What a first Ctrl-C or SIGTERM does to the isolated episodes in flight: they get the stop
 // grace to finish and be saved, then their workers are killed and --resume reruns them.
 std::string stopGraceNote(const IsolationOptions& isolation);
+
+// A worker's life once the scenario and plugins are loaded, in a started worker or a forked
+// one: labels the user components for its breadcrumbs, then runs the rows the parent sends
+// (their traces go to `trace_dir` unless it is empty). Returns the worker's exit status.
+int serveRows(WorkerProcess& worker, PluginRegistry& registry, const ScenarioSet& set,
+              const std::string& trace_dir);
+
+// The fork server of an isolated batch, forked now: `registry` and `set`, as they are, are the
+// state every worker is forked with. Null when this process already runs more than one thread
+// (its workers are then started afresh from the command line).
+std::unique_ptr<ForkServer> startForkServer(PluginRegistry& registry, const ScenarioSet& set,
+                                            const std::string& trace_dir);
 
 }  // namespace ab::cli

@@ -1,8 +1,9 @@
 // `aislebench run`: loads the scenario, runs its episodes on the worker pool and writes the
 // result CSV, its manifest, the timing file and (with --trace) per-episode trajectories. Rows go
 // to the journal OUT.csv.journal as they finish, so --resume continues a killed or stopped run.
-// With user code loaded the episodes run in isolated worker processes (core/batch/worker_pool):
-// the same command, started again with the hidden --isolated-worker option, serves them.
+// With user code loaded the episodes run in isolated worker processes (core/batch/worker_pool),
+// forked from the loaded state (bench/cli/isolation_setup) or, when that cannot be, the same
+// command started again with the hidden --isolated-worker option.
 #include <charconv>
 #include <chrono>
 #include <csignal>
@@ -27,7 +28,6 @@
 #include "core/batch/determinism_check.hpp"
 #include "core/batch/episode.hpp"
 #include "core/batch/file_io.hpp"
-#include "core/batch/labelled_components.hpp"
 #include "core/batch/manifest.hpp"
 #include "core/batch/plugin_registry.hpp"
 #include "core/batch/progress.hpp"
@@ -160,15 +160,7 @@ int runCommand(const RunArgs& args, const Context& context) {
     for (Scenario& config : set.configs)
       config.program.log_dir = std::filesystem::absolute(args.keep_logs).string();
   }
-  if (worker) {
-    labelUserComponents(registry.mutableComponents(), worker->crumbs());
-    TraceSink traces;
-    if (!args.trace_dir.empty())
-      traces = [&args](const EpisodeRow& row, const EpisodeTrace& t) {
-        writeEpisodeTrace(args.trace_dir, row.config, row.episode, t);
-      };
-    return worker->serve(set, runEpisode, traces, true);
-  }
+  if (worker) return serveRows(*worker, registry, set, args.trace_dir);
   // Every controller file is read now: a missing one is bad input before any episode runs.
   const std::vector<LoadedPlugin> controllers = recordedControllers(set);
   if (args.isolate && !args.ompl_log.empty())
@@ -241,12 +233,22 @@ int runCommand(const RunArgs& args, const Context& context) {
   options.progress = [&meter](std::size_t done, std::size_t) { meter.update(done); };
 
   IsolationOptions isolation;
-  if (isolated)
+  std::unique_ptr<ForkServer> fork_server;
+  if (isolated) {
     isolation = isolationOptions(
         context.command_line, options.jobs, set,
         *args.worker_memory_opt ? std::optional<std::uint64_t>(args.worker_memory_mib)
                                 : std::nullopt,
         *args.wall_limit_opt ? std::optional<double>(args.episode_wall_limit_s) : std::nullopt);
+    // Forked here, while this process still runs one thread (the stop watcher below is the
+    // first it starts), and after everything the workers need is loaded.
+    fork_server = startForkServer(registry, set, args.trace_dir);
+    isolation.fork_server = fork_server.get();
+    if (!fork_server)
+      std::cerr << "aislebench: other threads already run in this process (a library or plugin "
+                   "started them), so each isolated worker starts the tool afresh instead of "
+                   "being forked from the loaded scenario (about 0.3 CPU s more per worker)\n";
+  }
   const auto runRows = [&](const BatchOptions& batch) {
     return isolated ? runIsolatedBatch(set, batch, isolation) : runBatch(set, runEpisode, batch);
   };

@@ -6,7 +6,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,10 +20,8 @@
 #include <stdexcept>
 
 #include "core/batch/breadcrumbs.hpp"
-#include "core/batch/worker_process.hpp"
+#include "core/batch/worker_launcher.hpp"
 #include "core/batch/worker_protocol.hpp"
-
-extern char** environ;
 
 namespace ab {
 namespace {
@@ -76,7 +73,11 @@ struct ReachState {
 class Pool {
  public:
   Pool(const ScenarioSet& set, const BatchOptions& options, const IsolationOptions& isolation)
-      : set_(set), options_(options), isolation_(isolation), planned_(planRows(set, options)) {}
+      : set_(set),
+        options_(options),
+        isolation_(isolation),
+        launcher_(isolation),
+        planned_(planRows(set, options)) {}
 
   BatchResult run() {
     const int jobs = options_.jobs == 0 ? defaultJobs() : options_.jobs;
@@ -116,42 +117,15 @@ class Pool {
       throw std::runtime_error("cannot make a worker's socket");
     const int mine = highFd(sv[0]);
     const int theirs = highFd(sv[1]);
-    WorkerSetup setup{static_cast<long>(getpid()), isolation_.memory_limit_bytes};
-    std::vector<std::string> args = isolation_.worker_argv;
-    for (std::string& a : args)
-      if (a == "{setup}") a = workerSetupText(setup);
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, theirs, kWorkerChannelFd);
-    posix_spawn_file_actions_adddup2(&actions, w.crumbs.fd(), kWorkerCrumbsFd);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    // The parent takes SIGINT/SIGTERM (a terminal's Ctrl-C reaches the workers too): the
-    // workers keep them blocked and finish or are killed as the parent decides.
-    sigset_t mask;
-    sigemptyset(&mask);
-    sigaddset(&mask, SIGINT);
-    sigaddset(&mask, SIGTERM);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    posix_spawnattr_setsigmask(&attr, &mask);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, &attr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    close(theirs);
-    if (rc != 0) {
+    try {
+      pid = launcher_.start(theirs, w.crumbs.fd());
+    } catch (...) {
+      close(theirs);
       close(mine);
-      throw std::runtime_error(std::string("cannot start a worker: ") + std::strerror(rc));
+      throw;
     }
+    close(theirs);
     w.pid = pid;
     w.fd = mine;
     assign(w);
@@ -286,24 +260,25 @@ class Pool {
   }
 
   std::string deathMessage(Worker& w) {
-    int status = 0;
-    while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    const int status = launcher_.collect(w.pid);
     return workerDeathMessage(status, w.crumbs.outOfMemory(), isolation_.memory_limit_bytes,
                               w.crumbs.label());
   }
 
   void kill9(Worker& w) {
-    ::kill(w.pid, SIGKILL);
-    int status = 0;
-    while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    launcher_.kill(w.pid);
+    (void)launcher_.collect(w.pid);
   }
 
-  void killAll() {
+  // On the way out of a failed batch: no worker may outlive it, whatever else fails.
+  void killAll() noexcept {
     for (Worker& w : workers_)
       if (w.pid > 0) {
-        kill9(w);
+        try {
+          kill9(w);
+        } catch (...) {
+          // The fork server is gone, and its workers died with it.
+        }
         close(w.fd);
         w.pid = -1;
       }
@@ -338,8 +313,7 @@ class Pool {
           if (w.row)
             reap(w, deathMessage(w));
           else {
-            int status = 0;
-            waitpid(w.pid, &status, 0);
+            (void)launcher_.collect(w.pid);
             reap(w, std::nullopt);
           }
         }
@@ -372,6 +346,7 @@ class Pool {
   const ScenarioSet& set_;
   const BatchOptions& options_;
   const IsolationOptions& isolation_;
+  WorkerLauncher launcher_;
   PlannedRows planned_;
   std::vector<Worker> workers_;  // reserved once: indices and addresses stay
   std::map<std::string, ReachState> reach_;

@@ -1,6 +1,7 @@
-// The worker side of an isolated batch: a copy of the tool the pool started with the batch's
-// own arguments. It ties its life to the parent's, keeps its breadcrumbs, limits its memory,
-// then runs the episodes the parent sends, one at a time, and hands back each row.
+// The worker side of an isolated batch: a copy of the tool forked from the batch's fork server
+// with the scenario loaded, or the tool started again with the batch's own arguments. It ties
+// its life to its parent's, keeps its breadcrumbs, limits its memory, then runs the episodes the
+// pool sends, one at a time, and hands back each row.
 #pragma once
 
 #include <cstdint>
@@ -11,9 +12,10 @@
 
 namespace ab {
 
-// What the pool puts on the worker's command line (the hidden --isolated-worker value).
+// What a worker is told: by the fork server when forked, else on its command line (the hidden
+// --isolated-worker value).
 struct WorkerSetup {
-  long parent_pid = 0;
+  long parent_pid = 0;                   // the process that started or forked the worker
   std::uint64_t memory_limit_bytes = 0;  // 0 = no limit
 };
 std::string workerSetupText(const WorkerSetup& setup);
@@ -22,9 +24,10 @@ WorkerSetup parseWorkerSetup(const std::string& text);
 
 class WorkerProcess {
  public:
-  // First thing in the worker, before any user code is loaded: dies with the parent, maps the
-  // breadcrumbs, sets the memory limit and a new-handler that records an exhausted limit and
-  // exits with kWorkerOutOfMemoryExit.
+  // First thing in the worker, before any user code runs (in a started worker, before any is
+  // even loaded): dies with its parent (the pool, or the fork server), maps the breadcrumbs,
+  // sets the memory limit and a new-handler that records an exhausted limit and exits with
+  // kWorkerOutOfMemoryExit.
   explicit WorkerProcess(const WorkerSetup& setup);
   WorkerProcess(const WorkerProcess&) = delete;
   WorkerProcess& operator=(const WorkerProcess&) = delete;
