@@ -2,6 +2,7 @@
 #include "bench/cli/isolation_setup.hpp"
 
 #include <cstdio>
+#include <iostream>
 
 #include "core/batch/batch_runner.hpp"
 #include "core/batch/episode.hpp"
@@ -58,10 +59,16 @@ std::unique_ptr<ForkServer> startForkServer(PluginRegistry& registry, const Scen
                                             const std::string& trace_dir) {
   // The references stay valid in every copy: the server never returns from its fork, and
   // neither does a worker from its own.
-  return ForkServer::start([&registry, &set, &trace_dir](const WorkerSetup& setup) {
-    WorkerProcess worker(setup);
-    return serveRows(worker, registry, set, trace_dir);
-  });
+  std::unique_ptr<ForkServer> server =
+      ForkServer::start([&registry, &set, &trace_dir](const WorkerSetup& setup) {
+        WorkerProcess worker(setup);
+        return serveRows(worker, registry, set, trace_dir);
+      });
+  if (!server)
+    std::cerr << "aislebench: other threads already run in this process (a library or plugin "
+                 "started them), so each isolated worker starts the tool afresh instead of being "
+                 "forked from the loaded scenario (about 0.3 CPU s more per worker)\n";
+  return server;
 }
 
 }  // namespace ab::cli

@@ -42,7 +42,7 @@ int serveRows(WorkerProcess& worker, PluginRegistry& registry, const ScenarioSet
 
 // The fork server of an isolated batch, forked now: `registry` and `set`, as they are, are the
 // state every worker is forked with. Null when this process already runs more than one thread
-// (its workers are then started afresh from the command line).
+// (its workers are then started afresh from the command line, and a note on stderr says so).
 std::unique_ptr<ForkServer> startForkServer(PluginRegistry& registry, const ScenarioSet& set,
                                             const std::string& trace_dir);
 

@@ -244,10 +244,6 @@ int runCommand(const RunArgs& args, const Context& context) {
     // first it starts), and after everything the workers need is loaded.
     fork_server = startForkServer(registry, set, args.trace_dir);
     isolation.fork_server = fork_server.get();
-    if (!fork_server)
-      std::cerr << "aislebench: other threads already run in this process (a library or plugin "
-                   "started them), so each isolated worker starts the tool afresh instead of "
-                   "being forked from the loaded scenario (about 0.3 CPU s more per worker)\n";
   }
   const auto runRows = [&](const BatchOptions& batch) {
     return isolated ? runIsolatedBatch(set, batch, isolation) : runBatch(set, runEpisode, batch);
