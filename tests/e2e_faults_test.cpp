@@ -2,9 +2,9 @@
 // forever or allocates without bound in one episode gives that episode an error row naming the
 // fault and the component (isolated workers, on by default with a plugin), the other rows are
 // the fault-free run's bytes (a replacement worker's too, forked or started afresh) and the
-// batch exits 3; SIGTERM ends an isolated batch with a hung
-// episode and --resume finishes it; --check-determinism passes the default scenario (its second
-// pass once crashed in OSMesa) and one scenario of every mission.
+// batch exits 3; SIGTERM ends an isolated batch with a hung episode and --resume finishes it;
+// --check-determinism passes the default scenario (its second pass once crashed in OSMesa) and
+// one scenario of every mission.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

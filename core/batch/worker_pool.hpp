@@ -1,9 +1,9 @@
-// The isolated batch: the rows run in worker processes (forked from a fork server holding the
-// loaded scenario, or the tool started again as a worker with the batch's own arguments), so user
-// code that crashes, aborts, exits, hangs or exhausts its memory costs its own episode an error
-// row, never the batch. The parent keeps up to -j workers busy, hands each a row at a time,
-// restarts a worker that died, kills one whose episode passed its wall-clock limit, and returns the
-// rows in plan order as runBatch does.
+// The isolated batch: the rows run in worker processes (forked from a fork server that holds
+// the loaded scenario, or the tool started again as a worker with the batch's own arguments), so
+// user code that crashes, aborts, exits, hangs or exhausts its memory costs its own episode an
+// error row, never the batch. The parent keeps up to -j workers busy, hands each a row at a
+// time, restarts a worker that died, kills one whose episode passed its wall-clock limit, and
+// returns the rows in plan order as runBatch does.
 #pragma once
 
 #include <cstdint>
