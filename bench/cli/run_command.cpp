@@ -255,8 +255,7 @@ int runCommand(const RunArgs& args, const Context& context) {
   int stop_signal = 0;
   {
     const StopOnSignals stop("Resume with: " + resumeCommand(context.command_line) + "\n",
-                             isolated ? stopGraceNote(isolation)
-                                      : "the running ones finish and are saved");
+                             isolated ? stopGraceNote(isolation) : kRunningFinishNote);
     options.stop = &stop.flag();
     options.row_sink = withSignalTestHook(std::move(options.row_sink), stop.flag());
     result = runRows(options);

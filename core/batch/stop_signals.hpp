@@ -15,12 +15,15 @@
 
 namespace ab {
 
+// What the first signal says of an in-process batch's running episodes.
+inline constexpr const char* kRunningFinishNote = "the running ones finish and are saved";
+
 class StopOnSignals {
  public:
   // Blocks SIGINT and SIGTERM in the calling thread and installs the forwarding handler until
   // destruction. At most one instance may live at a time (the handler needs to find it).
   explicit StopOnSignals(std::string abandon_note = {},
-                         std::string running_note = "the running ones finish and are saved");
+                         std::string running_note = kRunningFinishNote);
   ~StopOnSignals();
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
