@@ -34,6 +34,9 @@ const Variants& variants() {
     options.overrides = {{"control.velocity_matching", "true"}};
     made.builtin = ab::loadScenario(file, options);
     options.overrides.push_back({"control.controller", "plugin_bearing"});
+    // Its own parameters as the route's control section sets the built-in's.
+    options.overrides.push_back({"control.params.velocity_matching", "1"});
+    options.overrides.push_back({"control.params.bearing_retry_rad", "0.05"});
     made.plugin = ab::loadScenario(file, options);
     return made;
   }();

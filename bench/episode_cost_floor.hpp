@@ -139,10 +139,11 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
   const ArmHold hold = makeMission(scenario.mission, components)->protocol().hold;
   EpisodeWorld world(scenario, setup, arm, armHoldCommand(scenario.arm, hold), renderer);
   const RobotKnowledge knowledge = robotKnowledge(scenario);
+  const auto settings = std::make_shared<const StackSettings>(stackSettings(scenario));
+  const ComponentParams params = programParams(scenario, settings);
   const RandomStreams random(setup.seed);
-  const std::unique_ptr<RobotProgram> program =
-      components.programs.make("robot program", scenario.program.name,
-                               {knowledge, scenario.program.params, components, random, false});
+  const std::unique_ptr<RobotProgram> program = components.programs.make(
+      "robot program", scenario.program.name, {knowledge, params, components, random, false});
   const double overhead_s = clockOverhead_s();
   TimedPort port(world, c, overhead_s);
   CommandSink sink;
@@ -165,7 +166,7 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
   if (const auto* builtin = dynamic_cast<const BuiltinStackProgram*>(program.get()))
     if (const OccupancyGrid* map = builtin->stack().model().map()) {
       c.map_cells = map->cellsTouched();
-      c.map_cell_s = mapCellCost_s(port.kept, map->geometry(), knowledge.mapping);
+      c.map_cell_s = mapCellCost_s(port.kept, map->geometry(), settings->mapping);
     }
   return c;
 }

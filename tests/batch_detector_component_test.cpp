@@ -21,7 +21,7 @@ namespace {
 class Counting final : public BlockDetector {
  public:
   Counting(const BlockDetectorContext& c, int* frames)
-      : hsv_(&hsvMask, c.perception.min_blob_px),
+      : hsv_(&hsvMask, c.params.settingsOrDefaults<PerceptionParams>().min_blob_px),
         blind_(c.params.get("blind") > 0.0),
         fail_(c.params.get("fail") > 0.0),
         frames_(frames) {}

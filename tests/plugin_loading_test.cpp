@@ -46,6 +46,9 @@ class PluginLoading : public testing::Test {
   const std::string route_ = std::string(AB_SOURCE_DIR) +
                              "/scenarios/reference-waypoints.yaml -n 2 -j 2 "
                              "--set control.velocity_matching=true";
+  // The plugin's own parameters as the route's control section sets the built-in's.
+  const std::string as_route_ =
+      " --set control.params.velocity_matching=1 --set control.params.bearing_retry_rad=0.05";
   std::filesystem::path dir_;
 };
 
@@ -53,7 +56,8 @@ TEST_F(PluginLoading, APluginBearingControllerGivesTheBuiltInBytes) {
   const Result builtin = tool("run " + route_ + " -o " + out("builtin.csv"));
   ASSERT_EQ(builtin.code, 0) << builtin.out;
   const Result mine = tool("run " + route_ + " --plugin " + plugin("bearing") +
-                           " --set control.controller=plugin_bearing -o " + out("plugin.csv"));
+                           " --set control.controller=plugin_bearing" + as_route_ + " -o " +
+                           out("plugin.csv"));
   ASSERT_EQ(mine.code, 0) << mine.out;
   EXPECT_EQ(slurp(out("builtin.csv")), slurp(out("plugin.csv")));
   const std::string manifest = slurp(out("plugin.csv.json"));

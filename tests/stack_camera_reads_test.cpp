@@ -52,7 +52,8 @@ TEST(StackCameraReads, NoFrameIsReadWhileTheArmWorks) {
       loadScenarioText(std::string(builtinGroceryYaml()), "grocery.yaml", options).configs[0];
   const ArmModel arm = tiagoSteelArm();
   const RobotKnowledge knowledge = robotKnowledge(scenario);
-  RobotStack stack(knowledge, arm, RandomStreams(7));
+  const StackSettings settings = stackSettings(scenario);
+  RobotStack stack(knowledge, settings, arm, RandomStreams(7));
   ScriptedPort port;
   // A grasp of the high block right where the base stands.
   stack.startRoute(port, {RoutePoint{{0.0, 0.0}, true, 1}});

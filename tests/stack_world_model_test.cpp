@@ -55,7 +55,8 @@ class WorldModelUpdates : public ::testing::Test {
 TEST_F(WorldModelUpdates, SweepsAtRestAreAddedOnce) {
   const Scenario s = mappingScenario("0.1", "0.1");
   const RobotKnowledge k = knowledgeAt(s, start_);
-  WorldModel model(k, 1);
+  const StackSettings settings = stackSettings(s);
+  WorldModel model(k, settings, 1);
   for (int k = 0; k < 5; ++k) model.update({}, &scan_);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), s.mapping.logodds.occ);
 }
@@ -63,7 +64,8 @@ TEST_F(WorldModelUpdates, SweepsAtRestAreAddedOnce) {
 TEST_F(WorldModelUpdates, ZeroThresholdsAddEverySweep) {
   const Scenario s = mappingScenario("0", "0");
   const RobotKnowledge k = knowledgeAt(s, start_);
-  WorldModel model(k, 1);
+  const StackSettings settings = stackSettings(s);
+  WorldModel model(k, settings, 1);
   for (int k = 0; k < 3; ++k) model.update({}, &scan_);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), 3.0 * s.mapping.logodds.occ);
 }
@@ -73,7 +75,8 @@ TEST_F(WorldModelUpdates, ZeroThresholdsAddEverySweep) {
 TEST_F(WorldModelUpdates, NoSweepIsAddedWhenMappingIsOver) {
   const Scenario s = mappingScenario("0", "0");
   const RobotKnowledge k = knowledgeAt(s, start_);
-  WorldModel model(k, 1);
+  const StackSettings settings = stackSettings(s);
+  WorldModel model(k, settings, 1);
   model.update({}, &scan_);
   model.update({}, &scan_, false);
   model.update({0.5, 0.0, 0.0}, &scan_, false);
@@ -86,7 +89,8 @@ TEST_F(WorldModelUpdates, NoSweepIsAddedWhenMappingIsOver) {
 TEST_F(WorldModelUpdates, MovingPastTheDistanceAddsTheSweep) {
   const Scenario s = mappingScenario("0.1", "0.1");
   const RobotKnowledge k = knowledgeAt(s, start_);
-  WorldModel model(k, 1);
+  const StackSettings settings = stackSettings(s);
+  WorldModel model(k, settings, 1);
   model.update({}, &scan_);  // hit at x = 1.0
   // 0.06 m ahead: below the threshold, so the sweep (hit at 1.06) is not added.
   model.update({0.06, 0.0, 0.0}, &scan_);
@@ -99,7 +103,8 @@ TEST_F(WorldModelUpdates, MovingPastTheDistanceAddsTheSweep) {
 TEST_F(WorldModelUpdates, TurningPastTheAngleAddsTheSweep) {
   const Scenario s = mappingScenario("0.1", "0.1");
   const RobotKnowledge k = knowledgeAt(s, start_);
-  WorldModel model(k, 1);
+  const StackSettings settings = stackSettings(s);
+  WorldModel model(k, settings, 1);
   model.update({}, &scan_);
   const double hit_x = std::cos(0.3), hit_y = -1.0 + std::sin(0.3);
   model.update({0.0, 0.0, 0.05}, &scan_);  // below 0.1 rad: not added
@@ -110,7 +115,8 @@ TEST_F(WorldModelUpdates, TurningPastTheAngleAddsTheSweep) {
 TEST_F(WorldModelUpdates, NoSweepNoUpdate) {
   const Scenario s = mappingScenario("0", "0");
   const RobotKnowledge k = knowledgeAt(s, start_);
-  WorldModel model(k, 1);
+  const StackSettings settings = stackSettings(s);
+  WorldModel model(k, settings, 1);
   model.update({}, nullptr);
   EXPECT_DOUBLE_EQ(logOdds(model, 1.0, -1.0), 0.0);
 }

@@ -11,8 +11,8 @@
 
 #include "bench/cli/commands.hpp"
 #include "core/arm/arm_ik.hpp"
-#include "core/robot/arm_params.hpp"
 #include "core/robot/input_error.hpp"
+#include "core/stack/arm_params.hpp"
 
 namespace ab::cli {
 namespace {

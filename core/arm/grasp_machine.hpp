@@ -13,7 +13,7 @@
 #include "core/arm/arm_ik.hpp"
 #include "core/io/arm_io.hpp"
 #include "core/io/readings.hpp"
-#include "core/robot/arm_params.hpp"
+#include "core/stack/arm_params.hpp"
 
 namespace ab {
 

@@ -36,9 +36,11 @@ class EpisodeLoop {
         world_(scenario, setup, arm_, armHoldCommand(scenario.arm, hold),
                cameraRenderer(setup.robot.camera, resources)),
         knowledge_(robotKnowledge(scenario)),
+        settings_(std::make_shared<const StackSettings>(stackSettings(scenario))),
+        program_params_(programParams(scenario, settings_)),
         random_(setup.seed),
         port_(world_),
-        program_(makeProgram(scenario, knowledge_, random_, keep_trace, label)),
+        program_(makeProgram(scenario, knowledge_, program_params_, random_, keep_trace, label)),
         keep_trace_(keep_trace) {
     const double ratio = scenario.sim.control_step_s / scenario.sim.physics_step_s;
     substeps_ = static_cast<int>(std::lround(ratio));
@@ -133,6 +135,7 @@ class EpisodeLoop {
 
   EpisodeWorld& world() { return world_; }
   const RobotKnowledge& knowledge() const { return knowledge_; }
+  const StackSettings& settings() const { return *settings_; }
   double distance_m() const { return distance_m_; }
   double lastBlock_s() const { return last_block_s_; }
   // What the program reported: its detections matched per frame (and whether it reported any),
@@ -151,12 +154,13 @@ class EpisodeLoop {
  private:
   static std::unique_ptr<RobotProgram> makeProgram(const Scenario& scenario,
                                                    const RobotKnowledge& knowledge,
+                                                   const ComponentParams& params,
                                                    const RandomStreams& random, bool keep_trace,
                                                    const std::string& label) {
     const Components& components = *scenario.components;
     return components.programs.make("robot program", scenario.program.name,
-                                    {knowledge, scenario.program.params, components, random,
-                                     keep_trace, scenario.program.log_dir, label});
+                                    {knowledge, params, components, random, keep_trace,
+                                     scenario.program.log_dir, label});
   }
 
   std::string programName() const { return "robot program '" + scenario_.program.name + "'"; }
@@ -242,7 +246,9 @@ class EpisodeLoop {
   ArmModel arm_;
   EpisodeWorld world_;
   RobotKnowledge knowledge_;  // what the robot is told; the program keeps a reference
-  RandomStreams random_;      // the robot software's random numbers
+  std::shared_ptr<const StackSettings> settings_;  // the built-in stack's tuning
+  ComponentParams program_params_;  // program.params and settings_: the program may keep them
+  RandomStreams random_;            // the robot software's random numbers
   ProgramPort port_;          // the program's sensors: the world's readings, not the world
   std::unique_ptr<RobotProgram> program_;
   CommandSink sink_;
@@ -353,7 +359,7 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
     }
     // Plans are scored whenever the program reports them (the pick mission, a planner study).
     if (beliefs.plans) {
-      GradedPlans graded = gradePlans(loop.knowledge(), *beliefs.plans, keep_trace);
+      GradedPlans graded = gradePlans(loop.knowledge(), loop.settings(), *beliefs.plans, keep_trace);
       fill(row, planScores(graded.quality));
       if (keep_trace) loop.trace().plans = std::move(graded.traces);
     }

@@ -7,17 +7,17 @@
 
 namespace ab {
 
-GradedPlans gradePlans(const RobotKnowledge& knowledge, std::span<const PlanReport> plans,
-                       bool keep_traces) {
+GradedPlans gradePlans(const RobotKnowledge& knowledge, const StackSettings& settings,
+                       std::span<const PlanReport> plans, bool keep_traces) {
   GradedPlans out;
   PathQualityAccumulator quality;
   out.quality = quality.summary();  // no plans: the counts are 0, the means NaN
   if (plans.empty()) return out;
   const StorePlan& store = knowledge.store;
   const BinaryGrid raw =
-      rasterizeWorld(store, floorGeometry(store, knowledge.mapping.resolution_m));
+      rasterizeWorld(store, floorGeometry(store, settings.mapping.resolution_m));
   const VisibilityGraph graph(
-      inflateGrid(raw, knowledge.robot.footprint_radius_m + knowledge.planner.margin_m));
+      inflateGrid(raw, knowledge.robot.footprint_radius_m + settings.planner.margin_m));
   const double step_m = raw.geometry.resolution_m;
   for (const PlanReport& p : plans) {
     PlanResult r;

@@ -11,6 +11,7 @@
 #include "core/batch/ompl_benchmark_log.hpp"
 #include "core/planning/plan.hpp"
 #include "core/robot/robot_knowledge.hpp"
+#include "core/stack/stack_settings.hpp"
 #include "core/robot/robot_report.hpp"
 #include "core/score/path_quality.hpp"
 
@@ -30,9 +31,9 @@ struct GradedPlans {
   std::vector<PlanTrace> traces;  // one per plan, only when asked for
 };
 
-// `knowledge`: what the robot was given (its store plan, footprint, planner margin and the
-// mapping resolution the space is rastered at).
-GradedPlans gradePlans(const RobotKnowledge& knowledge, std::span<const PlanReport> plans,
-                       bool keep_traces);
+// `knowledge`: what the robot was given (its store plan and footprint); `settings`: the built-in
+// stack's planner margin and the mapping resolution the space is rastered at.
+GradedPlans gradePlans(const RobotKnowledge& knowledge, const StackSettings& settings,
+                       std::span<const PlanReport> plans, bool keep_traces);
 
 }  // namespace ab

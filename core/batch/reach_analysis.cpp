@@ -11,7 +11,7 @@
 #include "core/arm/arm_collision.hpp"
 #include "core/arm/arm_ik.hpp"
 #include "core/rng/rng.hpp"
-#include "core/robot/arm_params.hpp"
+#include "core/stack/arm_params.hpp"
 
 namespace ab {
 namespace {

@@ -1,4 +1,5 @@
-// RobotKnowledge from a Scenario; see robot_knowledge_builder.hpp.
+// RobotKnowledge and the built-in stack's settings from a Scenario; see
+// robot_knowledge_builder.hpp.
 #include "core/batch/robot_knowledge_builder.hpp"
 
 namespace ab {
@@ -17,14 +18,26 @@ RobotKnowledge robotKnowledge(const Scenario& scenario) {
   k.robot.camera = scenario.robot.camera;  // the intrinsics, not the simulator's image noise
   k.control_step_s = scenario.sim.control_step_s;
   k.mission = scenario.mission;
-  k.control = scenario.control;
-  k.mapping = scenario.mapping;
-  k.localization = scenario.localization;
-  k.exploration = scenario.exploration;
-  k.planner = scenario.planner;
-  k.perception = scenario.perception;
-  k.arm = scenario.arm;
   return k;
+}
+
+StackSettings stackSettings(const Scenario& scenario) {
+  StackSettings s;
+  s.control = scenario.control;
+  s.mapping = scenario.mapping;
+  s.localization = scenario.localization;
+  s.exploration = scenario.exploration;
+  s.planner = scenario.planner;
+  s.perception = scenario.perception;
+  s.arm = scenario.arm;
+  return s;
+}
+
+ComponentParams programParams(const Scenario& scenario,
+                              std::shared_ptr<const StackSettings> settings) {
+  ComponentParams p = scenario.program.params;
+  p.shareSettings(std::move(settings));
+  return p;
 }
 
 }  // namespace ab

@@ -13,7 +13,7 @@
 #include "core/mapping/cell_map.hpp"
 #include "core/mapping/grid_search.hpp"
 #include "core/rng/rng.hpp"
-#include "core/robot/mapping_params.hpp"
+#include "core/stack/mapping_params.hpp"
 
 namespace ab {
 

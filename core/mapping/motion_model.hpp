@@ -5,7 +5,7 @@
 
 #include "core/geom/pose2.hpp"
 #include "core/rng/rng.hpp"
-#include "core/robot/mapping_params.hpp"
+#include "core/stack/mapping_params.hpp"
 
 namespace ab {
 

@@ -9,7 +9,7 @@
 #include "core/geom/pose2.hpp"
 #include "core/io/readings.hpp"
 #include "core/mapping/cell_map.hpp"
-#include "core/robot/mapping_params.hpp"
+#include "core/stack/mapping_params.hpp"
 
 namespace ab {
 

@@ -14,7 +14,7 @@
 #include "core/io/readings.hpp"
 #include "core/mapping/likelihood_field.hpp"
 #include "core/rng/rng.hpp"
-#include "core/robot/mapping_params.hpp"
+#include "core/stack/mapping_params.hpp"
 
 namespace ab {
 

@@ -55,17 +55,22 @@ std::vector<Blob> maskBlobs(const cv::Mat& mask, int min_px) {
   return blobs;
 }
 
+// The perception section the stack hands on as settings (its defaults when made without them).
+static int minBlobPx(const BlockDetectorContext& c) {
+  return c.params.settingsOrDefaults<PerceptionParams>().min_blob_px;
+}
+
 void addBuiltinDetectors(DetectorTable& table) {
   table.add({"rgb_box", "the reference project's RGB box: R, G in [210, 255] and B in [0, 30]", {},
              [](const BlockDetectorContext& c) {
-               return std::make_unique<MaskDetector>(&rgbBoxMask, c.perception.min_blob_px);
+               return std::make_unique<MaskDetector>(&rgbBoxMask, minBlobPx(c));
              }});
   table.add({"hsv",
              "hue 54..66 degrees, saturation >= 200/255, value >= 90/255, then a 3x3 closing: "
              "robust to exposure, rejects near-yellow distractors",
              {},
              [](const BlockDetectorContext& c) {
-               return std::make_unique<MaskDetector>(&hsvMask, c.perception.min_blob_px);
+               return std::make_unique<MaskDetector>(&hsvMask, minBlobPx(c));
              }});
 }
 
@@ -78,7 +83,9 @@ std::vector<Blob> detectBlobs(const CameraImage& image, const PerceptionParams& 
   const DetectorTable::Entry* entry = builtins.find(params.detector);
   if (!entry) throw std::invalid_argument("not a built-in detector: " + params.detector);
   const CameraParams camera;  // the built-in detectors read the frame alone
-  return entry->make({params, camera, params.params})->detect(image);
+  ComponentParams part = params.params;  // its own parameters, the section as its settings
+  part.setSettings(params);
+  return entry->make({camera, part})->detect(image);
 }
 
 }  // namespace ab

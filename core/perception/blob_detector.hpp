@@ -8,7 +8,7 @@
 
 #include "core/io/camera_image.hpp"
 #include "core/robot/components.hpp"
-#include "core/robot/perception_params.hpp"
+#include "core/stack/perception_params.hpp"
 
 namespace ab {
 

@@ -11,8 +11,8 @@
 #include "core/camera/camera_model.hpp"
 #include "core/camera/head_kinematics.hpp"
 #include "core/geom/pose2.hpp"
-#include "core/robot/perception_params.hpp"
 #include "core/robot/store_plan.hpp"
+#include "core/stack/perception_params.hpp"
 
 namespace ab {
 

@@ -33,10 +33,19 @@ std::vector<std::array<Eigen::Vector2d, 2>> graphEdges(const ob::Planner& planne
   return edges;
 }
 
+// The planner section the stack hands on as settings (its defaults when made without them),
+// with the context's budget.
+PlannerParams settingsOf(const PlannerContext& context) {
+  PlannerParams p = context.params.settingsOrDefaults<PlannerParams>();
+  p.max_iterations = context.budget.max_iterations;
+  p.max_collision_checks = context.budget.max_collision_checks;
+  return p;
+}
+
 }  // namespace
 
 OmplPlanner::OmplPlanner(const PlannerInfo& info, const PlannerContext& context)
-    : info_(info), cspace_(context.cspace), params_(context.planner) {
+    : info_(info), cspace_(context.cspace), params_(settingsOf(context)) {
   if (!info.deterministic) throw InputError("", 0, "planner.name", std::string(info.note));
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/planning/planner_registry.hpp"
 #include "core/robot/planner.hpp"
+#include "core/stack/planner_params.hpp"
 
 namespace ab {
 

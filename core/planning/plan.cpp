@@ -40,7 +40,8 @@ std::unique_ptr<Planner> makeBuiltinPlanner(const BinaryGrid& cspace, const Plan
     message += findPlanner(params.name).note;
     throw InputError("", 0, "planner.name", message);
   }
-  return entry->make({cspace, params, params.params});
+  const ComponentParams part = plannerPartParams(params);
+  return entry->make({cspace, part, planBudget(params)});
 }
 
 PlanResult planPath(const VisibilityGraph& space, const PlannerParams& params,

@@ -13,7 +13,7 @@
 
 #include "core/planning/visibility_graph.hpp"
 #include "core/robot/planner.hpp"
-#include "core/robot/planner_params.hpp"
+#include "core/stack/planner_params.hpp"
 
 namespace ab {
 

@@ -13,7 +13,7 @@
 
 #include "core/planning/planner_registry.hpp"
 #include "core/rng/rng.hpp"
-#include "core/robot/planner_params.hpp"
+#include "core/stack/planner_params.hpp"
 
 namespace ab {
 

@@ -9,7 +9,7 @@
 
 #include "core/geom/grid_map.hpp"
 #include "core/planning/grid_validity.hpp"
-#include "core/robot/planner_params.hpp"
+#include "core/stack/planner_params.hpp"
 
 namespace ab {
 

@@ -1,5 +1,5 @@
 # core/robot: the public robot API beside core/io: RobotKnowledge (store plan, believed model,
-# start, mission, component settings) and the component interfaces and registries.
+# start, mission) and the component interfaces, their parameters and registries.
 file(GLOB robot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(robot_sources)
   ab_module(robot SOURCES ${robot_sources} DEPS ab_io ab_geom ab_rng)

@@ -10,7 +10,6 @@
 #include "core/io/camera_image.hpp"
 #include "core/robot/camera_params.hpp"
 #include "core/robot/component_params.hpp"
-#include "core/robot/perception_params.hpp"
 
 namespace ab {
 
@@ -32,10 +31,10 @@ class BlockDetector {
   virtual std::vector<Blob> detect(const CameraImage& frame) = 0;
 };
 
-// What a detector is made from: the perception section, the camera's intrinsics and its own
-// parameters.
+// What a detector is made from: the camera's intrinsics and its own parameters
+// (perception.params). The built-in stack adds the rest of its perception section to them as
+// settings (core/stack/perception_params.hpp), which the built-in detectors read.
 struct BlockDetectorContext {
-  const PerceptionParams& perception;
   const CameraParams& camera;
   const ComponentParams& params;
 };

@@ -1,9 +1,13 @@
 // A component's own parameters: the schema it declares (name, unit, default, range, meaning)
 // and the values a scenario gives it (`control.params: {kp: 2.0}`), checked against that schema
 // when the scenario is loaded, so a typo is a file:line: key error before any episode runs.
+// Beside them, typed settings: what a built-in part is tuned with when that is more than numbers
+// and texts (the built-in stack hands its controller the control section this way).
 #pragma once
 
+#include <any>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -66,9 +70,58 @@ class ComponentParams {
     texts_.emplace_back(std::move(name), std::move(values));
   }
 
+  // Typed settings, at most one of each type: the ones of type T, or nullptr when none were
+  // given. Not part of the schema nor of the scenario's digest: whoever makes the part sets them
+  // (the episode gives every program the built-in stack's StackSettings; the stack gives each
+  // part it makes its section). They are shared, immutable, so copying the parameters copies a
+  // pointer; the type is matched as std::any matches it (by the type's name across shared
+  // libraries), and a part that reads settings it was not given gets nullptr, never another type.
+  template <class T>
+  const T* settings() const {
+    for (const std::any& s : settings_)
+      if (const auto* p = std::any_cast<std::shared_ptr<const T>>(&s)) return p->get();
+    return nullptr;
+  }
+  template <class T>
+  std::shared_ptr<const T> sharedSettings() const {
+    for (const std::any& s : settings_)
+      if (const auto* p = std::any_cast<std::shared_ptr<const T>>(&s)) return *p;
+    return nullptr;
+  }
+  // The settings of type T, or T's defaults when none were given: a built-in part made by a
+  // program that reuses it by name without its section is tuned as the scenario defaults say.
+  template <class T>
+  const T& settingsOrDefaults() const {
+    if (const T* s = settings<T>()) return *s;
+    static const T defaults{};
+    return defaults;
+  }
+  template <class T>
+  void setSettings(T value) {
+    shareSettings(std::make_shared<const T>(std::move(value)));
+  }
+  // Shares `value` (not copied; it must stay unchanged while any copy of these parameters lives).
+  template <class T>
+  void shareSettings(std::shared_ptr<const T> value) {
+    for (std::any& s : settings_)
+      if (std::any_cast<std::shared_ptr<const T>>(&s)) {
+        s = std::move(value);
+        return;
+      }
+    settings_.emplace_back(std::move(value));
+  }
+  // Only the settings, without the numbers and texts: what a program that makes a built-in part
+  // by name hands on to it.
+  ComponentParams settingsOnly() const {
+    ComponentParams out;
+    out.settings_ = settings_;
+    return out;
+  }
+
  private:
   std::vector<std::pair<std::string, double>> values_;
   std::vector<std::pair<std::string, std::vector<std::string>>> texts_;
+  std::vector<std::any> settings_;  // each a std::shared_ptr<const T>
 };
 
 // The values a scenario wrote, each with the key it was written under (for errors), resolved

@@ -7,7 +7,7 @@
 #include "core/io/commands.hpp"
 #include "core/io/readings.hpp"
 #include "core/robot/component_params.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/robot/robot_knowledge.hpp"
 
 namespace ab {
 
@@ -34,10 +34,11 @@ class Controller {
   virtual void beginSegment() {}
 };
 
-// What a controller is made from: the control section's settings, the believed wheel radius
-// and track (odometry section) and the controller's own parameters (control.params).
+// What a controller is made from: the believed wheel radius and track (odometry section) and
+// the controller's own parameters (control.params). The built-in stack adds the rest of its
+// control section to them as settings (core/stack/control_params.hpp), which its own
+// controllers read; a controller needs only what its schema declares.
 struct ControllerContext {
-  const ControlParams& control;
   const OdometryParams& odometry;
   const ComponentParams& params;
 };

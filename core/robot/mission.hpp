@@ -12,8 +12,8 @@
 
 #include "core/robot/component_params.hpp"
 #include "core/robot/controller.hpp"
+#include "core/robot/mission_params.hpp"
 #include "core/robot/robot_program.hpp"
-#include "core/robot/stack_params.hpp"
 
 namespace ab {
 

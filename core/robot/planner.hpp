@@ -15,7 +15,6 @@
 
 #include "core/geom/grid_map.hpp"
 #include "core/robot/component_params.hpp"
-#include "core/robot/planner_params.hpp"
 
 namespace ab {
 
@@ -42,12 +41,21 @@ class Planner {
   virtual PlanAttempt plan(const PlanQuery& query) = 0;
 };
 
+// A plan's work budget (planner.max_iterations, planner.max_collision_checks): a plan stops
+// at whichever is reached first. Budgets count work, never seconds.
+struct PlanBudget {
+  int max_iterations = 20000;          // planner loop iterations (termination-condition checks)
+  int max_collision_checks = 2000000;  // state + motion checks
+};
+
 // What a planner is made from, once per episode: the space it plans in (it outlives the
-// planner), the planner section's settings and its own parameters (planner.params).
+// planner), its own parameters (planner.params) and the work budget of each plan. The built-in
+// stack adds the rest of its planner section to the parameters as settings
+// (core/stack/planner_params.hpp), which the built-in planners read.
 struct PlannerContext {
   const BinaryGrid& cspace;
-  const PlannerParams& planner;
   const ComponentParams& params;
+  PlanBudget budget;
 };
 
 }  // namespace ab

@@ -17,7 +17,7 @@
 #include "core/robot/components.hpp"
 
 // Bumped whenever a type that crosses the plugin boundary changes.
-#define AISLEBENCH_PLUGIN_ABI 6
+#define AISLEBENCH_PLUGIN_ABI 7
 
 namespace ab {
 

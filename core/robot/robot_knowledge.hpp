@@ -2,19 +2,33 @@
 // A real robot is given the store's floor plan, its own datasheet (as it believes it to be), the
 // pose it is put down at and the mission it is to do; it is never told where the blocks are or
 // how its wheels truly behave. Only the batch layer builds this from a scenario
-// (core/batch/robot_knowledge_builder.hpp); the robot's side cannot include the scenario.
+// (core/batch/robot_knowledge_builder.hpp); the robot's side cannot include the scenario. How
+// the built-in stack is tuned is not knowledge: those are the built-in parts' own settings
+// (core/stack/stack_settings.hpp), handed to them through their parameters.
 #pragma once
 
 #include "core/geom/pose2.hpp"
-#include "core/robot/arm_params.hpp"
 #include "core/robot/camera_params.hpp"
-#include "core/robot/mapping_params.hpp"
-#include "core/robot/perception_params.hpp"
-#include "core/robot/planner_params.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/robot/mission_params.hpp"
 #include "core/robot/store_plan.hpp"
 
 namespace ab {
+
+// commands = the reference project's first, drifting version
+enum class OdometrySource { Encoders, Commands };
+enum class HeadingSource { Encoders, Compass };
+
+// The odometry section: the wheel radius and track the robot believes (the simulated wheels
+// may differ) and how it integrates them.
+struct OdometryParams {
+  OdometrySource source = OdometrySource::Encoders;
+  HeadingSource heading = HeadingSource::Encoders;
+  // Believed; the reference project's MAX_SPEED_MS / MAX_SPEED = 0.0904.
+  double wheel_radius_m = 0.0985;
+  double track_m = 0.4044;  // believed AXLE_LENGTH
+  double left_gain = 1.0;   // per-wheel distance corrections (UMBmark c_L, c_R)
+  double right_gain = 1.0;
+};
 
 // The lidar as its datasheet describes it. A sweep carries the same geometry (LidarScan).
 struct LidarGeometry {
@@ -42,16 +56,7 @@ struct RobotKnowledge {
   Pose2 start;      // where the robot is told it starts (world frame)
   BelievedRobot robot;
   double control_step_s = 0.032;  // the robot's software is stepped at this period
-  MissionParams mission;
-  // The built-in components' settings (scenario sections control, mapping, localization,
-  // exploration, planner, perception, arm).
-  ControlParams control;
-  MappingParams mapping;
-  LocalizationParams localization;
-  ExplorationParams exploration;
-  PlannerParams planner;
-  PerceptionParams perception;
-  ArmParams arm;
+  MissionParams mission;  // what it is asked to do
 };
 
 }  // namespace ab

@@ -86,7 +86,10 @@ class RobotProgram {
 
 // What a program is made from: all the robot may know, its own parameters, the registry (to
 // reuse built-in parts by name), its random numbers (only from these streams) and whether the
-// episode keeps a trace (plans and the like may then be kept for it).
+// episode keeps a trace (plans and the like may then be kept for it). The episode adds the
+// built-in stack's tuning to the parameters as settings (core/stack/stack_settings.hpp): the
+// built-in program reads them, and a program that makes the built-in program or its parts hands
+// them on (ComponentParams::settingsOnly).
 struct ProgramContext {
   const RobotKnowledge& knowledge;
   const ComponentParams& params;

@@ -1,5 +1,5 @@
 // The simulated robot's true physical and sensor parameters (what the world does), as opposed
-// to the nominal values the robot's software believes (stack_params.hpp).
+// to the nominal values the robot's software believes (core/robot/robot_knowledge.hpp).
 #pragma once
 
 #include "core/geom/pose2.hpp"

@@ -9,11 +9,7 @@
 
 #include "core/rng/rng.hpp"
 #include "core/robot/components.hpp"
-#include "core/robot/arm_params.hpp"
-#include "core/robot/mapping_params.hpp"
-#include "core/robot/perception_params.hpp"
-#include "core/robot/planner_params.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/stack/stack_settings.hpp"  // the built-in stack's sections (header-only types)
 #include "core/scenario/arm_physics_params.hpp"
 #include "core/scenario/robot_params.hpp"
 #include "core/scenario/world.hpp"

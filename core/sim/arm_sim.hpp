@@ -9,9 +9,9 @@
 #include "core/arm/arm_collision.hpp"
 #include "core/arm/arm_trajectory.hpp"
 #include "core/io/arm_io.hpp"
-#include "core/robot/arm_params.hpp"
 #include "core/scenario/arm_physics_params.hpp"
 #include "core/scenario/world.hpp"
+#include "core/stack/arm_params.hpp"
 
 namespace ab {
 

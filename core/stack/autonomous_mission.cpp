@@ -47,24 +47,26 @@ double pathLength(const std::vector<Eigen::Vector2d>& p) {
 
 }  // namespace
 
-AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, double base_height_m,
+AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge,
+                                     const StackSettings& settings, double base_height_m,
                                      std::uint64_t plan_seed, std::uint64_t explore_seed,
                                      bool keep_plans, const Components& components)
     : knowledge_(knowledge),
+      settings_(settings),
       params_(knowledge.mission.autonomous),
       plan_(knowledge.store),
       base_height_m_(base_height_m),
       rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
       solids_(worldSolids(plan_, kBoardThickness_m)),
-      planner_(knowledge, plan_seed, keep_plans, components),
-      explorer_(knowledge.exploration, explore_seed),
-      follower_(knowledge.control, knowledge.robot.odometry, components),
+      planner_(knowledge, settings, plan_seed, keep_plans, components),
+      explorer_(settings.exploration, explore_seed),
+      follower_(settings.control, knowledge.robot.odometry, components),
       targets_(params_),
-      view_(plan_, floorGeometry(plan_, knowledge.mapping.resolution_m), knowledge.robot.camera,
+      view_(plan_, floorGeometry(plan_, settings.mapping.resolution_m), knowledge.robot.camera,
             params_.view_range_m) {
-  tuck_.joints[0] = knowledge.arm.torso_m;
-  for (int i = 0; i < 7; ++i) tuck_.joints[i + 1] = knowledge.arm.tuck[i];
-  tuck_.finger_m = knowledge.arm.finger_open_m;
+  tuck_.joints[0] = settings.arm.torso_m;
+  for (int i = 0; i < 7; ++i) tuck_.joints[i + 1] = settings.arm.tuck[i];
+  tuck_.finger_m = settings.arm.finger_open_m;
   // The robot's own coverage estimate: observed cells of the plan's free space that is
   // reachable from its given start (it knows the plan, not the true map).
   const Pose2& s = knowledge.start;
@@ -86,7 +88,7 @@ bool AutonomousMission::frameCanInform(const Pose2& pose, double pan_rad,
   if (phase_ == Phase::Look) return true;
   if (view_.wouldSee(pose, pan_rad)) return true;
   return blockToConfirmInView(map, pose, pan_rad, knowledge_.robot.camera.hfov_rad,
-                              knowledge_.perception.max_range_m,
+                              settings_.perception.max_range_m,
                               std::max(kConfirmSightings, params_.min_sightings),
                               [this](int i) { return targets_.status(i) == TargetStatus::Open; });
 }
@@ -167,7 +169,7 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
   if (!exploring_) return false;
   // Covered when both the lidar map and the camera's view of the shelf fronts reach the goal.
   const double cov = coverage(*view.map), seen = view_.coverage();
-  const ExplorationParams& ep = knowledge_.exploration;
+  const ExplorationParams& ep = settings_.exploration;
   const bool covered = cov >= ep.coverage_goal && seen >= ep.coverage_goal;
   ExplorationGoal g;
   if (!covered && view.t_s - start_s_ < ep.budget_s)
@@ -289,7 +291,7 @@ bool AutonomousMission::driveToRepose(const MissionView& view, std::vector<std::
 void AutonomousMission::replan(const MissionView& view, std::vector<std::string>& events) {
   if (phase_ != Phase::Drive) return;
   phase_ = Phase::Decide;
-  if (++safety_stops_ < knowledge_.control.safety.stops_per_leg) {
+  if (++safety_stops_ < settings_.control.safety.stops_per_leg) {
     events.push_back("leg planned again after a safety stop");
     return;
   }
@@ -373,8 +375,8 @@ MissionOutput AutonomousMission::step(const MissionView& view, std::vector<std::
       for (std::size_t i = 0; i < tuck_.joints.size(); ++i)
         off = std::max(off, std::abs(view.arm.joints[i] - tuck_.joints[i]));
       // The grasp machine's own move timeout bounds the wait.
-      if ((off < knowledge_.arm.joint_tolerance_rad && !view.arm.moving) ||
-          view.t_s - stow_start_s_ > knowledge_.arm.move_timeout_s) {
+      if ((off < settings_.arm.joint_tolerance_rad && !view.arm.moving) ||
+          view.t_s - stow_start_s_ > settings_.arm.move_timeout_s) {
         phase_ = Phase::Decide;
         if (repose_ && !driveToRepose(view, events)) {
           targets_.giveUp(target_, view.perception->map());

@@ -50,9 +50,10 @@ class AutonomousMission {
   // `base_height_m`: base_link above the floor (block heights are world z). The seeds drive the
   // planner's and the explorer's draws. `keep_plans`: keep every plan for pictures. The
   // controller is control.controller from `components`.
-  AutonomousMission(const RobotKnowledge& knowledge, double base_height_m, std::uint64_t plan_seed,
-                    std::uint64_t explore_seed, bool keep_plans,
-                    const Components& components = builtinComponents());
+  // `settings` (the built-in stack's sections) must outlive the mission, as `knowledge`.
+  AutonomousMission(const RobotKnowledge& knowledge, const StackSettings& settings,
+                    double base_height_m, std::uint64_t plan_seed, std::uint64_t explore_seed,
+                    bool keep_plans, const Components& components = builtinComponents());
 
   // One control step while no grasp runs; mission events are appended to `events`.
   MissionOutput step(const MissionView& view, std::vector<std::string>& events);
@@ -96,6 +97,7 @@ class AutonomousMission {
   void stow(const MissionView& view);
 
   const RobotKnowledge& knowledge_;
+  const StackSettings& settings_;
   AutonomyParams params_;
   StorePlan plan_;
   double base_height_m_;

@@ -11,23 +11,22 @@
 namespace ab {
 namespace {
 
-BinaryGrid planGrid(const RobotKnowledge& k) {
-  const StorePlan& plan = k.store;
-  return rasterizeWorld(plan, floorGeometry(plan, k.mapping.resolution_m));
+BinaryGrid planGrid(const StorePlan& plan, const MappingParams& mapping) {
+  return rasterizeWorld(plan, floorGeometry(plan, mapping.resolution_m));
 }
 
 }  // namespace
 
-BasePlanner::BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans,
-                         const Components& components)
-    : params_(knowledge.planner),
-      raw_(planGrid(knowledge)),
-      graph_(inflateGrid(raw_, knowledge.robot.footprint_radius_m + knowledge.planner.margin_m)),
+BasePlanner::BasePlanner(const RobotKnowledge& knowledge, const StackSettings& settings,
+                         std::uint64_t seed, bool keep_plans, const Components& components)
+    : params_(settings.planner),
+      planner_params_(plannerPartParams(params_)),
+      raw_(planGrid(knowledge.store, settings.mapping)),
+      graph_(inflateGrid(raw_, knowledge.robot.footprint_radius_m + params_.margin_m)),
       planner_(components.planners.make("planner", params_.name,
-                                        {graph_.cspace(), params_, params_.params})),
+                                        {graph_.cspace(), planner_params_, planBudget(params_)})),
       rng_(seed, Stream::Stack),
-      collect_graph_(keep_plans && knowledge.planner.name != "bitstar" &&
-                     knowledge.planner.name != "abitstar") {}
+      collect_graph_(keep_plans && params_.name != "bitstar" && params_.name != "abitstar") {}
 
 bool BasePlanner::valid(const Eigen::Vector2d& p_m) const {
   return pointFreeWorld(graph_.cspace(), p_m);

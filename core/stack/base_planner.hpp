@@ -19,6 +19,7 @@
 #include "core/robot/components.hpp"
 #include "core/robot/robot_knowledge.hpp"
 #include "core/robot/robot_report.hpp"
+#include "core/stack/stack_settings.hpp"
 
 namespace ab {
 
@@ -27,9 +28,10 @@ class BasePlanner {
   // `seed` drives every plan (plan k gets the k-th draw of its stream); `keep_plans` keeps each
   // plan's tree or roadmap too, except for bitstar/abitstar (OMPL 1.5.2's
   // BITstar::getPlannerData fills a function-local static set: not safe beside other workers).
-  // `components` gives the planner (planner.name, checked when the scenario was loaded).
-  BasePlanner(const RobotKnowledge& knowledge, std::uint64_t seed, bool keep_plans,
-              const Components& components);
+  // `components` gives the planner (planner.name, checked when the scenario was loaded), made
+  // with the planner section of `settings` as its settings; the grid's resolution is mapping's.
+  BasePlanner(const RobotKnowledge& knowledge, const StackSettings& settings, std::uint64_t seed,
+              bool keep_plans, const Components& components);
 
   // The path to follow (smoothed, world frame, from the start point to the goal), or nullopt
   // when the planner found no exact solution within its budget. A start a little inside the
@@ -51,6 +53,7 @@ class BasePlanner {
 
  private:
   PlannerParams params_;
+  ComponentParams planner_params_;  // planner.params, the section as settings: the planner's
   BinaryGrid raw_;
   VisibilityGraph graph_;
   std::unique_ptr<Planner> planner_;  // made once per episode, for graph_'s space

@@ -9,8 +9,9 @@ namespace ab {
 BlockPerception::BlockPerception(const StorePlan& plan, const CameraParams& camera,
                                  const PerceptionParams& params, const Components& components)
     : params_(params),
+      detector_params_(partParams(params.params, params)),
       detector_(components.detectors.make("block detector", params.detector,
-                                          {params, camera, params.params})),
+                                          {camera, detector_params_})),
       head_(headJoints(camera)),
       localizer_(plan, camera, params),
       map_(params.fuse_radius_m) {}

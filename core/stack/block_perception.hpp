@@ -13,6 +13,7 @@
 #include "core/perception/block_map.hpp"
 #include "core/robot/components.hpp"
 #include "core/robot/robot_knowledge.hpp"
+#include "core/stack/stack_settings.hpp"
 
 namespace ab {
 
@@ -39,6 +40,7 @@ class BlockPerception {
 
  private:
   PerceptionParams params_;
+  ComponentParams detector_params_;  // perception.params, the section as settings: the detector's
   std::unique_ptr<BlockDetector> detector_;
   HeadJoints head_;
   BlockLocalizer localizer_;

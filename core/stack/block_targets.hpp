@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/perception/block_map.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/robot/mission_params.hpp"
 
 namespace ab {
 

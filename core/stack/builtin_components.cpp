@@ -27,12 +27,15 @@ Components componentsWithBuiltins() {
        "the reference project's turn-then-drive bearing controller "
        "(control.velocity_matching: its wheel-speed matching fix)",
        {},
-       [](const ControllerContext& k) { return std::make_unique<BearingController>(k.control); }});
+       [](const ControllerContext& k) {
+         return std::make_unique<BearingController>(k.params.settingsOrDefaults<ControlParams>());
+       }});
   c.controllers.add({"pure_pursuit",
                      "pure pursuit with a speed ramp, slowing to stops and sharp corners",
                      {},
                      [](const ControllerContext& k) {
-                       return std::make_unique<PursuitController>(k.control, k.odometry);
+                       return std::make_unique<PursuitController>(
+                           k.params.settingsOrDefaults<ControlParams>(), k.odometry);
                      }});
   addBuiltinPlanners(c.planners);
   addBuiltinDetectors(c.detectors);

@@ -3,9 +3,20 @@
 
 namespace ab {
 
+namespace {
+
+std::shared_ptr<const StackSettings> settingsOf(const ComponentParams& params) {
+  std::shared_ptr<const StackSettings> s = params.sharedSettings<StackSettings>();
+  return s ? s : std::make_shared<const StackSettings>();
+}
+
+}  // namespace
+
 BuiltinStackProgram::BuiltinStackProgram(const ProgramContext& context)
-    : arm_(tiagoSteelArm()),
-      stack_(context.knowledge, arm_, context.random, context.keep_trace, context.components) {}
+    : settings_(settingsOf(context.params)),
+      arm_(tiagoSteelArm()),
+      stack_(context.knowledge, *settings_, arm_, context.random, context.keep_trace,
+             context.components) {}
 
 void BuiltinStackProgram::begin(SensorPort& sensors, const RunStart& run) {
   stack_.begin(sensors, run);

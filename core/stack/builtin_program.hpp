@@ -3,6 +3,8 @@
 // registry names, reporting what it believes through the same interface as any program.
 #pragma once
 
+#include <memory>
+
 #include "core/arm/arm_model.hpp"
 #include "core/robot/robot_program.hpp"
 #include "core/stack/robot_stack.hpp"
@@ -24,6 +26,9 @@ class BuiltinStackProgram final : public RobotProgram {
   const RobotStack& stack() const { return stack_; }
 
  private:
+  // The stack's tuning: the StackSettings in the program's parameters (the episode puts the
+  // scenario's there), or the defaults when none were given.
+  std::shared_ptr<const StackSettings> settings_;
   ArmModel arm_;  // the robot's own model of its arm (the TIAGo Steel datasheet)
   RobotStack stack_;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/robot/controller.hpp"
+#include "core/stack/control_params.hpp"
 #include "core/stack/odometry.hpp"
 
 namespace ab {

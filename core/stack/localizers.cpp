@@ -5,14 +5,19 @@
 
 namespace ab {
 
+// Its settings are the localization and mapping sections the stack hands on (their defaults
+// when made without them).
 MclLocalizer::MclLocalizer(const LocalizerContext& c)
-    : start_(c.knowledge.start), refresh_every_(c.knowledge.localization.map_refresh_updates) {
+    : start_(c.knowledge.start),
+      refresh_every_(c.params.settingsOrDefaults<LocalizationParams>().map_refresh_updates) {
   const RobotKnowledge& k = c.knowledge;
+  const LocalizationParams& localization = c.params.settingsOrDefaults<LocalizationParams>();
   if (!k.robot.lidar.present) return;
-  mcl_.emplace(k.localization, k.start, c.seed);
-  if (k.localization.map == LocalizationMap::Known) {
+  mcl_.emplace(localization, k.start, c.seed);
+  if (localization.map == LocalizationMap::Known) {
     // The store plan the robot is given (walls, shelves, tables), its boxes' exact faces.
-    mcl_->setMap(k.store, floorGeometry(k.store, k.mapping.resolution_m));
+    const double resolution_m = c.params.settingsOrDefaults<MappingParams>().resolution_m;
+    mcl_->setMap(k.store, floorGeometry(k.store, resolution_m));
   } else {
     on_built_map_ = true;
   }

@@ -6,7 +6,7 @@
 #include "core/geom/pose2.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/readings.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/robot/robot_knowledge.hpp"
 
 namespace ab {
 

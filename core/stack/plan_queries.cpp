@@ -7,10 +7,11 @@
 
 namespace ab {
 
-PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::Vector2d& start_m,
-                                 std::uint64_t planner_seed, std::uint64_t goal_seed,
-                                 bool keep_plans, const Components& components) {
-  BasePlanner planner(knowledge, planner_seed, keep_plans, components);
+PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const StackSettings& settings,
+                                 const Eigen::Vector2d& start_m, std::uint64_t planner_seed,
+                                 std::uint64_t goal_seed, bool keep_plans,
+                                 const Components& components) {
+  BasePlanner planner(knowledge, settings, planner_seed, keep_plans, components);
   const std::optional<Eigen::Vector2d> start =
       planner.nearestValid(start_m, BasePlanner::max_start_shift_m);
   if (!start) throw std::runtime_error("plan queries: the start pose is not in the free space");

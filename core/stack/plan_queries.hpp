@@ -24,8 +24,9 @@ struct PlanQueriesResult {
 // `planner_seed` (BasePlanner, with the planner `components` names; `keep_plans` keeps their
 // trees). A failed query does not change the next one's start: the chain of goals is the same
 // whatever the planner finds.
-PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const Eigen::Vector2d& start_m,
-                                 std::uint64_t planner_seed, std::uint64_t goal_seed,
-                                 bool keep_plans, const Components& components);
+PlanQueriesResult runPlanQueries(const RobotKnowledge& knowledge, const StackSettings& settings,
+                                 const Eigen::Vector2d& start_m, std::uint64_t planner_seed,
+                                 std::uint64_t goal_seed, bool keep_plans,
+                                 const Components& components);
 
 }  // namespace ab

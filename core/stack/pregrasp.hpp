@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "core/geom/pose2.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/robot/mission_params.hpp"
 #include "core/robot/store_plan.hpp"
 
 namespace ab {

@@ -14,9 +14,11 @@ ArmCommand armHoldCommand(const ArmParams& arm, ArmHold hold) {
   return c;
 }
 
-RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
-                       const RandomStreams& random, bool keep_plans, const Components& components)
+RobotStack::RobotStack(const RobotKnowledge& knowledge, const StackSettings& settings,
+                       const ArmModel& arm, const RandomStreams& random, bool keep_plans,
+                       const Components& components)
     : knowledge_(knowledge),
+      settings_(settings),
       components_(components),
       task_(makeMission(knowledge.mission, components)),
       protocol_(task_->protocol()),
@@ -24,17 +26,17 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm,
       planner_seed_(random.seed("planner")),
       queries_seed_(random.seed("plan_queries")),
       odometry_(knowledge.robot.odometry),
-      follower_(knowledge.control, knowledge.robot.odometry, components),
-      grasp_(arm, knowledge.arm, armHoldCommand(knowledge.arm, protocol_.hold), random.seed("ik")),
-      model_(knowledge, random.seed("particle_filter"), components),
-      safety_(knowledge.control.safety, knowledge.robot.footprint_radius_m,
+      follower_(settings.control, knowledge.robot.odometry, components),
+      grasp_(arm, settings.arm, armHoldCommand(settings.arm, protocol_.hold), random.seed("ik")),
+      model_(knowledge, settings, random.seed("particle_filter"), components),
+      safety_(settings.control.safety, knowledge.robot.footprint_radius_m,
               knowledge.robot.odometry.wheel_radius_m, knowledge.robot.odometry.track_m) {
   if (knowledge.robot.camera.enabled)
-    perception_.emplace(knowledge.store, knowledge.robot.camera, knowledge.perception, components);
+    perception_.emplace(knowledge.store, knowledge.robot.camera, settings.perception, components);
   if (protocol_.task == MissionTask::CollectBlocks) {
-    mission_.emplace(knowledge, arm.base_height_m, random.seed("planner"), random.seed("explorer"),
+    mission_.emplace(knowledge, settings, arm.base_height_m, random.seed("planner"), random.seed("explorer"),
                      keep_plans, components);
-    sensing_.emplace(knowledge, model_.localizing() || knowledge.control.safety.enabled);
+    sensing_.emplace(knowledge, model_.localizing() || settings.control.safety.enabled);
   }
   head_pan_rad_ = knowledge.robot.camera.head_pan_rad;
 }
@@ -73,7 +75,7 @@ void RobotStack::begin(SensorPort& sensors, const RunStart& run) {
       break;
     case MissionTask::PlanQueries:
       // From where the robot is told it starts; nothing moves, so no sensor is read.
-      queries_ = runPlanQueries(knowledge_, {knowledge_.start.x_m, knowledge_.start.y_m},
+      queries_ = runPlanQueries(knowledge_, settings_, {knowledge_.start.x_m, knowledge_.start.y_m},
                                 planner_seed_, queries_seed_, keep_plans_, components_);
       break;
     case MissionTask::FollowRoute:
@@ -143,7 +145,7 @@ RobotCommand RobotStack::step(SensorPort& sensors, std::vector<std::string>& eve
     // A sweep that neither the map (it takes only sweeps from a pose it has moved on from) nor
     // a localiser reads serves the safety layer alone: its near returns are enough.
     const bool full = model_.localizing() || map_wants_sweep;
-    sensors.limitLidarRange(full || !knowledge_.control.safety.enabled
+    sensors.limitLidarRange(full || !settings_.control.safety.enabled
                                 ? 0.0
                                 : safety_.neededRange_m(knowledge_.robot.lidar.mount_x_m,
                                                         knowledge_.robot.lidar.mount_y_m));

@@ -23,17 +23,20 @@
 #include "core/stack/route_follower.hpp"
 #include "core/stack/safety_layer.hpp"
 #include "core/stack/sensing_schedule.hpp"
+#include "core/stack/stack_settings.hpp"
 #include "core/stack/world_model.hpp"
 
 namespace ab {
 
 class RobotStack {
  public:
-  // `arm` must outlive the stack; `random` gives the stack's own random numbers (the streams
+  // `settings`: the stack's tuning, each section handed to the part it makes; it, `knowledge`
+  // and `arm` must outlive the stack. `random` gives the stack's own random numbers (the streams
   // "ik", "particle_filter", "planner", "explorer"). `keep_plans`: the autonomous mission keeps
   // its plans. `components`: the registry its parts are made from (control.controller, ...).
-  RobotStack(const RobotKnowledge& knowledge, const ArmModel& arm, const RandomStreams& random,
-             bool keep_plans = false, const Components& components = builtinComponents());
+  RobotStack(const RobotKnowledge& knowledge, const StackSettings& settings, const ArmModel& arm,
+             const RandomStreams& random, bool keep_plans = false,
+             const Components& components = builtinComponents());
 
   // Starts run `run` of the scenario's mission from the robot's current place: resets odometry,
   // then follows the mission's route for the run or, for a mission that collects the blocks,
@@ -73,6 +76,7 @@ class RobotStack {
   void beginGrasp(int action, double t_s, std::vector<std::string>& events);
 
   const RobotKnowledge& knowledge_;
+  const StackSettings& settings_;
   const Components& components_;
   std::unique_ptr<Mission> task_;  // the scenario's mission: what each run asks
   MissionProtocol protocol_;

@@ -41,6 +41,7 @@ RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams&
       wheel_radius_m_(odometry.wheel_radius_m),
       track_m_(odometry.track_m),
       odometry_(odometry),
+      controller_params_(partParams(control.params, control)),
       controllers_(components.controllers),
       entry_(&controllerEntry(components, control.controller)) {
   restartController();
@@ -50,7 +51,7 @@ void RouteFollower::restartController() {
   // A fresh controller: the speed set-point and wheel loops of the last move are stale once the
   // base has come to rest (pure pursuit would otherwise resume at its arrival speed).
   controller_ =
-      controllers_.make("controller", entry_->name, {control_, odometry_, control_.params});
+      controllers_.make("controller", entry_->name, {odometry_, controller_params_});
 }
 
 // A user's controller may throw or return nonsense: either ends the episode with a message

@@ -11,6 +11,7 @@
 
 #include "core/robot/components.hpp"  // and RoutePoint (core/robot/mission.hpp)
 #include "core/stack/controller.hpp"
+#include "core/stack/stack_settings.hpp"
 
 namespace ab {
 
@@ -65,6 +66,7 @@ class RouteFollower {
   double wheel_radius_m_;
   double track_m_;
   OdometryParams odometry_;
+  ComponentParams controller_params_;  // control.params, the section as settings: the controller's
   const ControllerTable& controllers_;   // the registry the controller is made from
   const ControllerTable::Entry* entry_;  // control.controller in it
   std::unique_ptr<Controller> controller_;

@@ -14,7 +14,7 @@
 #include "core/geom/pose2.hpp"
 #include "core/io/commands.hpp"
 #include "core/io/readings.hpp"
-#include "core/robot/stack_params.hpp"
+#include "core/stack/control_params.hpp"
 #include "core/stack/safety_sweep.hpp"
 
 namespace ab {

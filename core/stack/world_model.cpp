@@ -8,17 +8,26 @@
 #include "core/mapping/true_map.hpp"
 
 namespace ab {
-WorldModel::WorldModel(const RobotKnowledge& knowledge, std::uint64_t seed,
-                       const Components& components)
+// The localiser's parameters: its own, its section and the mapping section (the built map's
+// resolution) as settings.
+static ComponentParams localizerParams(const StackSettings& settings) {
+  ComponentParams p = partParams(settings.localization.params, settings.localization);
+  p.setSettings(settings.mapping);
+  return p;
+}
+
+WorldModel::WorldModel(const RobotKnowledge& knowledge, const StackSettings& settings,
+                       std::uint64_t seed, const Components& components)
     : given_start_(knowledge.start),
-      localizer_name_(knowledge.localization.method),
-      localizer_(components.localizers.make("localizer", knowledge.localization.method,
-                                            {knowledge, knowledge.localization.params, seed})),
-      update_min_d_m_(knowledge.mapping.update_min_d_m),
-      update_min_a_rad_(knowledge.mapping.update_min_a_rad) {
+      localizer_name_(settings.localization.method),
+      localizer_params_(localizerParams(settings)),
+      localizer_(components.localizers.make("localizer", settings.localization.method,
+                                            {knowledge, localizer_params_, seed})),
+      update_min_d_m_(settings.mapping.update_min_d_m),
+      update_min_a_rad_(settings.mapping.update_min_a_rad) {
   const bool lidar = knowledge.robot.lidar.present;
-  if (lidar && (knowledge.mapping.enabled || localizer_->usesBuiltMap()))
-    map_.emplace(floorGeometry(knowledge.store, knowledge.mapping.resolution_m), knowledge.mapping);
+  if (lidar && (settings.mapping.enabled || localizer_->usesBuiltMap()))
+    map_.emplace(floorGeometry(knowledge.store, settings.mapping.resolution_m), settings.mapping);
 }
 
 void WorldModel::update(const Pose2& odometry_pose, const LidarScan* scan, bool mapping) {

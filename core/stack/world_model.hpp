@@ -13,14 +13,16 @@
 #include "core/mapping/occupancy_grid.hpp"
 #include "core/robot/components.hpp"
 #include "core/robot/robot_knowledge.hpp"
+#include "core/stack/stack_settings.hpp"
 
 namespace ab {
 
 class WorldModel {
  public:
   // The odometry frame's origin is knowledge.start, the start pose the robot is told; `seed`
-  // is the localiser's random stream; `components` gives the localiser (checked at load).
-  WorldModel(const RobotKnowledge& knowledge, std::uint64_t seed,
+  // is the localiser's random stream; `components` gives the localiser (checked at load), made
+  // with the localization and mapping sections of `settings` as its settings.
+  WorldModel(const RobotKnowledge& knowledge, const StackSettings& settings, std::uint64_t seed,
              const Components& components = builtinComponents());
 
   // One control step: the odometry pose (odometry frame) and the newest sweep, if any. With
@@ -55,6 +57,7 @@ class WorldModel {
 
   Pose2 given_start_;
   std::string localizer_name_;
+  ComponentParams localizer_params_;  // localization.params, its sections as settings
   std::unique_ptr<Localizer> localizer_;
   std::optional<Map> map_;
   double update_min_d_m_;

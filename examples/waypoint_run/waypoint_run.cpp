@@ -17,6 +17,7 @@
 #include "core/robot/components.hpp"
 #include "core/scenario/load.hpp"
 #include "core/stack/robot_stack.hpp"  // armHoldCommand: the arm's basket preset while driving
+#include "core/stack/stack_settings.hpp"
 
 namespace {
 
@@ -24,8 +25,9 @@ class WaypointRun final : public ab::RobotProgram {
  public:
   explicit WaypointRun(const ab::ProgramContext& c)
       : k_(c.knowledge),
+        s_(c.params.settingsOrDefaults<ab::StackSettings>()),
         arm_(ab::tiagoSteelArm()),
-        grasp_(arm_, k_.arm, ab::armHoldCommand(k_.arm), c.random.seed("ik")),
+        grasp_(arm_, s_.arm, ab::armHoldCommand(s_.arm), c.random.seed("ik")),
         drive_rad_s_(c.params.get("drive_speed_rad_s")),
         turn_rad_s_(c.params.get("turn_speed_rad_s")) {}
 
@@ -51,7 +53,7 @@ class WaypointRun final : public ab::RobotProgram {
     for (;;) {  // each pass handles the current waypoint; Next moves on within the same step
       if (next_ >= k_.mission.waypoints.size()) return out.setWheels({});
       const ab::Waypoint& w = k_.mission.waypoints[next_];
-      const ab::ControlParams& c = k_.control;
+      const ab::ControlParams& c = s_.control;
       const double dx = w.x_m - pose_.x_m, dy = w.y_m - pose_.y_m;
       const double distance_m = std::hypot(dx, dy);
       const double bearing_error = ab::wrapAngle(std::atan2(dy, dx) - pose_.yaw_rad);
@@ -133,7 +135,7 @@ class WaypointRun final : public ab::RobotProgram {
 
   // Turn-then-drive toward a bearing error at `speed_rad_s` of wheel speed.
   ab::WheelCommand towards(double bearing_error_rad, double speed_rad_s) {
-    const ab::ControlParams& c = k_.control;
+    const ab::ControlParams& c = s_.control;
     if (std::abs(bearing_error_rad) < c.bearing_tolerance_rad) driving_ = true;
     if (std::abs(bearing_error_rad) > c.bearing_retry_rad) driving_ = false;
     if (driving_ && c.velocity_matching) {  // the reference fix: the faster wheel waits
@@ -166,6 +168,9 @@ class WaypointRun final : public ab::RobotProgram {
   }
 
   const ab::RobotKnowledge& k_;
+  // The scenario's control and arm sections, which the episode gives every program as settings
+  // (the built-in stack's tuning; kept alive with the program's parameters).
+  const ab::StackSettings& s_;
   ab::ArmModel arm_;
   ab::GraspMachine grasp_;
   double drive_rad_s_, turn_rad_s_;

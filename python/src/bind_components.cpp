@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/stack/stack_settings.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_hold.hpp"
@@ -75,9 +76,11 @@ py::object ns(py::dict fields) {
   return py::module_::import("types").attr("SimpleNamespace")(**fields);
 }
 
+// A controller's `control`: the control section the built-in stack hands every controller it
+// makes as settings (the defaults for one made without them).
 py::object contextOf(const ControllerContext& k) {
   py::dict f;
-  f["control"] = k.control;
+  f["control"] = k.params.settingsOrDefaults<ControlParams>();
   f["odometry"] = k.odometry;
   f["params"] = paramsDict(k.params);
   return ns(f);
@@ -88,7 +91,7 @@ py::object contextOf(const ProgramContext& k) {
   const RobotKnowledge& r = k.knowledge;
   f["start"] = r.start;
   f["control_step_s"] = r.control_step_s;
-  f["control"] = r.control;
+  f["control"] = k.params.settingsOrDefaults<StackSettings>().control;  // as the episode gives it
   f["odometry"] = r.robot.odometry;
   py::list waypoints;
   for (const Waypoint& w : r.mission.waypoints)
@@ -113,8 +116,8 @@ py::object contextOf(const PlannerContext& k) {
   py::array_t<std::uint8_t> cells({g.height, g.width});
   std::copy(k.cspace.occupied.begin(), k.cspace.occupied.end(), cells.mutable_data());
   f["cspace"] = cells;
-  f["max_iterations"] = k.planner.max_iterations;
-  f["max_collision_checks"] = k.planner.max_collision_checks;
+  f["max_iterations"] = k.budget.max_iterations;
+  f["max_collision_checks"] = k.budget.max_collision_checks;
   f["params"] = paramsDict(k.params);
   return ns(f);
 }

@@ -8,6 +8,7 @@
 #include "core/robot/controller.hpp"
 #include "core/robot/planner.hpp"
 #include "core/robot/robot_program.hpp"
+#include "core/stack/control_params.hpp"  // the control section a Python controller is handed
 #include "python/src/bindings.hpp"
 #include "python/src/numpy_views.hpp"
 

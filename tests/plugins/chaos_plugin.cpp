@@ -23,9 +23,11 @@ const char* const kFaults[] = {"segfault", "abort", "throw", "nan", "loop", "all
 class Chaos final : public ab::RobotProgram {
  public:
   explicit Chaos(const ab::ProgramContext& k)
-      : inner_(
+      : settings_(k.params.settingsOnly()),
+        inner_(
             k.components.programs.make("robot program", "builtin_stack",
-                                       {k.knowledge, none_, k.components, k.random, k.keep_trace})),
+                                       {k.knowledge, settings_, k.components, k.random,
+                                        k.keep_trace})),
         after_steps_(static_cast<long>(k.params.get("after_steps"))) {
     const double low = static_cast<double>(k.random.episodeSeed() & 0xffffffffu);
     for (const char* fault : kFaults)
@@ -63,7 +65,9 @@ class Chaos final : public ab::RobotProgram {
   std::string failure() const override { return inner_->failure(); }
 
  private:
-  ab::ComponentParams none_;  // the built-in stack's own parameters: none
+  // The built-in stack's parameters: no numbers of its own, the settings the episode gave this
+  // program (the scenario's tuning of the stack).
+  ab::ComponentParams settings_;
   std::unique_ptr<ab::RobotProgram> inner_;
   long after_steps_;
   long steps_ = 0;

@@ -1,6 +1,7 @@
-// The robot's arm software (arm.*): how it finds grasp configurations (the reference project's
-// joint presets or inverse kinematics), its tolerances and timeouts. What the simulated world
-// does with the arm (arm.physics.*) is the simulator's: core/scenario/arm_physics_params.hpp.
+// The built-in stack's arm settings (arm.*; part of StackSettings): how it finds grasp
+// configurations (the reference project's joint presets or inverse kinematics), its tolerances
+// and timeouts. What the simulated world does with the arm (arm.physics.*) is the simulator's:
+// core/scenario/arm_physics_params.hpp.
 #pragma once
 
 #include <array>

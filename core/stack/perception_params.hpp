@@ -1,5 +1,5 @@
-// The robot's vision software (perception.*): which blob detector, its thresholds, and how
-// sightings become a map of block positions.
+// The built-in stack's vision settings (perception.*; part of StackSettings): which blob
+// detector, its thresholds, and how sightings become a map of block positions.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
-// The robot's mapping, localisation and exploration software (mapping.*, localization.*,
-// exploration.*): which methods run and their constants (core/mapping implements them).
+// The built-in stack's mapping, localisation and exploration settings (mapping.*,
+// localization.*, exploration.*; part of StackSettings): which methods run and their constants
+// (core/mapping implements them).
 #pragma once
 
 #include <string>

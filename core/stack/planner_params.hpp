@@ -1,11 +1,12 @@
-// The robot's path planning software (planner.*): which planner (a registered name, with its
-// own parameters planner.params), its budget, the smoother and the configuration-space
-// inflation.
+// The built-in stack's path planning settings (planner.*; part of StackSettings): which planner
+// (a registered name, with its own parameters planner.params), its budget, the smoother and the
+// configuration-space inflation.
 #pragma once
 
 #include <string>
 
 #include "core/robot/component_params.hpp"
+#include "core/robot/planner.hpp"
 
 namespace ab {
 
@@ -27,5 +28,18 @@ struct PlannerParams {
   int smoother_steps = 0;  // shortcut: max steps of reduceVertices/shortcutPath, 0 = auto
   int bspline_steps = 5;   // bspline: smoothBSpline passes
 };
+
+// The work budget a planner made from these settings is given (PlannerContext::budget).
+inline PlanBudget planBudget(const PlannerParams& p) {
+  return {p.max_iterations, p.max_collision_checks};
+}
+
+// The parameters a planner made from these settings is given: its own (planner.params) and the
+// section as settings, which the built-in planners read.
+inline ComponentParams plannerPartParams(const PlannerParams& p) {
+  ComponentParams out = p.params;
+  out.setSettings(p);
+  return out;
+}
 
 }  // namespace ab
