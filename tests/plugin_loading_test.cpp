@@ -55,9 +55,9 @@ class PluginLoading : public testing::Test {
 TEST_F(PluginLoading, APluginBearingControllerGivesTheBuiltInBytes) {
   const Result builtin = tool("run " + route_ + " -o " + out("builtin.csv"));
   ASSERT_EQ(builtin.code, 0) << builtin.out;
-  const Result mine = tool("run " + route_ + " --plugin " + plugin("bearing") +
-                           " --set control.controller=plugin_bearing" + as_route_ + " -o " +
-                           out("plugin.csv"));
+  const Result mine =
+      tool("run " + route_ + " --plugin " + plugin("bearing") +
+           " --set control.controller=plugin_bearing" + as_route_ + " -o " + out("plugin.csv"));
   ASSERT_EQ(mine.code, 0) << mine.out;
   EXPECT_EQ(slurp(out("builtin.csv")), slurp(out("plugin.csv")));
   const std::string manifest = slurp(out("plugin.csv.json"));

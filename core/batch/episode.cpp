@@ -158,9 +158,9 @@ class EpisodeLoop {
                                                    const RandomStreams& random, bool keep_trace,
                                                    const std::string& label) {
     const Components& components = *scenario.components;
-    return components.programs.make("robot program", scenario.program.name,
-                                    {knowledge, params, components, random, keep_trace,
-                                     scenario.program.log_dir, label});
+    return components.programs.make(
+        "robot program", scenario.program.name,
+        {knowledge, params, components, random, keep_trace, scenario.program.log_dir, label});
   }
 
   std::string programName() const { return "robot program '" + scenario_.program.name + "'"; }
@@ -359,7 +359,8 @@ EpisodeOutput episode(const Scenario& scenario, int config_index, int episode_in
     }
     // Plans are scored whenever the program reports them (the pick mission, a planner study).
     if (beliefs.plans) {
-      GradedPlans graded = gradePlans(loop.knowledge(), loop.settings(), *beliefs.plans, keep_trace);
+      GradedPlans graded =
+          gradePlans(loop.knowledge(), loop.settings(), *beliefs.plans, keep_trace);
       fill(row, planScores(graded.quality));
       if (keep_trace) loop.trace().plans = std::move(graded.traces);
     }

@@ -14,8 +14,7 @@ GradedPlans gradePlans(const RobotKnowledge& knowledge, const StackSettings& set
   out.quality = quality.summary();  // no plans: the counts are 0, the means NaN
   if (plans.empty()) return out;
   const StorePlan& store = knowledge.store;
-  const BinaryGrid raw =
-      rasterizeWorld(store, floorGeometry(store, settings.mapping.resolution_m));
+  const BinaryGrid raw = rasterizeWorld(store, floorGeometry(store, settings.mapping.resolution_m));
   const VisibilityGraph graph(
       inflateGrid(raw, knowledge.robot.footprint_radius_m + settings.planner.margin_m));
   const double step_m = raw.geometry.resolution_m;

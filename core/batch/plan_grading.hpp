@@ -11,9 +11,9 @@
 #include "core/batch/ompl_benchmark_log.hpp"
 #include "core/planning/plan.hpp"
 #include "core/robot/robot_knowledge.hpp"
-#include "core/stack/stack_settings.hpp"
 #include "core/robot/robot_report.hpp"
 #include "core/score/path_quality.hpp"
+#include "core/stack/stack_settings.hpp"
 
 namespace ab {
 

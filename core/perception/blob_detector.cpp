@@ -61,7 +61,9 @@ static int minBlobPx(const BlockDetectorContext& c) {
 }
 
 void addBuiltinDetectors(DetectorTable& table) {
-  table.add({"rgb_box", "the reference project's RGB box: R, G in [210, 255] and B in [0, 30]", {},
+  table.add({"rgb_box",
+             "the reference project's RGB box: R, G in [210, 255] and B in [0, 30]",
+             {},
              [](const BlockDetectorContext& c) {
                return std::make_unique<MaskDetector>(&rgbBoxMask, minBlobPx(c));
              }});

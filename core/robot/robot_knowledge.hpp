@@ -56,7 +56,7 @@ struct RobotKnowledge {
   Pose2 start;      // where the robot is told it starts (world frame)
   BelievedRobot robot;
   double control_step_s = 0.032;  // the robot's software is stepped at this period
-  MissionParams mission;  // what it is asked to do
+  MissionParams mission;          // what it is asked to do
 };
 
 }  // namespace ab

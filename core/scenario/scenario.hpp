@@ -9,10 +9,10 @@
 
 #include "core/rng/rng.hpp"
 #include "core/robot/components.hpp"
-#include "core/stack/stack_settings.hpp"  // the built-in stack's sections (header-only types)
 #include "core/scenario/arm_physics_params.hpp"
 #include "core/scenario/robot_params.hpp"
 #include "core/scenario/world.hpp"
+#include "core/stack/stack_settings.hpp"  // the built-in stack's sections (header-only types)
 
 namespace ab {
 

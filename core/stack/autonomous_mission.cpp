@@ -47,10 +47,10 @@ double pathLength(const std::vector<Eigen::Vector2d>& p) {
 
 }  // namespace
 
-AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge,
-                                     const StackSettings& settings, double base_height_m,
-                                     std::uint64_t plan_seed, std::uint64_t explore_seed,
-                                     bool keep_plans, const Components& components)
+AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, const StackSettings& settings,
+                                     double base_height_m, std::uint64_t plan_seed,
+                                     std::uint64_t explore_seed, bool keep_plans,
+                                     const Components& components)
     : knowledge_(knowledge),
       settings_(settings),
       params_(knowledge.mission.autonomous),

@@ -10,8 +10,8 @@ BlockPerception::BlockPerception(const StorePlan& plan, const CameraParams& came
                                  const PerceptionParams& params, const Components& components)
     : params_(params),
       detector_params_(partParams(params.params, params)),
-      detector_(components.detectors.make("block detector", params.detector,
-                                          {camera, detector_params_})),
+      detector_(
+          components.detectors.make("block detector", params.detector, {camera, detector_params_})),
       head_(headJoints(camera)),
       localizer_(plan, camera, params),
       map_(params.fuse_radius_m) {}

@@ -22,14 +22,14 @@ Components componentsWithBuiltins() {
        {},
        [](const ProgramContext& k) { return std::make_unique<BuiltinStackProgram>(k); }});
   webots::addWebotsProgram(c.programs);
-  c.controllers.add(
-      {"bearing",
-       "the reference project's turn-then-drive bearing controller "
-       "(control.velocity_matching: its wheel-speed matching fix)",
-       {},
-       [](const ControllerContext& k) {
-         return std::make_unique<BearingController>(k.params.settingsOrDefaults<ControlParams>());
-       }});
+  c.controllers.add({"bearing",
+                     "the reference project's turn-then-drive bearing controller "
+                     "(control.velocity_matching: its wheel-speed matching fix)",
+                     {},
+                     [](const ControllerContext& k) {
+                       return std::make_unique<BearingController>(
+                           k.params.settingsOrDefaults<ControlParams>());
+                     }});
   c.controllers.add({"pure_pursuit",
                      "pure pursuit with a speed ramp, slowing to stops and sharp corners",
                      {},

@@ -34,8 +34,8 @@ RobotStack::RobotStack(const RobotKnowledge& knowledge, const StackSettings& set
   if (knowledge.robot.camera.enabled)
     perception_.emplace(knowledge.store, knowledge.robot.camera, settings.perception, components);
   if (protocol_.task == MissionTask::CollectBlocks) {
-    mission_.emplace(knowledge, settings, arm.base_height_m, random.seed("planner"), random.seed("explorer"),
-                     keep_plans, components);
+    mission_.emplace(knowledge, settings, arm.base_height_m, random.seed("planner"),
+                     random.seed("explorer"), keep_plans, components);
     sensing_.emplace(knowledge, model_.localizing() || settings.control.safety.enabled);
   }
   head_pan_rad_ = knowledge.robot.camera.head_pan_rad;

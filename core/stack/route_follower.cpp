@@ -50,8 +50,7 @@ RouteFollower::RouteFollower(const ControlParams& control, const OdometryParams&
 void RouteFollower::restartController() {
   // A fresh controller: the speed set-point and wheel loops of the last move are stale once the
   // base has come to rest (pure pursuit would otherwise resume at its arrival speed).
-  controller_ =
-      controllers_.make("controller", entry_->name, {odometry_, controller_params_});
+  controller_ = controllers_.make("controller", entry_->name, {odometry_, controller_params_});
 }
 
 // A user's controller may throw or return nonsense: either ends the episode with a message

@@ -24,10 +24,9 @@ class Chaos final : public ab::RobotProgram {
  public:
   explicit Chaos(const ab::ProgramContext& k)
       : settings_(k.params.settingsOnly()),
-        inner_(
-            k.components.programs.make("robot program", "builtin_stack",
-                                       {k.knowledge, settings_, k.components, k.random,
-                                        k.keep_trace})),
+        inner_(k.components.programs.make(
+            "robot program", "builtin_stack",
+            {k.knowledge, settings_, k.components, k.random, k.keep_trace})),
         after_steps_(static_cast<long>(k.params.get("after_steps"))) {
     const double low = static_cast<double>(k.random.episodeSeed() & 0xffffffffu);
     for (const char* fault : kFaults)
