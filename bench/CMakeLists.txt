@@ -1,4 +1,4 @@
-# bench/: the aislebench command line tool (bench/cli/) and the speed benchmarks (bench_*.cpp).
+# bench/: the aislebench command line tool (tool/) and the speed benchmarks (bench_*.cpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 # The pictures of `aislebench render` (map, plans, top view), the scenario-name lookup and the
 # run summary as a library of their own, so tests/cli_*_test.cpp can check them without the

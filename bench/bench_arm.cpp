@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/arm/arm_ik.hpp"
+#include "robot/arm/arm_ik.hpp"
 
 namespace {
 

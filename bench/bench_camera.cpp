@@ -6,11 +6,11 @@
 #include <benchmark/benchmark.h>
 #include <time.h>
 
-#include "core/camera/head_camera.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/perception/blob_detector.hpp"
-#include "core/rng/rng.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "robot/perception/blob_detector.hpp"
+#include "robot/rng/rng.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace {
 

@@ -15,12 +15,12 @@
 #include <vector>
 
 #include "bench/episode_cost_floor.hpp"
-#include "core/batch/episode.hpp"
-#include "core/batch/worker_resources.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/perception/opencv_threads.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/worker_resources.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "robot/perception/opencv_threads.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace {
 

@@ -11,18 +11,18 @@
 #include <utility>
 #include <vector>
 
-#include "core/mapping/explorer.hpp"
-#include "core/mapping/frontiers.hpp"
-#include "core/mapping/grid_search.hpp"
-#include "core/mapping/likelihood_field.hpp"
-#include "core/mapping/occupancy_grid.hpp"
-#include "core/mapping/particle_filter.hpp"
-#include "core/mapping/true_map.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/map_score.hpp"
-#include "core/sim/sim_world.hpp"
-#include "core/stack/odometry.hpp"
-#include "core/stack/route_follower.hpp"
+#include "robot/mapping/explorer.hpp"
+#include "robot/mapping/frontiers.hpp"
+#include "robot/mapping/grid_search.hpp"
+#include "robot/mapping/likelihood_field.hpp"
+#include "robot/mapping/occupancy_grid.hpp"
+#include "robot/mapping/particle_filter.hpp"
+#include "robot/mapping/true_map.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/map_score.hpp"
+#include "sim/world/sim_world.hpp"
+#include "robot/stack/odometry.hpp"
+#include "robot/stack/route_follower.hpp"
 
 namespace {
 

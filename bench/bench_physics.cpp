@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <vector>
 
-#include "core/rng/rng.hpp"
-#include "core/sim/drive_ode.hpp"
-#include "core/sim/lidar_model.hpp"
-#include "core/sim/ray_caster.hpp"
-#include "core/sim/sim_world.hpp"
-#include "core/sim/static_geometry.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "robot/rng/rng.hpp"
+#include "sim/world/drive_ode.hpp"
+#include "sim/world/lidar_model.hpp"
+#include "sim/world/ray_caster.hpp"
+#include "sim/world/sim_world.hpp"
+#include "sim/world/static_geometry.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace {
 

@@ -12,15 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "core/batch/ompl_benchmark_log.hpp"
-#include "core/mapping/true_map.hpp"
-#include "core/planning/cspace.hpp"
-#include "core/planning/plan.hpp"
-#include "core/planning/planner_registry.hpp"
-#include "core/planning/seeded_ompl.hpp"
-#include "core/planning/smoothing.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/path_quality.hpp"
+#include "sim/grading/ompl_benchmark_log.hpp"
+#include "robot/mapping/true_map.hpp"
+#include "robot/planning/cspace.hpp"
+#include "robot/planning/plan.hpp"
+#include "robot/planning/planner_registry.hpp"
+#include "robot/planning/seeded_ompl.hpp"
+#include "robot/planning/smoothing.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/path_quality.hpp"
 
 namespace {
 

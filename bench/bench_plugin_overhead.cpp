@@ -11,10 +11,10 @@
 #include <cstring>
 #include <string>
 
-#include "core/batch/episode.hpp"
-#include "core/batch/plugins.hpp"
-#include "core/batch/worker_resources.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/episode/episode.hpp"
+#include "batch/plugins/plugins.hpp"
+#include "sim/episode/worker_resources.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// One lockstep round trip of the Webots controller channel (core/webots/channel/abwb_channel.h)
+// One lockstep round trip of the Webots controller channel (webots/channel/abwb_channel.h)
 // between this process, as the episode, and a controller process (webots_channel_controller.c,
 // linked against libController): each iteration waits for the controller's step request, reads
 // two commands, writes one encoder reading and answers. The time per iteration is the channel's
@@ -19,7 +19,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/webots/channel/abwb_channel.h"
+#include "webots/channel/abwb_channel.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/scenario/webots_import.hpp"
+#include "webots/importer/webots_import.hpp"
 
 namespace {
 

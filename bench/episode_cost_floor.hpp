@@ -1,7 +1,7 @@
 // The cost floor of one episode, for bench_episode: the episode's physics steps, lidar rays,
 // map cells updated and camera pixels, each at its primitive's own CPU cost measured in the same
 // run. An instrumented copy of the episode's control loop (program step, commands, physics
-// substeps; core/batch/episode.cpp) times the physics step and the two sensor reads where they
+// substeps; sim/episode/episode.cpp) times the physics step and the two sensor reads where they
 // happen; the map's cells are priced by re-adding sweeps of the same episode to a fresh grid.
 // What the episode costs beyond the floor is everything else: planning, exploration, IK,
 // detection, control, scoring. CPU time of the calling thread throughout (the machine may be
@@ -16,17 +16,17 @@
 #include <optional>
 #include <vector>
 
-#include "core/arm/arm_model.hpp"
-#include "core/batch/episode_world.hpp"
-#include "core/batch/robot_knowledge_builder.hpp"
-#include "core/batch/worker_resources.hpp"
-#include "core/mapping/occupancy_grid.hpp"
-#include "core/rng/random_streams.hpp"
-#include "core/rng/rng.hpp"
-#include "core/robot/robot_program.hpp"
-#include "core/scenario/scenario.hpp"
-#include "core/stack/builtin_program.hpp"
-#include "core/stack/robot_stack.hpp"
+#include "robot/arm/arm_model.hpp"
+#include "sim/episode/episode_world.hpp"
+#include "sim/episode/robot_knowledge_builder.hpp"
+#include "sim/episode/worker_resources.hpp"
+#include "robot/mapping/occupancy_grid.hpp"
+#include "robot/rng/random_streams.hpp"
+#include "robot/rng/rng.hpp"
+#include "robot/api/robot_program.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "robot/stack/builtin_program.hpp"
+#include "robot/stack/robot_stack.hpp"
 
 namespace ab::bench {
 

@@ -1,13 +1,13 @@
 # The robot_abi test: the plugin ABI is guarded mechanically. It hashes the declarations of
 # every header a plugin compiles against (the #include "core/..." closure of
-# core/robot/plugin_api.hpp: core/robot, core/io, core/geom, core/rng), with comments and
+# robot/api/plugin_api.hpp: robot/api, robot/api, robot/geom, robot/rng), with comments and
 # spacing stripped, and fails when the digest differs from the one recorded for the current
-# AISLEBENCH_PLUGIN_ABI in core/robot/plugin_abi.txt: a change to those headers (a virtual
+# AISLEBENCH_PLUGIN_ABI in robot/api/plugin_abi.txt: a change to those headers (a virtual
 # added, a field moved) must come with a bump. Run as
 #   cmake -DSOURCE_DIR=<repository root> -P cmake/check_robot_abi.cmake
 # (-DPRINT=ON only prints the digest).
 cmake_minimum_required(VERSION 3.20)
-set(root "core/robot/plugin_api.hpp")
+set(root "robot/api/plugin_api.hpp")
 set(todo ${root})
 set(headers "")
 while(todo)
@@ -39,7 +39,7 @@ foreach(h ${headers})
 endforeach()
 string(SHA256 digest "${text}")
 
-file(STRINGS "${SOURCE_DIR}/core/robot/plugin_api.hpp" abi_line
+file(STRINGS "${SOURCE_DIR}/robot/api/plugin_api.hpp" abi_line
      REGEX "^#define AISLEBENCH_PLUGIN_ABI [0-9]+")
 string(REGEX REPLACE ".* ([0-9]+)$" "\\1" abi "${abi_line}")
 if(PRINT)
@@ -47,7 +47,7 @@ if(PRINT)
   return()
 endif()
 
-file(STRINGS "${SOURCE_DIR}/core/robot/plugin_abi.txt" recorded REGEX "^[a-z]")
+file(STRINGS "${SOURCE_DIR}/robot/api/plugin_abi.txt" recorded REGEX "^[a-z]")
 set(recorded_abi "")
 set(recorded_digest "")
 foreach(line IN LISTS recorded)
@@ -64,14 +64,14 @@ if(NOT digest STREQUAL recorded_digest)
             "robot ABI: the plugin headers changed but AISLEBENCH_PLUGIN_ABI is still ${abi} "
             "(digest ${digest}, recorded ${recorded_digest}). A plugin built against ABI ${abi} "
             "would load and call the wrong code: bump AISLEBENCH_PLUGIN_ABI to ${next} in "
-            "core/robot/plugin_api.hpp and record `abi ${next}` and `sha256 ${digest}` in "
-            "core/robot/plugin_abi.txt.")
+            "robot/api/plugin_api.hpp and record `abi ${next}` and `sha256 ${digest}` in "
+            "robot/api/plugin_abi.txt.")
   endif()
   message(FATAL_ERROR "robot ABI: AISLEBENCH_PLUGIN_ABI is ${abi}; record `abi ${abi}` and "
-                      "`sha256 ${digest}` in core/robot/plugin_abi.txt")
+                      "`sha256 ${digest}` in robot/api/plugin_abi.txt")
 endif()
 if(NOT abi STREQUAL recorded_abi)
-  message(FATAL_ERROR "robot ABI: AISLEBENCH_PLUGIN_ABI is ${abi} but core/robot/plugin_abi.txt "
+  message(FATAL_ERROR "robot ABI: AISLEBENCH_PLUGIN_ABI is ${abi} but robot/api/plugin_abi.txt "
                       "records abi ${recorded_abi} for these headers (the headers did not change: "
                       "keep the number, or record the new one)")
 endif()

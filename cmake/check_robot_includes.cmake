@@ -3,20 +3,20 @@
 #   cmake -DSOURCE_DIR=<repository root> -P cmake/check_robot_includes.cmake
 # and fails listing each file:line that includes the simulator's side (scenario, sim, camera
 # renderer, batch, score, compare, ...). Two rings:
-# - the robot API (core/robot, core/io, core/geom, core/rng) sees only itself: what a plugin
+# - the robot API (robot/api, robot/api, robot/geom, robot/rng) sees only itself: what a plugin
 #   compiles against, and all the package's robot component installs;
-# - the robot's software (core/arm, perception, mapping, planning, stack) sees the API, its
+# - the robot's software (robot/arm, perception, mapping, planning, stack) sees the API, its
 #   own modules and the camera's pinhole model and head kinematics (no renderer). It never
-#   grades itself: core/score is the simulator's side.
+#   grades itself: sim/score is the simulator's side.
 set(api_dirs robot io geom rng)
 set(api_allowed "^core/(io|robot|geom|rng)/[a-z0-9_]+\\.hpp$")
-# - the Webots controllers' host (core/webots/host) is robot software too: it sees the API, the
+# - the Webots controllers' host (webots/host) is robot software too: it sees the API, the
 #   arm's model and the controller channel.
 set(software_dirs arm perception mapping planning stack webots/host)
 set(software_allowed
     "^core/(arm|perception|mapping|planning|stack|io|robot|geom|rng)/[a-z0-9_]+\\.hpp$"
-    "^core/camera/(camera_model|head_kinematics)\\.hpp$"
-    "^core/webots/(host/[a-z0-9_]+\\.hpp|channel/abwb_channel\\.h)$")
+    "^sim/camera/(camera_model|head_kinematics)\\.hpp$"
+    "^webots/(host/[a-z0-9_]+\\.hpp|channel/abwb_channel\\.h)$")
 set(violations "")
 function(check_dir dir allowed)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/core/${dir}/*.cpp" "${SOURCE_DIR}/core/${dir}/*.hpp")
@@ -51,8 +51,8 @@ endforeach()
 if(violations)
   message(FATAL_ERROR "robot wall: the robot's software includes the simulator's side:\n"
                       "${violations}"
-                      "The robot may see only core/io readings and core/robot's RobotKnowledge; "
-                      "the robot API only itself, core/geom and core/rng.")
+                      "The robot may see only robot/api readings and robot/api's RobotKnowledge; "
+                      "the robot API only itself, robot/geom and robot/rng.")
 endif()
 message(STATUS "robot wall: the robot API and the robot's software include only robot-side "
                "headers")

@@ -2,10 +2,10 @@
 # package of three components, so that out-of-tree code says `find_package(aislebench COMPONENTS
 # ...)` and finds only what that component needs:
 #   robot       aislebench::robot, the robot API a plugin or a RobotProgram is written against
-#               (core/robot, core/io, core/geom, core/rng: position-independent, so a plugin's
+#               (robot/api, robot/api, robot/geom, robot/rng: position-independent, so a plugin's
 #               shared library can link it); needs Eigen only, and only these headers
 #   webots      aislebench::Controller and aislebench::CppController, Webots' controller API
-#               (core/webots/controller); needs nothing
+#               (webots/controller); needs nothing
 #   aislebench  aislebench::aislebench, everything, for programs that load scenarios and run
 #               batches; needs every library the tool is built with
 # Without COMPONENTS, all three.
@@ -44,7 +44,7 @@ install(TARGETS ${ab_installed} EXPORT aislebenchTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aislebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION include/aislebench/core
-        FILES_MATCHING PATTERN "*.hpp" REGEX "/core/webots/include$" EXCLUDE
+        FILES_MATCHING PATTERN "*.hpp" REGEX "/webots/include$" EXCLUDE
         REGEX "/core/(robot|io|geom|rng)$" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/aislebench/scenarios)

@@ -1,6 +1,6 @@
 # The aislebench core library: one static library per concept folder, so each builds and is
 # tested on its own; aislebench_core is all of them together.
-# Sources include each other from the project's root ("core/robot/..."); an installed consumer
+# Sources include each other from the project's root ("robot/api/..."); an installed consumer
 # includes the same paths from include/aislebench (cmake/install.cmake).
 set(ab_include_dirs $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                     $<INSTALL_INTERFACE:include/aislebench>)
@@ -13,7 +13,7 @@ function(ab_module name)
 endfunction()
 
 # In dependency order. The robot's software modules (arm, perception, mapping, planning, stack)
-# see only core/io readings and core/robot's RobotKnowledge; scenario, sim and camera are the
+# see only robot/api readings and robot/api's RobotKnowledge; scenario, sim and camera are the
 # simulator's truth. cmake/robot_wall.cmake fails the configure if a robot-side module links
 # the simulator's side, and the robot_wall test fails if one of its sources includes it.
 set(ab_modules geom rng io robot score arm perception mapping planning stack scenario sim camera

@@ -24,8 +24,8 @@ list(REMOVE_ITEM ab_binding_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/extension_ma
 
 # The bindings once, for both the extension module and the tool's embedded interpreter.
 add_library(ab_python_bindings STATIC ${ab_binding_sources}
-            ${PROJECT_SOURCE_DIR}/bench/cli/build_info.cpp
-            ${PROJECT_SOURCE_DIR}/bench/cli/scenario_name.cpp)
+            ${PROJECT_SOURCE_DIR}/batch/results/build_info.cpp
+            ${PROJECT_SOURCE_DIR}/sim/scenario/scenario_name.cpp)
 set_target_properties(ab_python_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(ab_python_bindings PUBLIC aislebench_core pybind11::headers Python::Module
                       PRIVATE box2d::box2d SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core

@@ -273,7 +273,7 @@ robot:
     lidar: {enabled: true, rays: 667, range_min_m: 0.02, range_max_m: 5.6, rate_hz: 10,
             noise_std_m: 0.01, body_mask: false, mask_first: 83, mask_last: 583}
     # The reference project's head camera: 240 x 135 pixels (the rest:
-    # core/scenario/camera_params.hpp).
+    # sim/scenario/camera_params.hpp).
     camera: {enabled: true}
 
 sim:
@@ -287,7 +287,7 @@ odometry:
   # project's, scenarios/reference-waypoints.yaml) drifts with every turn's load transfer.
   heading: compass
 
-# The main job: the autonomous pick mission (core/stack/autonomous_mission.hpp). The robot is
+# The main job: the autonomous pick mission (robot/stack/autonomous_mission.hpp). The robot is
 # given the store plan (walls, shelves, table) but not the blocks. It explores with frontier
 # goals on its lidar map while the head camera maps yellow blocks, plans with OMPL to a
 # pre-grasp pose beside each mapped block's shelf, grasps it by IK after a close look, drops it

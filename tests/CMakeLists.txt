@@ -79,7 +79,7 @@ add_dependencies(plugin_loading_test ${ab_test_plugins})
 target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")
 
-# The Webots controller library (core/webots/controller) against a test-only fake episode
+# The Webots controller library (webots/controller) against a test-only fake episode
 # (webots_fake_episode.*): test controllers in C and C++ (tests/webots/controllers/) and, in
 # tests/python/test_webots_controller.py, Python through abwb_fake_episode.
 add_executable(abwb_test_c_controller webots/controllers/c_controller.c)

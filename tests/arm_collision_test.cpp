@@ -1,6 +1,6 @@
 // Capsule–box collision on hand-computed cases: segment–box distances, the shelf unit's solid
 // parts (boards, back panel, open front) and the arm's capsules following FK.
-#include "core/arm/arm_collision.hpp"
+#include "robot/arm/arm_collision.hpp"
 
 #include <gtest/gtest.h>
 

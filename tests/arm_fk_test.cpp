@@ -2,7 +2,7 @@
 // the analytic grasp-point Jacobian against central finite differences.
 #include <gtest/gtest.h>
 
-#include "core/arm/arm_kinematics.hpp"
+#include "robot/arm/arm_kinematics.hpp"
 
 namespace ab {
 namespace {

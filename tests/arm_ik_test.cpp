@@ -1,10 +1,10 @@
 // Inverse kinematics: round trips through FK on random reachable targets (seeded), joint limits,
 // orientation constraints, a clear "unreachable", and determinism.
-#include "core/arm/arm_ik.hpp"
+#include "robot/arm/arm_ik.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/rng/rng.hpp"
+#include "robot/rng/rng.hpp"
 
 namespace ab {
 namespace {

@@ -1,6 +1,6 @@
 // Timed joint motion: durations follow the URDF velocity limits and the documented acceleration,
 // joints stay synchronised and within their limits, and the profile ends exactly at the target.
-#include "core/arm/arm_trajectory.hpp"
+#include "robot/arm/arm_trajectory.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "batch_test_support.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/score/metrics.hpp"
+#include "batch/results/result_csv.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "batch_test_support.hpp"
-#include "core/batch/csv_reader.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/robot/input_error.hpp"
+#include "batch/results/csv_reader.hpp"
+#include "batch/results/result_csv.hpp"
+#include "robot/api/input_error.hpp"
 
 namespace ab {
 namespace {

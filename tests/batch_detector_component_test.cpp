@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/batch/episode.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/perception/blob_detector.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "robot/perception/blob_detector.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

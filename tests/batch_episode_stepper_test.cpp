@@ -1,4 +1,4 @@
-// Stepping an episode from outside (core/batch/episode_stepper): the agent as the stack's
+// Stepping an episode from outside (sim/episode/episode_stepper): the agent as the stack's
 // controller, driven with the built-in bearing controller's commands, gives the batch's row of
 // that episode byte for byte; the agent as the whole program sees its sensors and the truth
 // counters; a reset mid-episode ends it; stepping an ended episode is an error.
@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/batch/episode.hpp"
-#include "core/batch/episode_stepper.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/scenario/load.hpp"
-#include "core/stack/bearing_controller.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/episode_stepper.hpp"
+#include "batch/results/result_csv.hpp"
+#include "sim/scenario/load.hpp"
+#include "robot/stack/bearing_controller.hpp"
 
 namespace ab {
 namespace {

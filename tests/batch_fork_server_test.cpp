@@ -17,9 +17,9 @@
 #include <string>
 #include <thread>
 
-#include "core/batch/breadcrumbs.hpp"
-#include "core/batch/fork_server.hpp"
-#include "core/batch/worker_protocol.hpp"
+#include "batch/plugins/breadcrumbs.hpp"
+#include "batch/runner/fork_server.hpp"
+#include "batch/runner/worker_protocol.hpp"
 
 namespace ab {
 namespace {

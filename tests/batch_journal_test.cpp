@@ -11,10 +11,10 @@
 #include <fstream>
 #include <limits>
 
-#include "core/batch/result_csv.hpp"
-#include "core/batch/row_journal.hpp"
-#include "core/robot/input_error.hpp"
-#include "core/score/metrics.hpp"
+#include "batch/results/result_csv.hpp"
+#include "batch/results/row_journal.hpp"
+#include "robot/api/input_error.hpp"
+#include "sim/score/metrics.hpp"
 #include "tests/batch_test_support.hpp"
 
 namespace ab {

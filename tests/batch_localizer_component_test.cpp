@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/batch/episode.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

@@ -6,11 +6,11 @@
 #include <filesystem>
 
 #include "batch_test_support.hpp"
-#include "core/batch/file_io.hpp"
-#include "core/batch/manifest.hpp"
-#include "core/batch/merge.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/robot/input_error.hpp"
+#include "batch/results/file_io.hpp"
+#include "batch/results/manifest.hpp"
+#include "batch/results/merge.hpp"
+#include "batch/results/result_csv.hpp"
+#include "robot/api/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -8,10 +8,10 @@
 #include <numbers>
 
 #include "batch_test_support.hpp"
-#include "core/batch/file_io.hpp"
-#include "core/batch/manifest.hpp"
-#include "core/batch/trace_writer.hpp"
-#include "core/robot/input_error.hpp"
+#include "batch/results/file_io.hpp"
+#include "batch/results/manifest.hpp"
+#include "batch/results/trace_writer.hpp"
+#include "robot/api/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/batch/batch_runner.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "batch/results/result_csv.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

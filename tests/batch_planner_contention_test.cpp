@@ -10,10 +10,10 @@
 #include <thread>
 #include <vector>
 
-#include "core/batch/batch_runner.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/planning/planner_registry.hpp"
-#include "core/scenario/load.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "batch/results/result_csv.hpp"
+#include "robot/planning/planner_registry.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

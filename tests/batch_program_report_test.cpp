@@ -1,4 +1,4 @@
-// The reporting interface (core/robot/robot_report.hpp) from a user's side: a program that is
+// The reporting interface (robot/api/robot_report.hpp) from a user's side: a program that is
 // not the built-in stack reports a map, block beliefs and a plan and is scored on them
 // (map_accuracy, the block-map columns, the plan columns); a program that reports nothing
 // leaves those columns empty; a program that gives up (failure()) is an error row that keeps
@@ -9,10 +9,10 @@
 #include <memory>
 #include <string>
 
-#include "core/batch/batch_runner.hpp"
-#include "core/mapping/true_map.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "robot/mapping/true_map.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

@@ -9,8 +9,8 @@
 #include <thread>
 #include <vector>
 
-#include "core/batch/reach_cache.hpp"
-#include "core/batch/worker_resources.hpp"
+#include "sim/grading/reach_cache.hpp"
+#include "sim/episode/worker_resources.hpp"
 
 namespace ab {
 namespace {

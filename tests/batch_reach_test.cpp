@@ -6,10 +6,10 @@
 
 #include <numbers>
 
-#include "core/batch/episode.hpp"
-#include "core/batch/reach_analysis.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/grading/reach_analysis.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

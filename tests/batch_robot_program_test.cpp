@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/batch/batch_runner.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab {
 namespace {

@@ -1,5 +1,5 @@
 // Tests of the batch runner: row order independent of jobs, shards, --episode, error rows.
-#include "core/batch/batch_runner.hpp"
+#include "batch/runner/batch_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "batch_test_support.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/robot/input_error.hpp"
+#include "batch/results/result_csv.hpp"
+#include "robot/api/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -10,7 +10,7 @@
 #include <atomic>
 #include <thread>
 
-#include "core/batch/stop_signals.hpp"
+#include "batch/runner/stop_signals.hpp"
 
 namespace ab {
 namespace {

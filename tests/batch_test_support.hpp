@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/batch/batch_runner.hpp"
-#include "core/rng/rng.hpp"
-#include "core/score/metrics.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "robot/rng/rng.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab::test {
 

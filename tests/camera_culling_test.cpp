@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "core/camera/camera_renderer.hpp"
-#include "core/camera/draw_runs.hpp"
-#include "core/camera/head_kinematics.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/camera/part_culling.hpp"
-#include "core/rng/rng.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/camera/camera_renderer.hpp"
+#include "sim/camera/draw_runs.hpp"
+#include "robot/camera/head_kinematics.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/camera/part_culling.hpp"
+#include "robot/rng/rng.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

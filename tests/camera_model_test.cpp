@@ -1,12 +1,12 @@
 // The pinhole model and the TIAGo head chain against hand-computed numbers.
-#include "core/camera/camera_model.hpp"
+#include "robot/camera/camera_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "core/camera/head_kinematics.hpp"
+#include "robot/camera/head_kinematics.hpp"
 
 namespace ab {
 namespace {

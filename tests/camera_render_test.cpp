@@ -4,12 +4,12 @@
 
 #include <thread>
 
-#include "core/camera/block_visibility.hpp"
-#include "core/camera/camera_renderer.hpp"
-#include "core/camera/head_camera.hpp"
-#include "core/camera/head_kinematics.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/camera/block_visibility.hpp"
+#include "sim/camera/camera_renderer.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "robot/camera/head_kinematics.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -3,7 +3,7 @@
 // which blocks the episode's events say reached the basket.
 #include <gtest/gtest.h>
 
-#include "bench/cli/render_top_view.hpp"
+#include "tool/render_top_view.hpp"
 
 namespace ab::cli {
 namespace {

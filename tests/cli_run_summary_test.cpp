@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "bench/cli/run_summary.hpp"
-#include "core/scenario/load.hpp"
-#include "core/score/metrics.hpp"
+#include "tool/run_summary.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace ab::cli {
 namespace {

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "bench/cli/scenario_name.hpp"
-#include "core/robot/input_error.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/scenario/scenario_name.hpp"
+#include "robot/api/input_error.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab::cli {
 namespace {

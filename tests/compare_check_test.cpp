@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/compare/check.hpp"
-#include "core/compare/junit.hpp"
-#include "core/robot/input_error.hpp"
+#include "analysis/compare/check.hpp"
+#include "analysis/compare/junit.hpp"
+#include "robot/api/input_error.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/compare/compare_report.hpp"
-#include "core/compare/run_compare.hpp"
+#include "analysis/compare/compare_report.hpp"
+#include "analysis/compare/run_compare.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/compare/compare_report.hpp"
-#include "core/compare/run_compare.hpp"
-#include "core/rng/rng.hpp"
-#include "core/robot/input_error.hpp"
+#include "analysis/compare/compare_report.hpp"
+#include "analysis/compare/run_compare.hpp"
+#include "robot/rng/rng.hpp"
+#include "robot/api/input_error.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "core/compare/bootstrap.hpp"
-#include "core/compare/count_tests.hpp"
-#include "core/compare/rank_tests.hpp"
-#include "core/rng/rng.hpp"
+#include "analysis/compare/bootstrap.hpp"
+#include "analysis/compare/count_tests.hpp"
+#include "analysis/compare/rank_tests.hpp"
+#include "robot/rng/rng.hpp"
 
 namespace ab {
 namespace {

@@ -3,8 +3,8 @@
 // metric names, and the default columns chosen from what the run measured.
 #include <gtest/gtest.h>
 
-#include "core/compare/run_summary.hpp"
-#include "core/robot/input_error.hpp"
+#include "analysis/compare/run_summary.hpp"
+#include "robot/api/input_error.hpp"
 
 namespace ab {
 namespace {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/batch/csv_reader.hpp"
+#include "batch/results/csv_reader.hpp"
 
 namespace {
 

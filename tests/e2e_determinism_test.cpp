@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "core/batch/csv_reader.hpp"
-#include "core/batch/result_csv.hpp"
+#include "batch/results/csv_reader.hpp"
+#include "batch/results/result_csv.hpp"
 #include "e2e_episode_count.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/batch/csv_reader.hpp"
+#include "batch/results/csv_reader.hpp"
 #include "tests/tool_runner.hpp"
 
 namespace {

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "core/rng/rng.hpp"
+#include "robot/rng/rng.hpp"
 #include "e2e_episode_count.hpp"
 
 extern char** environ;

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/batch/csv_reader.hpp"
+#include "batch/results/csv_reader.hpp"
 
 namespace {
 

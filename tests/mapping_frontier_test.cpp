@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "core/mapping/explorer.hpp"
-#include "core/mapping/frontiers.hpp"
-#include "core/mapping/grid_search.hpp"
+#include "robot/mapping/explorer.hpp"
+#include "robot/mapping/frontiers.hpp"
+#include "robot/mapping/grid_search.hpp"
 
 namespace ab {
 namespace {

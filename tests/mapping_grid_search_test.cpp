@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/mapping/grid_search.hpp"
-#include "core/mapping/occupancy_grid.hpp"
-#include "core/mapping/ray_traversal.hpp"
-#include "core/rng/rng.hpp"
+#include "robot/mapping/grid_search.hpp"
+#include "robot/mapping/occupancy_grid.hpp"
+#include "robot/mapping/ray_traversal.hpp"
+#include "robot/rng/rng.hpp"
 
 namespace ab {
 namespace {

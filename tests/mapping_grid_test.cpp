@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/mapping/occupancy_grid.hpp"
-#include "core/mapping/true_map.hpp"
+#include "robot/mapping/occupancy_grid.hpp"
+#include "robot/mapping/true_map.hpp"
 #include "mapping_test_support.hpp"
 
 namespace ab {

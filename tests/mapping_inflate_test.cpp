@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/mapping/likelihood_field.hpp"
-#include "core/rng/rng.hpp"
+#include "robot/mapping/likelihood_field.hpp"
+#include "robot/rng/rng.hpp"
 
 namespace ab {
 namespace {

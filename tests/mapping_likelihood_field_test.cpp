@@ -4,7 +4,7 @@
 // points a built map has seen.
 #include <gtest/gtest.h>
 
-#include "core/mapping/likelihood_field.hpp"
+#include "robot/mapping/likelihood_field.hpp"
 #include "mapping_test_support.hpp"
 
 namespace ab {

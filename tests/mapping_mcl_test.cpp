@@ -6,9 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#include "core/mapping/motion_model.hpp"
-#include "core/mapping/particle_filter.hpp"
-#include "core/rng/rng.hpp"
+#include "robot/mapping/motion_model.hpp"
+#include "robot/mapping/particle_filter.hpp"
+#include "robot/rng/rng.hpp"
 #include "mapping_test_support.hpp"
 
 namespace ab {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/mapping/motion_model.hpp"
+#include "robot/mapping/motion_model.hpp"
 
 namespace ab {
 namespace {

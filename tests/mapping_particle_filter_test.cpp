@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/mapping/particle_filter.hpp"
+#include "robot/mapping/particle_filter.hpp"
 #include "mapping_test_support.hpp"
 
 namespace ab {

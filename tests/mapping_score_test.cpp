@@ -1,10 +1,10 @@
-// Map scores (core/score/map_score) on hand-made grids with hand-counted answers.
+// Map scores (sim/score/map_score) on hand-made grids with hand-counted answers.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "core/score/map_score.hpp"
+#include "sim/score/map_score.hpp"
 
 namespace ab {
 namespace {

@@ -1,14 +1,14 @@
 // Test fixtures for the mapping tests: hand-made worlds and a brute-force lidar that marches
-// along each ray over a true grid (slow but obviously right), independent of core/sim.
+// along each ray over a true grid (slow but obviously right), independent of sim/world.
 #pragma once
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "core/geom/pose2.hpp"
-#include "core/io/readings.hpp"
-#include "core/mapping/true_map.hpp"
+#include "robot/geom/pose2.hpp"
+#include "robot/api/readings.hpp"
+#include "robot/mapping/true_map.hpp"
 
 namespace ab::test {
 

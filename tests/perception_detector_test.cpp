@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/perception/blob_detector.hpp"
-#include "core/rng/rng.hpp"
+#include "robot/perception/blob_detector.hpp"
+#include "robot/rng/rng.hpp"
 
 namespace ab {
 namespace {

@@ -2,7 +2,7 @@
 // beliefs, and the fusion of repeated sightings.
 #include <gtest/gtest.h>
 
-#include "core/perception/block_map.hpp"
+#include "robot/perception/block_map.hpp"
 
 namespace ab {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/batch/ompl_benchmark_log.hpp"
+#include "sim/grading/ompl_benchmark_log.hpp"
 
 namespace ab {
 namespace {

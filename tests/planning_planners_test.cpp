@@ -6,13 +6,13 @@
 
 #include <thread>
 
-#include "core/planning/cspace.hpp"
-#include "core/planning/plan.hpp"
-#include "core/planning/planner_registry.hpp"
-#include "core/planning/seeded_ompl.hpp"
-#include "core/planning/smoothing.hpp"
-#include "core/robot/input_error.hpp"
-#include "core/score/path_quality.hpp"
+#include "robot/planning/cspace.hpp"
+#include "robot/planning/plan.hpp"
+#include "robot/planning/planner_registry.hpp"
+#include "robot/planning/seeded_ompl.hpp"
+#include "robot/planning/smoothing.hpp"
+#include "robot/api/input_error.hpp"
+#include "sim/score/path_quality.hpp"
 #include "planning_test_maps.hpp"
 
 namespace ab {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/planning/cspace.hpp"
-#include "core/planning/visibility_graph.hpp"
+#include "robot/planning/cspace.hpp"
+#include "robot/planning/visibility_graph.hpp"
 #include "planning_test_maps.hpp"
 
 namespace ab {

@@ -4,7 +4,7 @@
 #include <initializer_list>
 #include <utility>
 
-#include "core/geom/grid_map.hpp"
+#include "robot/geom/grid_map.hpp"
 
 namespace ab::test {
 

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/robot/plugin_api.hpp"
+#include "robot/api/plugin_api.hpp"
 #include "tests/tool_runner.hpp"
 
 namespace {

@@ -3,13 +3,13 @@
 // element, source-map comments are dropped, and the default replay selection takes the worst
 // episodes by blocks collected and every cut-short one up to its limit (errors first, spread over
 // the configurations), while --replay items name rows.
-#include "core/report/report_page.hpp"
+#include "analysis/report/report_page.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/report/replay_source.hpp"
-#include "core/report/report_data.hpp"
-#include "core/robot/input_error.hpp"
+#include "analysis/report/replay_source.hpp"
+#include "analysis/report/report_data.hpp"
+#include "robot/api/input_error.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/report/replay_files.hpp"
-#include "core/report/report_data.hpp"
-#include "core/report/report_page.hpp"
+#include "analysis/report/replay_files.hpp"
+#include "analysis/report/report_data.hpp"
+#include "analysis/report/report_page.hpp"
 
 namespace ab {
 namespace {

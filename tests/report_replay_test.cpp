@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "core/batch/episode.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/report/replay_json.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "analysis/report/replay_json.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

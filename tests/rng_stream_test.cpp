@@ -1,10 +1,10 @@
-// Tests for core/rng: fixed outputs (so a change of generator is noticed), stream independence,
+// Tests for robot/rng: fixed outputs (so a change of generator is noticed), stream independence,
 // distribution moments.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/rng/rng.hpp"
+#include "robot/rng/rng.hpp"
 
 namespace ab {
 namespace {

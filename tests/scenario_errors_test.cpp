@@ -2,7 +2,7 @@
 // key, and no input crashes the loader.
 #include <gtest/gtest.h>
 
-#include "core/scenario/load.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

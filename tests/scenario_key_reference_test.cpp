@@ -7,8 +7,8 @@
 #include <set>
 #include <string>
 
-#include "core/scenario/key_reference.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/scenario/key_reference.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {
@@ -19,7 +19,7 @@ TEST(ScenarioKeyReference, EveryKeyHasATypeAndAMeaningAndEveryMeaningAKey) {
   std::set<std::string> listed;
   for (const KeyInfo& k : keys) {
     EXPECT_FALSE(k.type.empty()) << k.key;
-    EXPECT_FALSE(k.meaning.empty()) << k.key << ": no line in core/scenario/key_meanings.cpp";
+    EXPECT_FALSE(k.meaning.empty()) << k.key << ": no line in sim/scenario/key_meanings.cpp";
     EXPECT_TRUE(listed.insert(k.key).second) << k.key << " listed twice";
   }
   for (const std::string_view key : describedKeys())

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/scenario/load.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -2,7 +2,7 @@
 // order with the last key fastest, swept values as written.
 #include <gtest/gtest.h>
 
-#include "core/scenario/load.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

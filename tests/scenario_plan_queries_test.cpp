@@ -2,7 +2,7 @@
 // arm or map, and bad values reported with file, line and key.
 #include <gtest/gtest.h>
 
-#include "core/scenario/load.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

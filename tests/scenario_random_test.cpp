@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "core/scenario/load.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/scenario/load.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <filesystem>
 
-#include "core/robot/input_error.hpp"
-#include "core/scenario/load.hpp"
-#include "core/scenario/value_aliases.hpp"
+#include "robot/api/input_error.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/scenario/value_aliases.hpp"
 
 namespace ab {
 namespace {

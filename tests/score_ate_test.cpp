@@ -1,4 +1,4 @@
-// Tests for core/score/ate: rigid 2D alignment and ATE on hand-computed trajectories.
+// Tests for sim/score/ate: rigid 2D alignment and ATE on hand-computed trajectories.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/score/ate.hpp"
+#include "sim/score/ate.hpp"
 
 namespace ab {
 namespace {

@@ -1,11 +1,11 @@
-// Tests for core/score/cross_track: distances of points with known answers from a polyline.
+// Tests for sim/score/cross_track: distances of points with known answers from a polyline.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "core/score/cross_track.hpp"
+#include "sim/score/cross_track.hpp"
 
 namespace ab {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/score/detection_score.hpp"
+#include "sim/score/detection_score.hpp"
 
 namespace ab {
 namespace {

@@ -1,11 +1,11 @@
-// Tests for core/score/drift: final position distance and wrapped heading difference.
+// Tests for sim/score/drift: final position distance and wrapped heading difference.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "core/score/drift.hpp"
+#include "sim/score/drift.hpp"
 
 namespace ab {
 namespace {

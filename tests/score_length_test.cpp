@@ -1,9 +1,9 @@
-// Tests for core/score/trajectory_length: hand-computed path lengths and running distances.
+// Tests for sim/score/trajectory_length: hand-computed path lengths and running distances.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "core/score/trajectory_length.hpp"
+#include "sim/score/trajectory_length.hpp"
 
 namespace ab {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/score/path_quality.hpp"
+#include "sim/score/path_quality.hpp"
 
 namespace ab {
 namespace {

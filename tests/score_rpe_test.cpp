@@ -1,4 +1,4 @@
-// Tests for core/score/rpe: KITTI-style segment errors on trajectories with known drift.
+// Tests for sim/score/rpe: KITTI-style segment errors on trajectories with known drift.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/score/rpe.hpp"
+#include "sim/score/rpe.hpp"
 
 namespace ab {
 namespace {

@@ -1,4 +1,4 @@
-// Tests for core/score/umbmark: the formulas on hand-made return errors, and recovery of known
+// Tests for sim/score/umbmark: the formulas on hand-made return errors, and recovery of known
 // E_d and E_b from a deterministic kinematic simulation of the square runs.
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/geom/pose2.hpp"
-#include "core/score/umbmark.hpp"
+#include "robot/geom/pose2.hpp"
+#include "sim/score/umbmark.hpp"
 
 namespace ab {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/arm/grasp_machine.hpp"
-#include "core/sim/arm_sim.hpp"
+#include "robot/arm/grasp_machine.hpp"
+#include "sim/world/arm_sim.hpp"
 
 namespace ab {
 namespace {

@@ -3,7 +3,7 @@
 // held block dropped over the basket is collected.
 #include <gtest/gtest.h>
 
-#include "core/sim/arm_sim.hpp"
+#include "sim/world/arm_sim.hpp"
 
 namespace ab {
 namespace {

@@ -1,8 +1,8 @@
 // Collisions: driving into a wall starts exactly one contact, and the wall stops the base.
 #include <gtest/gtest.h>
 
-#include "core/sim/sim_world.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "sim/world/sim_world.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace ab {
 namespace {

@@ -1,5 +1,5 @@
 // Accuracy and cost of the CVODE drive dynamics at the simulator's tolerances, against a 1e-11
-// reference on a hard input sequence: the error bounds documented in core/sim/drive_ode.cpp.
+// reference on a hard input sequence: the error bounds documented in sim/world/drive_ode.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "core/rng/rng.hpp"
-#include "core/sim/drive_ode.hpp"
+#include "robot/rng/rng.hpp"
+#include "sim/world/drive_ode.hpp"
 
 namespace ab {
 namespace {

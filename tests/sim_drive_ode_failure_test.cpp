@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/sim/drive_ode.hpp"
-#include "core/sim/sim_world.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "sim/world/drive_ode.hpp"
+#include "sim/world/sim_world.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace ab {
 namespace {

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/sim/load_transfer.hpp"
-#include "core/sim/sim_world.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "sim/world/load_transfer.hpp"
+#include "sim/world/sim_world.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace ab {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/rng/rng.hpp"
-#include "core/sim/ray_caster.hpp"
-#include "core/sim/static_geometry.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "robot/rng/rng.hpp"
+#include "sim/world/ray_caster.hpp"
+#include "sim/world/static_geometry.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace ab {
 namespace {

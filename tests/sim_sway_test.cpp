@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "core/sim/sim_world.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "sim/world/sim_world.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace ab {
 namespace {

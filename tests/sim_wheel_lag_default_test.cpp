@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "core/scenario/load.hpp"
-#include "core/sim/sim_world.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/world/sim_world.hpp"
 
 namespace ab {
 namespace {

@@ -1,8 +1,8 @@
 // The wheel motors of the drive dynamics: a motor's acceleration share limits it while it speeds
-// up, and braking reaches the whole limit (core/scenario/robot_params.hpp, WheelLagParams).
+// up, and braking reaches the whole limit (sim/scenario/robot_params.hpp, WheelLagParams).
 #include <gtest/gtest.h>
 
-#include "core/sim/drive_ode.hpp"
+#include "sim/world/drive_ode.hpp"
 
 namespace ab {
 namespace {

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/sim/sim_world.hpp"
-#include "core/sim/store_fixture.hpp"
+#include "sim/world/sim_world.hpp"
+#include "tests/support/store_fixture.hpp"
 
 namespace ab {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "core/stack/arm_obstacles.hpp"
+#include "robot/stack/arm_obstacles.hpp"
 
 namespace ab {
 namespace {

@@ -2,7 +2,7 @@
 // estimates of a block already dealt with.
 #include <gtest/gtest.h>
 
-#include "core/stack/block_targets.hpp"
+#include "robot/stack/block_targets.hpp"
 
 namespace ab {
 namespace {

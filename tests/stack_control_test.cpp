@@ -1,4 +1,4 @@
-// Tests for core/stack controllers and route following: the reference project's bearing logic and
+// Tests for robot/stack controllers and route following: the reference project's bearing logic and
 // velocity matching, and both controllers driving an ideal unicycle (exact kinematics) along a
 // route.
 #include <gtest/gtest.h>
@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/stack/bearing_controller.hpp"
-#include "core/stack/pursuit_controller.hpp"
-#include "core/stack/route_follower.hpp"
-#include "core/stack/wheel_sync.hpp"
+#include "robot/stack/bearing_controller.hpp"
+#include "robot/stack/pursuit_controller.hpp"
+#include "robot/stack/route_follower.hpp"
+#include "robot/stack/wheel_sync.hpp"
 
 namespace ab {
 namespace {

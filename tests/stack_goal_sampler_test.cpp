@@ -4,8 +4,8 @@
 
 #include <stdexcept>
 
-#include "core/planning/cspace.hpp"
-#include "core/stack/goal_sampler.hpp"
+#include "robot/planning/cspace.hpp"
+#include "robot/stack/goal_sampler.hpp"
 
 namespace ab {
 namespace {

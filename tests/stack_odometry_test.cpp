@@ -1,11 +1,11 @@
-// Tests for core/stack/odometry: hand-computed straight, spin and arc motions, compass heading,
+// Tests for robot/stack/odometry: hand-computed straight, spin and arc motions, compass heading,
 // odometry from commands and the measured wheel speeds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "core/stack/odometry.hpp"
+#include "robot/stack/odometry.hpp"
 
 namespace ab {
 namespace {

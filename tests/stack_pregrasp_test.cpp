@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/stack/pregrasp.hpp"
+#include "robot/stack/pregrasp.hpp"
 
 namespace ab {
 namespace {

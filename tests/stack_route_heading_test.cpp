@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/stack/route_follower.hpp"
+#include "robot/stack/route_follower.hpp"
 
 namespace ab {
 namespace {

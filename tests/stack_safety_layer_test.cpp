@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/rng/rng.hpp"
-#include "core/stack/safety_layer.hpp"
+#include "robot/rng/rng.hpp"
+#include "robot/stack/safety_layer.hpp"
 
 namespace ab {
 namespace {

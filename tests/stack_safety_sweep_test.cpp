@@ -9,8 +9,8 @@
 #include <numbers>
 #include <vector>
 
-#include "core/rng/rng.hpp"
-#include "core/stack/safety_sweep.hpp"
+#include "robot/rng/rng.hpp"
+#include "robot/stack/safety_sweep.hpp"
 
 namespace ab {
 namespace {

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/stack/sensing_schedule.hpp"
-#include "core/stack/view_coverage.hpp"
+#include "robot/stack/sensing_schedule.hpp"
+#include "robot/stack/view_coverage.hpp"
 
 namespace ab {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/mapping/frontiers.hpp"
-#include "core/stack/view_coverage.hpp"
+#include "robot/mapping/frontiers.hpp"
+#include "robot/stack/view_coverage.hpp"
 
 namespace ab {
 namespace {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "core/batch/robot_knowledge_builder.hpp"
-#include "core/scenario/load.hpp"
-#include "core/stack/world_model.hpp"
+#include "sim/episode/robot_knowledge_builder.hpp"
+#include "sim/scenario/load.hpp"
+#include "robot/stack/world_model.hpp"
 
 namespace ab {
 namespace {

@@ -7,12 +7,12 @@
 
 #include <cstdio>
 
-#include "core/batch/episode.hpp"
-#include "core/camera/head_camera.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/perception/blob_detector.hpp"
-#include "core/perception/block_map.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "robot/perception/blob_detector.hpp"
+#include "robot/perception/block_map.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <string>
 
-#include "core/camera/head_camera.hpp"
-#include "core/camera/llvmpipe_settings.hpp"
-#include "core/perception/blob_detector.hpp"
-#include "core/scenario/load.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "robot/perception/blob_detector.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -1,4 +1,4 @@
-// The Webots controller library (core/webots/controller) as a C controller uses it, against the
+// The Webots controller library (webots/controller) as a C controller uses it, against the
 // test-only fake episode: the lockstep and the end of the episode, failures (unknown device,
 // Supervisor, started outside aislebench), motor commands and clamping, sensors before and
 // after their first sample, the lidar's order and point cloud, the camera, the display, custom
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "webots_fake_episode.hpp"
+#include "tests/webots/webots_fake_episode.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "webots_fake_episode.hpp"
+#include "tests/webots/webots_fake_episode.hpp"
 
 namespace {
 

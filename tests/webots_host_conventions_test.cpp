@@ -1,5 +1,5 @@
 // The Webots API's units, frames, orderings and sentinels against the robot's own readings: a
-// Python controller reads its devices through the episode's host (core/webots/host) while a
+// Python controller reads its devices through the episode's host (webots/host) while a
 // scripted sensor port plays the robot, and what it printed is checked against what the port
 // gave: the lidar's range image left to right (the port's last ray first), the compass's north
 // vector in the robot's frame, the GPS in world metres at its own period, the wheel's encoder in
@@ -14,9 +14,9 @@
 #include <optional>
 #include <sstream>
 
-#include "core/webots/host/controller_runtime.hpp"
-#include "core/webots/host/robot_devices.hpp"
-#include "core/webots/host/webots_program.hpp"
+#include "webots/host/controller_runtime.hpp"
+#include "webots/host/robot_devices.hpp"
+#include "webots/host/webots_program.hpp"
 
 namespace ab::webots {
 namespace {

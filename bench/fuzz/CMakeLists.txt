@@ -20,25 +20,25 @@ set(grocery_cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_grocery.cpp)
 add_custom_command(
   OUTPUT ${grocery_cpp}
   COMMAND ${CMAKE_COMMAND} -DINPUT=${root}/scenarios/grocery.yaml -DOUTPUT=${grocery_cpp}
-          -P ${root}/core/scenario/embed_text.cmake
-  DEPENDS ${root}/scenarios/grocery.yaml ${root}/core/scenario/embed_text.cmake VERBATIM)
-file(GLOB scenario_sources ${root}/core/scenario/*.cpp)
+          -P ${root}/sim/scenario/embed_text.cmake
+  DEPENDS ${root}/scenarios/grocery.yaml ${root}/sim/scenario/embed_text.cmake VERBATIM)
+file(GLOB scenario_sources ${root}/sim/scenario/*.cpp)
 add_library(fuzz_scenario_lib STATIC ${scenario_sources} ${grocery_cpp}
-            ${root}/core/batch/csv_reader.cpp ${root}/core/batch/file_io.cpp)
+            ${root}/batch/results/csv_reader.cpp ${root}/batch/results/file_io.cpp)
 target_include_directories(fuzz_scenario_lib PUBLIC ${root})
 target_compile_options(fuzz_scenario_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 
 # Scenario validation checks component names and parameters against the built-in registry
-# (builtinComponents(), defined by the robot's software in core/stack), so the targets link the
+# (builtinComponents(), defined by the robot's software in robot/stack), so the targets link the
 # robot's software as well. It is not the code under test: built without instrumentation, and
 # globbed per folder as the main build does, so a new source or folder dependency of the
 # registry shows here as a link error in CI (.ci/run builds and runs these targets).
-file(GLOB stack_sources ${root}/core/robot/*.cpp ${root}/core/score/*.cpp ${root}/core/arm/*.cpp
-     ${root}/core/perception/*.cpp ${root}/core/mapping/*.cpp ${root}/core/planning/*.cpp
-     ${root}/core/stack/*.cpp ${root}/core/webots/host/*.cpp ${root}/core/camera/camera_model.cpp
-     ${root}/core/camera/head_kinematics.cpp)
-add_library(fuzz_rng_lib STATIC ${root}/core/rng/rng.cpp ${root}/core/rng/random_streams.cpp)
+file(GLOB stack_sources ${root}/robot/api/*.cpp ${root}/sim/score/*.cpp ${root}/robot/arm/*.cpp
+     ${root}/robot/perception/*.cpp ${root}/robot/mapping/*.cpp ${root}/robot/planning/*.cpp
+     ${root}/robot/stack/*.cpp ${root}/webots/host/*.cpp ${root}/robot/camera/camera_model.cpp
+     ${root}/robot/camera/head_kinematics.cpp)
+add_library(fuzz_rng_lib STATIC ${root}/robot/rng/rng.cpp ${root}/robot/rng/random_streams.cpp)
 target_include_directories(fuzz_rng_lib PUBLIC ${root})
 target_compile_options(fuzz_rng_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "core/scenario/load.hpp"
-#include "core/scenario/webots_import.hpp"
-#include "core/scenario/webots_yaml.hpp"
+#include "sim/scenario/load.hpp"
+#include "webots/importer/webots_import.hpp"
+#include "webots/importer/webots_yaml.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ab::WebotsImport in;

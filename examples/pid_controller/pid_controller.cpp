@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "core/robot/plugin_api.hpp"
+#include "robot/api/plugin_api.hpp"
 struct Pid : ab::Controller {
   explicit Pid(const ab::ControllerContext& k) : kp(k.params.get("kp")), v(k.params.get("speed_rad_s")) {}
   ab::WheelCommand step(const ab::ControlInput& in) override {

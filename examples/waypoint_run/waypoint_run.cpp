@@ -10,14 +10,14 @@
 #include <memory>
 #include <string>
 
-#include "core/arm/arm_model.hpp"
-#include "core/arm/grasp_machine.hpp"
-#include "core/batch/batch_runner.hpp"
-#include "core/batch/result_csv.hpp"
-#include "core/robot/components.hpp"
-#include "core/scenario/load.hpp"
-#include "core/stack/robot_stack.hpp"  // armHoldCommand: the arm's basket preset while driving
-#include "core/stack/stack_settings.hpp"
+#include "robot/arm/arm_model.hpp"
+#include "robot/arm/grasp_machine.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "batch/results/result_csv.hpp"
+#include "robot/api/components.hpp"
+#include "sim/scenario/load.hpp"
+#include "robot/stack/robot_stack.hpp"  // armHoldCommand: the arm's basket preset while driving
+#include "robot/stack/stack_settings.hpp"
 
 namespace {
 

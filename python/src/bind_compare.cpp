@@ -1,7 +1,7 @@
 // `compare` from Python: the CLI's comparison of two result CSVs (with their manifests), as the
 // report text in any of the CLI's formats (the package parses the JSON one into verdicts).
-#include "core/compare/compare_report.hpp"
-#include "core/compare/run_compare.hpp"
+#include "analysis/compare/compare_report.hpp"
+#include "analysis/compare/run_compare.hpp"
 #include "python/src/bindings.hpp"
 
 namespace py = pybind11;

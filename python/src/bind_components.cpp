@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "core/stack/stack_settings.hpp"
+#include "robot/stack/stack_settings.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_hold.hpp"

@@ -1,5 +1,5 @@
 // The `_aislebench` module: every binding in one place, in dependency order.
-#include "core/camera/llvmpipe_settings.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
 #include "python/src/bindings.hpp"
 
 namespace ab::python {

@@ -6,8 +6,8 @@
 
 #include <memory>
 
-#include "core/batch/episode_stepper.hpp"
-#include "core/scenario/scenario.hpp"
+#include "sim/episode/episode_stepper.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/loaded_set.hpp"
 

@@ -4,11 +4,11 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "core/robot/block_detector.hpp"
-#include "core/robot/controller.hpp"
-#include "core/robot/planner.hpp"
-#include "core/robot/robot_program.hpp"
-#include "core/stack/control_params.hpp"  // the control section a Python controller is handed
+#include "robot/api/block_detector.hpp"
+#include "robot/api/controller.hpp"
+#include "robot/api/planner.hpp"
+#include "robot/api/robot_program.hpp"
+#include "robot/stack/control_params.hpp"  // the control section a Python controller is handed
 #include "python/src/bindings.hpp"
 #include "python/src/numpy_views.hpp"
 

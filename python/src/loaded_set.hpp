@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/batch/plugin_registry.hpp"
-#include "core/batch/worker_resources.hpp"
+#include "batch/plugins/plugin_registry.hpp"
+#include "sim/episode/worker_resources.hpp"
 
 namespace ab::python {
 

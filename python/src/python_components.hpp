@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/robot/components.hpp"
+#include "robot/api/components.hpp"
 
 namespace ab::python {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "core/batch/plugins.hpp"
+#include "batch/plugins/plugins.hpp"
 
 namespace ab::python {
 

@@ -3,7 +3,7 @@
 
 #include <pybind11/stl.h>
 
-#include "core/robot/input_error.hpp"
+#include "robot/api/input_error.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_failure.hpp"
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <utility>
 
-#include "core/robot/block_detector.hpp"
-#include "core/robot/controller.hpp"
-#include "core/robot/planner.hpp"
-#include "core/robot/robot_program.hpp"
+#include "robot/api/block_detector.hpp"
+#include "robot/api/controller.hpp"
+#include "robot/api/planner.hpp"
+#include "robot/api/robot_program.hpp"
 #include "python/src/python_failure.hpp"
 
 namespace ab::python {

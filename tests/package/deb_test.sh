@@ -20,7 +20,7 @@ done
 contents=$(dpkg-deb -c "$deb")
 for f in ./usr/bin/aislebench ./usr/lib/python3/dist-packages/aislebench/__init__.py \
   ./usr/share/aislebench/scenarios/ci.yaml ./usr/lib/cmake/aislebench/aislebenchConfig.cmake \
-  ./usr/include/aislebench/core/robot/plugin_api.hpp; do
+  ./usr/include/aislebench/robot/api/plugin_api.hpp; do
   grep -q " $f\$" <<<"$contents" || fail "the package lacks $f"
 done
 grep -q "usr/lib/python3/dist-packages/_aislebench.*\.so" <<<"$contents" || fail "no _aislebench"

@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/robot/plugin_api.hpp"
+#include "robot/api/plugin_api.hpp"
 
 #if defined(AB_BAD_ABI)
 extern "C" int aislebench_plugin_abi() { return AISLEBENCH_PLUGIN_ABI + 99; }

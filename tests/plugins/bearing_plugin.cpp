@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "core/robot/plugin_api.hpp"
+#include "robot/api/plugin_api.hpp"
 
 namespace {
 

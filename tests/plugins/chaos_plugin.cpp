@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/robot/plugin_api.hpp"
+#include "robot/api/plugin_api.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 """The Python package `controller` (Webots' R2023 API over libController) against the test-only
-fake episode (tests/webots_fake_episode.*, run through the abwb_fake_episode tool): the step's
+fake episode (tests/webots/webots_fake_episode.*, run through the abwb_fake_episode tool): the step's
 end, failures, motor commands, sensors, lidar, camera, display, custom data, Robot() twice.
 The build tree comes from AISLEBENCH_TOOL (<build>/bench/aislebench) or the aislebench module."""
 import json
