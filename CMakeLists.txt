@@ -1,4 +1,4 @@
-# aislebench: one build for the core library, the command line tool, tests and benchmarks.
+# aislebench: one build for the libraries, the command line tool, tests and benchmarks.
 cmake_minimum_required(VERSION 3.22)
 project(aislebench VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -63,7 +63,23 @@ find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of plugin libraries (manifest)
 
-add_subdirectory(core)
+include(cmake/modules.cmake)
+# The robot's side (robot/: what runs as the robot and sees only RobotKnowledge and its sensors),
+# the simulator's side (sim/: the truth, the episode and its grading), Webots' controller API and
+# world importer (webots/), many episodes (batch/), their analysis (analysis/), the tool (tool/).
+ab_subdirectories(robot sim webots batch analysis)
+get_property(ab_present GLOBAL PROPERTY AB_MODULES)
+add_library(aislebench_core INTERFACE)
+target_link_libraries(aislebench_core INTERFACE ${ab_present})
+include(cmake/robot_wall.cmake)
+# The robot API and the robot's software link nothing of the simulator's side; the robot never
+# grades itself (ab_score is the episode's).
+ab_check_robot_wall(ROBOT ab_robot ab_arm ab_camera_model ab_perception ab_mapping ab_planning
+                          ab_stack ab_webots_host
+                    FORBIDDEN ab_scenario ab_sim ab_camera ab_score ab_episode ab_grading
+                              ab_runner ab_results ab_plugins ab_webots_import ab_compare
+                              ab_report)
+add_subdirectory(tool)
 add_subdirectory(bench)
 include(cmake/install.cmake)
 # The Python module (python/): bindings, Python components, and .py plugins for the tool.

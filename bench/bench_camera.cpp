@@ -6,10 +6,10 @@
 #include <benchmark/benchmark.h>
 #include <time.h>
 
-#include "sim/camera/head_camera.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
 #include "robot/perception/blob_detector.hpp"
 #include "robot/rng/rng.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace {

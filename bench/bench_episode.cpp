@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "bench/episode_cost_floor.hpp"
+#include "robot/perception/opencv_threads.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
 #include "sim/episode/episode.hpp"
 #include "sim/episode/worker_resources.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
-#include "robot/perception/opencv_threads.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/metrics.hpp"
 

@@ -18,11 +18,11 @@
 #include "robot/mapping/occupancy_grid.hpp"
 #include "robot/mapping/particle_filter.hpp"
 #include "robot/mapping/true_map.hpp"
+#include "robot/stack/odometry.hpp"
+#include "robot/stack/route_follower.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/map_score.hpp"
 #include "sim/world/sim_world.hpp"
-#include "robot/stack/odometry.hpp"
-#include "robot/stack/route_follower.hpp"
 
 namespace {
 

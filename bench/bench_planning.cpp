@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "sim/grading/ompl_benchmark_log.hpp"
 #include "robot/mapping/true_map.hpp"
 #include "robot/planning/cspace.hpp"
 #include "robot/planning/plan.hpp"
 #include "robot/planning/planner_registry.hpp"
 #include "robot/planning/seeded_ompl.hpp"
 #include "robot/planning/smoothing.hpp"
+#include "sim/grading/ompl_benchmark_log.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/path_quality.hpp"
 

@@ -11,8 +11,8 @@
 #include <cstring>
 #include <string>
 
-#include "sim/episode/episode.hpp"
 #include "batch/plugins/plugins.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/episode/worker_resources.hpp"
 #include "sim/scenario/load.hpp"
 

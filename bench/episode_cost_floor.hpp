@@ -16,17 +16,17 @@
 #include <optional>
 #include <vector>
 
+#include "robot/api/robot_program.hpp"
 #include "robot/arm/arm_model.hpp"
-#include "sim/episode/episode_world.hpp"
-#include "sim/episode/robot_knowledge_builder.hpp"
-#include "sim/episode/worker_resources.hpp"
 #include "robot/mapping/occupancy_grid.hpp"
 #include "robot/rng/random_streams.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/api/robot_program.hpp"
-#include "sim/scenario/scenario.hpp"
 #include "robot/stack/builtin_program.hpp"
 #include "robot/stack/robot_stack.hpp"
+#include "sim/episode/episode_world.hpp"
+#include "sim/episode/robot_knowledge_builder.hpp"
+#include "sim/episode/worker_resources.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ab::bench {
 

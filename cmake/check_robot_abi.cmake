@@ -1,6 +1,6 @@
 # The robot_abi test: the plugin ABI is guarded mechanically. It hashes the declarations of
-# every header a plugin compiles against (the #include "core/..." closure of
-# robot/api/plugin_api.hpp: robot/api, robot/api, robot/geom, robot/rng), with comments and
+# every header a plugin compiles against (the closure of the project's includes of
+# robot/api/plugin_api.hpp: robot/api, robot/geom, robot/rng), with comments and
 # spacing stripped, and fails when the digest differs from the one recorded for the current
 # AISLEBENCH_PLUGIN_ABI in robot/api/plugin_abi.txt: a change to those headers (a virtual
 # added, a field moved) must come with a bump. Run as
@@ -21,7 +21,7 @@ while(todo)
   list(APPEND headers ${h})
   file(STRINGS "${SOURCE_DIR}/${h}" lines)
   foreach(line IN LISTS lines)
-    if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*[\"<](core/[^\">]+)[\">]")
+    if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*[\"<]((robot|sim|batch|webots)/[^\">]+)[\">]")
       list(APPEND todo "${CMAKE_MATCH_1}")
     endif()
   endforeach()

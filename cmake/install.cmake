@@ -2,7 +2,7 @@
 # package of three components, so that out-of-tree code says `find_package(aislebench COMPONENTS
 # ...)` and finds only what that component needs:
 #   robot       aislebench::robot, the robot API a plugin or a RobotProgram is written against
-#               (robot/api, robot/api, robot/geom, robot/rng: position-independent, so a plugin's
+#               (robot/api, robot/geom, robot/rng: position-independent, so a plugin's
 #               shared library can link it); needs Eigen only, and only these headers
 #   webots      aislebench::Controller and aislebench::CppController, Webots' controller API
 #               (webots/controller); needs nothing
@@ -27,25 +27,26 @@ add_library(aislebench::aislebench ALIAS aislebench_core)
 
 # The robot component's folders; their sources include only each other (the robot_wall test
 # checks it) and Eigen.
-set(ab_robot_folders robot io geom rng)
-set(ab_robot_installed aislebench_robot)
-foreach(folder ${ab_robot_folders})
-  list(APPEND ab_robot_installed ab_${folder})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${folder}/
-          DESTINATION include/aislebench/core/${folder} FILES_MATCHING PATTERN "*.hpp")
+set(ab_robot_installed aislebench_robot ab_robot ab_geom ab_rng)
+foreach(folder api geom rng)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/robot/${folder}/
+          DESTINATION include/aislebench/robot/${folder} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(TARGETS ${ab_robot_installed} EXPORT aislebenchRobotTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-set(ab_installed ab_camera_model ${ab_present} aislebench_core)
+set(ab_installed ${ab_present} aislebench_core)
 list(REMOVE_ITEM ab_installed ${ab_robot_installed})
 install(TARGETS ${ab_installed} EXPORT aislebenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS aislebench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION include/aislebench/core
-        FILES_MATCHING PATTERN "*.hpp" REGEX "/webots/include$" EXCLUDE
-        REGEX "/core/(robot|io|geom|rng)$" EXCLUDE)
+# The other libraries' headers (the tool's own are not a library's).
+foreach(side robot sim webots batch analysis)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${side}/ DESTINATION include/aislebench/${side}
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" REGEX "/webots/include$" EXCLUDE
+          REGEX "/robot/(api|geom|rng)$" EXCLUDE)
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/aislebench/scenarios)
 

@@ -34,7 +34,7 @@ function(ab_check_robot_wall)
     foreach(bad ${W_FORBIDDEN})
       if(bad IN_LIST closure)
         message(FATAL_ERROR "robot wall: ${robot} (the robot's software) links ${bad}, the "
-                            "simulator's side; the robot may see only robot/api and robot/api")
+                            "simulator's side; the robot may see only the robot API (robot/api)")
       endif()
     endforeach()
   endforeach()

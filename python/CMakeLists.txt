@@ -15,7 +15,7 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 
 # A Python extension is a shared library: everything it links statically must be
 # position-independent (the tool's own executable does not care).
-set_target_properties(${ab_present} ab_camera_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(${ab_present} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(ab_python_dir ${PROJECT_BINARY_DIR}/python)
 file(GLOB ab_binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -23,19 +23,11 @@ list(REMOVE_ITEM ab_binding_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/extension_ma
      ${CMAKE_CURRENT_SOURCE_DIR}/src/python_host.cpp)
 
 # The bindings once, for both the extension module and the tool's embedded interpreter.
-add_library(ab_python_bindings STATIC ${ab_binding_sources}
-            ${PROJECT_SOURCE_DIR}/batch/results/build_info.cpp
-            ${PROJECT_SOURCE_DIR}/sim/scenario/scenario_name.cpp)
+add_library(ab_python_bindings STATIC ${ab_binding_sources})
 set_target_properties(ab_python_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(ab_python_bindings PUBLIC aislebench_core pybind11::headers Python::Module
-                      PRIVATE box2d::box2d SUNDIALS::cvode_shared Eigen3::Eigen OpenCV::core
-                      TBB::tbb nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(ab_python_bindings PRIVATE ${OMPL_INCLUDE_DIRS})
-target_compile_definitions(ab_python_bindings PRIVATE
-  AB_VERSION="${PROJECT_VERSION}" AB_GIT_COMMIT="${AB_GIT_COMMIT}"
-  AB_BOX2D_VERSION="${box2d_VERSION}" AB_YAML_CPP_VERSION="${yaml-cpp_VERSION}"
-  AB_OMPL_VERSION="${OMPL_VERSION}" AB_OPENCV_VERSION="${OpenCVModules_VERSION}"
-  AB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # pybind11 adds -flto unless the project chose: GCC then notes "using serial compilation of N
 # LTRANS jobs" on every build. The bindings are thin; the work is in the static libraries.
@@ -74,6 +66,6 @@ install(FILES ${ab_python_package} DESTINATION ${AISLEBENCH_PYTHON_INSTALL_DIR}/
 # The tool loads .py plugins through the embedded host.
 target_compile_definitions(ab_python_host PRIVATE
   AB_PYTHON_INSTALL_DIR="${AISLEBENCH_PYTHON_INSTALL_DIR}")
-target_link_libraries(aislebench PRIVATE ab_python_host)
-target_compile_definitions(aislebench PRIVATE AB_WITH_PYTHON)
-add_dependencies(aislebench ab_python_package)
+target_link_libraries(ab_tool PUBLIC ab_python_host)
+target_compile_definitions(ab_tool PRIVATE AB_WITH_PYTHON)
+add_dependencies(ab_tool ab_python_package)

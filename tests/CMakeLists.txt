@@ -9,23 +9,30 @@ set(ab_tool_tests e2e_determinism_test e2e_resume_test e2e_autonomous_test e2e_w
                   compare_e2e_test cli_messages_test cli_reach_test report_cli_test
                   plugin_loading_test e2e_webots_controller_test e2e_faults_test
                   cli_way_in_test)
+# These run the tool with its test hook (AISLEBENCH_TEST_SIGNAL; aislebench_test_hooks below).
+set(ab_hooked_tool_tests e2e_resume_test e2e_faults_test cli_way_in_test)
 add_custom_target(ab_unit_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX MATCH "^[a-z]+" module ${name})
   add_executable(${name} ${src})
   if(TARGET ab_${module} AND module MATCHES "^(arm|perception|mapping|planning|stack)$")
-    # A test of the robot's software builds its inputs from scenarios (core/batch's knowledge).
+    # A test of the robot's software builds its inputs from scenarios (the episode's knowledge).
     target_link_libraries(${name} PRIVATE ab_${module} ab_batch GTest::gtest_main)
   elseif(TARGET ab_${module})
     target_link_libraries(${name} PRIVATE ab_${module} GTest::gtest_main)
   else()
     target_link_libraries(${name} PRIVATE aislebench_core GTest::gtest_main)
   endif()
+  if(name IN_LIST ab_hooked_tool_tests)
+    set(tool aislebench_test_hooks)
+  else()
+    set(tool aislebench)
+  endif()
   target_compile_definitions(${name} PRIVATE
-    AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AB_TOOL="$<TARGET_FILE:aislebench>")
+    AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AB_TOOL="$<TARGET_FILE:${tool}>")
   if(name IN_LIST ab_tool_tests)
-    add_dependencies(${name} aislebench)
+    add_dependencies(${name} ${tool})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS tool)
   else()
     add_dependencies(ab_unit_tests ${name})
@@ -37,10 +44,25 @@ endforeach()
 add_test(NAME robot_wall
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_robot_includes.cmake)
+# No cycle between folders, and the check finds one in a tree made with one.
+add_test(NAME folder_cycles
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_folder_cycles.cmake)
+add_test(NAME folder_cycles_demo
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/folder_cycle_demo
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/folder_cycle_demo.cmake)
 # The plugin ABI: the plugin headers' digest matches the one recorded for AISLEBENCH_PLUGIN_ABI.
 add_test(NAME robot_abi
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_robot_abi.cmake)
+
+# The tool with a test hook (tests/support/signal_test_hook.*): AISLEBENCH_TEST_SIGNAL makes `run`
+# signal itself after its N-th row, so the signal tests do not depend on time; the shipped tool
+# has no such hook. The tests that interrupt a batch and scripts/chaos run this one.
+add_executable(aislebench_test_hooks ${PROJECT_SOURCE_DIR}/tool/main.cpp
+                                     support/signal_test_hook.cpp)
+target_link_libraries(aislebench_test_hooks PRIVATE ab_tool)
 
 # A test-only preload: a thread started before main with signals unblocked (what a
 # multi-threaded OpenBLAS does), to show Ctrl-C still reaches the runner (e2e_resume_test) and
@@ -80,18 +102,18 @@ target_compile_definitions(plugin_loading_test PRIVATE
   AB_PLUGIN_DIR="$<TARGET_FILE_DIR:ab_test_plugin_bearing>")
 
 # The Webots controller library (webots/controller) against a test-only fake episode
-# (webots_fake_episode.*): test controllers in C and C++ (tests/webots/controllers/) and, in
-# tests/python/test_webots_controller.py, Python through abwb_fake_episode.
+# (tests/webots/webots_fake_episode.*): test controllers in C and C++ (tests/webots/controllers/)
+# and, in tests/python/test_webots_controller.py, Python through abwb_fake_episode.
 add_executable(abwb_test_c_controller webots/controllers/c_controller.c)
 target_link_libraries(abwb_test_c_controller PRIVATE Controller)
 add_executable(abwb_test_cpp_controller webots/controllers/cpp_controller.cpp)
 target_link_libraries(abwb_test_cpp_controller PRIVATE CppController)
-add_executable(abwb_fake_episode webots_fake_episode_main.cpp webots_fake_episode.cpp)
+add_executable(abwb_fake_episode webots/webots_fake_episode_main.cpp webots/webots_fake_episode.cpp)
 target_include_directories(abwb_fake_episode PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(abwb_fake_episode PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(abwb_fake_episode Controller abwb_test_c_controller)
 foreach(test webots_controller_c_test webots_controller_cpp_test)
-  target_sources(${test} PRIVATE webots_fake_episode.cpp)
+  target_sources(${test} PRIVATE webots/webots_fake_episode.cpp)
   add_dependencies(${test} Controller abwb_test_c_controller abwb_test_cpp_controller)
   target_compile_definitions(${test} PRIVATE
     AB_WEBOTS_C_CONTROLLER="$<TARGET_FILE:abwb_test_c_controller>"
@@ -103,7 +125,8 @@ endforeach()
 # tool's end-to-end tests (e2e_webots_controller_test; scripts/test-examples builds them against
 # the installed package).
 add_dependencies(webots_host_conventions_test Controller)
-add_executable(abwb_example_route_driver ${PROJECT_SOURCE_DIR}/examples/webots/route_driver/route_driver.c)
+add_executable(abwb_example_route_driver
+               ${PROJECT_SOURCE_DIR}/examples/webots/route_driver/route_driver.c)
 target_link_libraries(abwb_example_route_driver PRIVATE Controller m)
 add_executable(abwb_example_wall_follower
                ${PROJECT_SOURCE_DIR}/examples/webots/wall_follower/wall_follower.cpp)

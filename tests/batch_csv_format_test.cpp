@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "batch_test_support.hpp"
 #include "batch/results/result_csv.hpp"
+#include "batch_test_support.hpp"
 #include "sim/score/metrics.hpp"
 
 namespace ab {

@@ -1,9 +1,9 @@
 // Tests of the RFC 4180 reader: round trip of the writer's output and errors on bad input.
 #include <gtest/gtest.h>
 
-#include "batch_test_support.hpp"
 #include "batch/results/csv_reader.hpp"
 #include "batch/results/result_csv.hpp"
+#include "batch_test_support.hpp"
 #include "robot/api/input_error.hpp"
 
 namespace ab {

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/episode/episode.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
 #include "robot/perception/blob_detector.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/metrics.hpp"
 

@@ -8,11 +8,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "batch/results/result_csv.hpp"
+#include "robot/stack/bearing_controller.hpp"
 #include "sim/episode/episode.hpp"
 #include "sim/episode/episode_stepper.hpp"
-#include "batch/results/result_csv.hpp"
 #include "sim/scenario/load.hpp"
-#include "robot/stack/bearing_controller.hpp"
 
 namespace ab {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <filesystem>
 
-#include "batch_test_support.hpp"
 #include "batch/results/file_io.hpp"
 #include "batch/results/manifest.hpp"
 #include "batch/results/merge.hpp"
 #include "batch/results/result_csv.hpp"
+#include "batch_test_support.hpp"
 #include "robot/api/input_error.hpp"
 
 namespace ab {

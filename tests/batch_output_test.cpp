@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "batch_test_support.hpp"
 #include "batch/results/file_io.hpp"
 #include "batch/results/manifest.hpp"
 #include "batch/results/trace_writer.hpp"
+#include "batch_test_support.hpp"
 #include "robot/api/input_error.hpp"
 
 namespace ab {

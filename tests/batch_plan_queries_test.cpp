@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "batch/runner/batch_runner.hpp"
 #include "batch/results/result_csv.hpp"
+#include "batch/runner/batch_runner.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/metrics.hpp"
 

@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "batch/runner/batch_runner.hpp"
 #include "batch/results/result_csv.hpp"
+#include "batch/runner/batch_runner.hpp"
 #include "robot/planning/planner_registry.hpp"
 #include "sim/scenario/load.hpp"
 

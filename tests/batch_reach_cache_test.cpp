@@ -9,8 +9,8 @@
 #include <thread>
 #include <vector>
 
-#include "sim/grading/reach_cache.hpp"
 #include "sim/episode/worker_resources.hpp"
+#include "sim/grading/reach_cache.hpp"
 
 namespace ab {
 namespace {

@@ -6,8 +6,8 @@
 #include <atomic>
 #include <stdexcept>
 
-#include "batch_test_support.hpp"
 #include "batch/results/result_csv.hpp"
+#include "batch_test_support.hpp"
 #include "robot/api/input_error.hpp"
 
 namespace ab {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
+#include "robot/camera/head_kinematics.hpp"
+#include "robot/rng/rng.hpp"
 #include "sim/camera/camera_renderer.hpp"
 #include "sim/camera/draw_runs.hpp"
-#include "robot/camera/head_kinematics.hpp"
 #include "sim/camera/llvmpipe_settings.hpp"
 #include "sim/camera/part_culling.hpp"
-#include "robot/rng/rng.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace ab {

@@ -4,10 +4,10 @@
 
 #include <thread>
 
+#include "robot/camera/head_kinematics.hpp"
 #include "sim/camera/block_visibility.hpp"
 #include "sim/camera/camera_renderer.hpp"
 #include "sim/camera/head_camera.hpp"
-#include "robot/camera/head_kinematics.hpp"
 #include "sim/camera/llvmpipe_settings.hpp"
 #include "sim/scenario/load.hpp"
 

@@ -9,11 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "robot/mapping/true_map.hpp"
+#include "robot/planning/visibility_graph.hpp"
 #include "tool/render_canvas.hpp"
 #include "tool/render_map.hpp"
 #include "tool/render_plans.hpp"
-#include "robot/mapping/true_map.hpp"
-#include "robot/planning/visibility_graph.hpp"
 
 namespace ab::cli {
 namespace {

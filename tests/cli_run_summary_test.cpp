@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "tool/run_summary.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/metrics.hpp"
+#include "tool/run_summary.hpp"
 
 namespace ab::cli {
 namespace {

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "sim/scenario/scenario_name.hpp"
 #include "robot/api/input_error.hpp"
 #include "sim/scenario/load.hpp"
+#include "sim/scenario/scenario_name.hpp"
 
 namespace ab::cli {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "analysis/compare/compare_report.hpp"
 #include "analysis/compare/run_compare.hpp"
-#include "robot/rng/rng.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/rng/rng.hpp"
 #include "tests/compare_test_support.hpp"
 
 namespace ab {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "batch/results/csv_reader.hpp"
 #include "analysis/compare/run_table.hpp"
+#include "batch/results/csv_reader.hpp"
 
 namespace ab::testing_support {
 

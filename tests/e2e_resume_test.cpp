@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/rng/rng.hpp"
 #include "e2e_episode_count.hpp"
+#include "robot/rng/rng.hpp"
 
 extern char** environ;
 

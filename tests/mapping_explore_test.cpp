@@ -3,10 +3,10 @@
 // reachable free space; each strategy, then the map scores of the result.
 #include <gtest/gtest.h>
 
+#include "mapping_test_support.hpp"
 #include "robot/mapping/explorer.hpp"
 #include "robot/mapping/occupancy_grid.hpp"
 #include "sim/score/map_score.hpp"
-#include "mapping_test_support.hpp"
 
 namespace ab {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "mapping_test_support.hpp"
 #include "robot/mapping/occupancy_grid.hpp"
 #include "robot/mapping/true_map.hpp"
-#include "mapping_test_support.hpp"
 
 namespace ab {
 namespace {

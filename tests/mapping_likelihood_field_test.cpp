@@ -4,8 +4,8 @@
 // points a built map has seen.
 #include <gtest/gtest.h>
 
-#include "robot/mapping/likelihood_field.hpp"
 #include "mapping_test_support.hpp"
+#include "robot/mapping/likelihood_field.hpp"
 
 namespace ab {
 namespace {

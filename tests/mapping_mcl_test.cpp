@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
+#include "mapping_test_support.hpp"
 #include "robot/mapping/motion_model.hpp"
 #include "robot/mapping/particle_filter.hpp"
 #include "robot/rng/rng.hpp"
-#include "mapping_test_support.hpp"
 
 namespace ab {
 namespace {

@@ -11,8 +11,8 @@
 #include <numbers>
 #include <vector>
 
-#include "robot/mapping/particle_filter.hpp"
 #include "mapping_test_support.hpp"
+#include "robot/mapping/particle_filter.hpp"
 
 namespace ab {
 namespace {

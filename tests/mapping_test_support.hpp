@@ -6,8 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/geom/pose2.hpp"
 #include "robot/mapping/true_map.hpp"
 
 namespace ab::test {

@@ -30,7 +30,7 @@ Eigen::Vector2d pixelOf(const Pose2& pose, const Eigen::Vector3d& p) {
 TEST(BlockLocalizer, RecoversBlockCentresOnBothBoards) {
   const BlockLocalizer loc(plan(), kCamera, PerceptionParams{});
   const Pose2 pose{1.0, 2.4, 0.3};
-  for (const Eigen::Vector3d block :
+  for (const Eigen::Vector3d& block :
        {Eigen::Vector3d(2.62, 3.589, 0.575), Eigen::Vector3d(3.505, 3.589, 1.075)}) {
     const Eigen::Vector2d uv = pixelOf(pose, block);
     const auto s = loc.locate(pose, kJoints, uv.x(), uv.y());

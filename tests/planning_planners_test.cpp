@@ -6,14 +6,14 @@
 
 #include <thread>
 
+#include "planning_test_maps.hpp"
+#include "robot/api/input_error.hpp"
 #include "robot/planning/cspace.hpp"
 #include "robot/planning/plan.hpp"
 #include "robot/planning/planner_registry.hpp"
 #include "robot/planning/seeded_ompl.hpp"
 #include "robot/planning/smoothing.hpp"
-#include "robot/api/input_error.hpp"
 #include "sim/score/path_quality.hpp"
-#include "planning_test_maps.hpp"
 
 namespace ab {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "planning_test_maps.hpp"
 #include "robot/planning/cspace.hpp"
 #include "robot/planning/visibility_graph.hpp"
-#include "planning_test_maps.hpp"
 
 namespace ab {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "sim/episode/episode.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
 #include "analysis/report/replay_json.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace ab {
@@ -118,13 +118,17 @@ TEST(ReportReplay, CameraFramesAreKeptOnlyWhenAskedEachOnceAndNoNewerThanTheirFr
     if (f.camera_frame < 0) continue;
     const std::size_t i = static_cast<std::size_t>(f.camera_frame);
     EXPECT_LE(rec.camera_frames[i].t_s, f.t_s + 1e-9);
-    if (i + 1 < rec.camera_frames.size()) EXPECT_GT(rec.camera_frames[i + 1].t_s, f.t_s - 1e-9);
+    if (i + 1 < rec.camera_frames.size()) {
+      EXPECT_GT(rec.camera_frames[i + 1].t_s, f.t_s - 1e-9);
+    }
   }
   EXPECT_EQ(last, static_cast<int>(rec.camera_frames.size()) - 1);
   // Keeping them changes no result.
   ASSERT_EQ(out.row.metrics.size(), plain.row.metrics.size());
   for (std::size_t i = 0; i < out.row.metrics.size(); ++i)
-    if (!std::isnan(plain.row.metrics[i])) EXPECT_EQ(out.row.metrics[i], plain.row.metrics[i]) << i;
+    if (!std::isnan(plain.row.metrics[i])) {
+      EXPECT_EQ(out.row.metrics[i], plain.row.metrics[i]) << i;
+    }
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ TEST(ArmGrasp, PresetSequenceAndTiming) {
   const Eigen::Vector3d c = baseInWorld(model, base) *
                             forwardKinematics(model, preset(params.grab_high)).grasp.translation();
   world.blocks.push_back({{c.x(), c.y(), c.z()}, 0.07});
-  const ArmCommand hold{toJointArray(preset(params.basket)), params.finger_open_m};
+  const ArmCommand hold{toJointArray(preset(params.basket)), params.finger_open_m, {}, 0.0};
   ArmSim sim(model, physics, world, preset(params.basket), params.finger_open_m);
   GraspMachine m(model, params, hold, 1);
   GraspRequest req;
@@ -99,7 +99,7 @@ TEST(ArmGrasp, StopWaitsForTheWheels) {
   const ArmModel model = tiagoSteelArm();
   ArmParams params;
   ArmPhysicsParams physics;
-  const ArmCommand hold{toJointArray(preset(params.basket)), params.finger_open_m};
+  const ArmCommand hold{toJointArray(preset(params.basket)), params.finger_open_m, {}, 0.0};
   GraspMachine m(model, params, hold, 1);
   m.begin({}, 0.0);
   ArmReading r;
@@ -142,7 +142,7 @@ struct ShelfScene {
 TEST(ArmGrasp, IkGraspsFromBothBoards) {
   for (double z : {1.075, 0.575}) {
     ShelfScene s(z);
-    const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
+    const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m, {}, 0.0};
     ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
     GraspMachine m(s.model, s.params, hold, 99);
     const double end = runGrasp(m, sim, s.request(), s.base);
@@ -163,7 +163,7 @@ TEST(ArmGrasp, IkGraspsFromBothBoards) {
 TEST(ArmGrasp, IkWithDriftedBaseMisses) {
   ShelfScene s(1.075);
   const Pose2 drifted{0.03, 0.0, 0.0};  // the base is 3 cm further along the aisle than believed
-  const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
+  const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m, {}, 0.0};
   ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
   GraspMachine m(s.model, s.params, hold, 99);
   runGrasp(m, sim, s.request(), drifted);
@@ -177,7 +177,7 @@ TEST(ArmGrasp, UnreachableBlockIsReportedAndTheArmStowed) {
   ShelfScene s(1.075);
   GraspRequest far = s.request();
   far.block_base_m.y() = 2.0;
-  const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
+  const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m, {}, 0.0};
   ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
   s.params.ik_restarts = 3;
   GraspMachine m(s.model, s.params, hold, 5);
@@ -208,7 +208,7 @@ TEST(ArmGrasp, IkPlanKeepsClearOfTheBoardsGivenTheSolids) {
           req.obstacles_base.push_back(
               makeSolidBox(to_base * b.pose, b.half_m + Eigen::Vector3d(0.015, 0.015, 0.0)));
       }
-      const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m};
+      const ArmCommand hold{toJointArray(preset(s.params.basket)), s.params.finger_open_m, {}, 0.0};
       ArmSim sim(s.model, s.physics, s.world, preset(s.params.basket), s.params.finger_open_m);
       GraspMachine m(s.model, s.params, hold, seed);
       runGrasp(m, sim, req, s.base);

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/episode/robot_knowledge_builder.hpp"
 #include "robot/arm/arm_model.hpp"
-#include "sim/scenario/load.hpp"
 #include "robot/stack/robot_stack.hpp"
+#include "sim/episode/robot_knowledge_builder.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace ab {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "sim/episode/episode.hpp"
 #include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/score/metrics.hpp"
 

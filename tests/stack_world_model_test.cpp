@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "robot/stack/world_model.hpp"
 #include "sim/episode/robot_knowledge_builder.hpp"
 #include "sim/scenario/load.hpp"
-#include "robot/stack/world_model.hpp"
 
 namespace ab {
 namespace {

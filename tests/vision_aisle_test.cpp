@@ -7,11 +7,11 @@
 
 #include <cstdio>
 
-#include "sim/episode/episode.hpp"
-#include "sim/camera/head_camera.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
 #include "robot/perception/blob_detector.hpp"
 #include "robot/perception/block_map.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace ab {

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
+#include "robot/perception/blob_detector.hpp"
 #include "sim/camera/head_camera.hpp"
 #include "sim/camera/llvmpipe_settings.hpp"
-#include "robot/perception/blob_detector.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace ab {

@@ -4,10 +4,10 @@
 #include <memory>
 #include <optional>
 
-#include "tool/commands.hpp"
-#include "batch/results/file_io.hpp"
 #include "analysis/compare/check.hpp"
 #include "analysis/compare/junit.hpp"
+#include "batch/results/file_io.hpp"
+#include "tool/commands.hpp"
 
 namespace ab::cli {
 

@@ -3,9 +3,9 @@
 #include <iostream>
 #include <memory>
 
-#include "tool/commands.hpp"
 #include "analysis/compare/compare_report.hpp"
 #include "analysis/compare/run_compare.hpp"
+#include "tool/commands.hpp"
 
 namespace ab::cli {
 

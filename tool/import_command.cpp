@@ -4,9 +4,9 @@
 #include <iostream>
 #include <memory>
 
-#include "tool/commands.hpp"
 #include "batch/results/file_io.hpp"
 #include "sim/scenario/load.hpp"
+#include "tool/commands.hpp"
 #include "webots/importer/webots_import.hpp"
 #include "webots/importer/webots_yaml.hpp"
 

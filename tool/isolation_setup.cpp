@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "batch/runner/batch_runner.hpp"
-#include "sim/episode/episode.hpp"
-#include "batch/runner/isolation_defaults.hpp"
 #include "batch/plugins/labelled_components.hpp"
 #include "batch/results/trace_writer.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "batch/runner/isolation_defaults.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace ab::cli {
 

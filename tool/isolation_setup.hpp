@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "batch/runner/fork_server.hpp"
 #include "batch/plugins/plugin_registry.hpp"
 #include "batch/plugins/plugins.hpp"
+#include "batch/runner/fork_server.hpp"
 #include "batch/runner/worker_pool.hpp"
 #include "batch/runner/worker_process.hpp"
 #include "sim/scenario/scenario.hpp"

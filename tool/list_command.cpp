@@ -9,19 +9,19 @@
 #include <string>
 #include <vector>
 
-#include "batch/results/build_info.hpp"
-#include "tool/commands.hpp"
-#include "tool/python_plugins.hpp"
-#include "sim/scenario/scenario_name.hpp"
 #include "batch/plugins/plugin_registry.hpp"
 #include "batch/plugins/plugins.hpp"
-#include "robot/planning/planner_registry.hpp"
+#include "batch/results/build_info.hpp"
 #include "robot/api/components.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/planning/planner_registry.hpp"
 #include "sim/scenario/key_reference.hpp"
 #include "sim/scenario/load.hpp"
+#include "sim/scenario/scenario_name.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 #include "sim/score/metrics.hpp"
+#include "tool/commands.hpp"
+#include "tool/python_plugins.hpp"
 
 namespace ab::cli {
 namespace {

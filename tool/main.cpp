@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "batch/results/build_info.hpp"
-#include "tool/commands.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
-#include "robot/perception/opencv_threads.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/perception/opencv_threads.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "tool/commands.hpp"
 
 int main(int argc, char** argv) {
   using namespace ab::cli;
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         "aislebench"};
     // At most one; "none" is reported below, so that an unknown word is named as such.
     app.require_subcommand(0, 1);
-    const ab::BuildInfo build = buildInfo();
+    const ab::BuildInfo build = ab::buildInfo();
     app.set_version_flag("--version",
                          "aislebench " + build.tool_version + " (" + build.git_commit + ")");
     const std::vector<Command> commands = {

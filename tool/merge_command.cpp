@@ -1,8 +1,8 @@
 // `aislebench merge SHARD.csv... -o ALL.csv`: joins shard CSVs into the unsharded run's bytes.
 #include <memory>
 
-#include "tool/commands.hpp"
 #include "batch/results/merge.hpp"
+#include "tool/commands.hpp"
 
 namespace ab::cli {
 

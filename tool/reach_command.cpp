@@ -6,12 +6,10 @@
 #include <iostream>
 #include <memory>
 
-#include "batch/results/build_info.hpp"
-#include "tool/commands.hpp"
-#include "sim/scenario/scenario_name.hpp"
-#include "sim/grading/reach_analysis.hpp"
 #include "robot/api/input_error.hpp"
-#include "sim/scenario/load.hpp"
+#include "sim/grading/reach_analysis.hpp"
+#include "tool/command_scenario.hpp"
+#include "tool/commands.hpp"
 
 namespace ab::cli {
 
@@ -36,15 +34,9 @@ Command addReachCommand(CLI::App& app, const Context&) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", args->sets, "Override a scenario key: a.b.c=value (repeatable)");
   return {sub, [args] {
-            LoadOptions load;
-            for (const std::string& s : args->sets) load.overrides.push_back(parseOverride(s));
-            const ScenarioSet set =
-                loadScenario(resolveScenario(args->scenario, scenarioDir()), load);
-            if (args->config >= static_cast<int>(set.configs.size()))
-              throw InputError(
-                  "command line", 0, "--config",
-                  "the scenario has " + std::to_string(set.configs.size()) + " configuration(s)");
-            const Scenario& sc = set.configs[static_cast<std::size_t>(args->config)];
+            const CommandScenario loaded = loadCommandScenario({args->scenario, args->sets, {}});
+            const ScenarioSet& set = loaded.set;
+            const Scenario& sc = pickEpisode(set, args->config, args->episode);
             const std::uint64_t seed =
                 deriveEpisodeSeed(sc.seed, static_cast<std::uint64_t>(args->config),
                                   static_cast<std::uint64_t>(args->episode));

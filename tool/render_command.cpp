@@ -10,23 +10,19 @@
 #include <opencv2/imgproc.hpp>
 #include <system_error>
 
-#include "batch/results/build_info.hpp"
+#include "robot/api/input_error.hpp"
+#include "robot/perception/blob_detector.hpp"
+#include "robot/perception/block_map.hpp"
+#include "sim/camera/head_camera.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
+#include "sim/episode/episode.hpp"
 #include "tool/cli_checks.hpp"
+#include "tool/command_scenario.hpp"
 #include "tool/commands.hpp"
-#include "tool/python_plugins.hpp"
 #include "tool/render_canvas.hpp"
 #include "tool/render_map.hpp"
 #include "tool/render_plans.hpp"
 #include "tool/render_top_view.hpp"
-#include "sim/scenario/scenario_name.hpp"
-#include "sim/episode/episode.hpp"
-#include "batch/plugins/plugin_registry.hpp"
-#include "sim/camera/head_camera.hpp"
-#include "sim/camera/llvmpipe_settings.hpp"
-#include "robot/perception/blob_detector.hpp"
-#include "robot/perception/block_map.hpp"
-#include "robot/api/input_error.hpp"
-#include "sim/scenario/load.hpp"
 
 namespace ab::cli {
 namespace {
@@ -144,23 +140,8 @@ void writeTopView(const EpisodeReplay& r, const BlockMap& map, const std::string
 }
 
 int renderCommand(const RenderArgs& args) {
-  LoadOptions load;
-  for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
-  PluginRegistry registry;
-  enablePythonPlugins(registry);
-  for (const std::string& path : args.plugins) registry.load(path);
-  registry.bind(load);
-  const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
-  if (args.config >= static_cast<int>(set.configs.size()))
-    throw InputError("--config", 0, "",
-                     "config " + std::to_string(args.config) + " is beyond the scenario's " +
-                         std::to_string(set.configs.size()) + " configurations (0.." +
-                         std::to_string(set.configs.size() - 1) + ")");
-  const Scenario& s = set.configs.at(static_cast<std::size_t>(args.config));
-  if (args.episode >= s.episodes)
-    throw InputError("--episode", 0, "",
-                     "episode " + std::to_string(args.episode) + " is beyond the scenario's " +
-                         std::to_string(s.episodes) + " episodes");
+  const CommandScenario loaded = loadCommandScenario({args.scenario, args.sets, args.plugins});
+  const Scenario& s = pickEpisode(loaded.set, args.config, args.episode);
   std::error_code ec;
   std::filesystem::create_directories(args.output, ec);
   if (ec || !std::filesystem::is_directory(args.output))

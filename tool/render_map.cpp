@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "tool/render_canvas.hpp"
 #include "robot/mapping/frontiers.hpp"
 #include "robot/mapping/true_map.hpp"
+#include "tool/render_canvas.hpp"
 
 namespace ab::cli {
 namespace {

@@ -8,9 +8,9 @@
 #include <ostream>
 #include <span>
 
-#include "sim/episode/episode.hpp"
 #include "robot/geom/grid_map.hpp"
 #include "robot/mapping/cell_map.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab::cli {

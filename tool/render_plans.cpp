@@ -7,10 +7,10 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "tool/render_canvas.hpp"
 #include "robot/mapping/true_map.hpp"
 #include "robot/planning/cspace.hpp"
 #include "sim/score/trajectory_length.hpp"
+#include "tool/render_canvas.hpp"
 
 namespace ab::cli {
 namespace {

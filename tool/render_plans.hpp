@@ -9,8 +9,8 @@
 #include <span>
 #include <string>
 
-#include "sim/episode/episode.hpp"
 #include "robot/geom/grid_map.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab::cli {

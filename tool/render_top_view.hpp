@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "tool/render_canvas.hpp"
 #include "sim/scenario/world.hpp"
+#include "tool/render_canvas.hpp"
 
 namespace ab::cli {
 

@@ -8,14 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "batch/results/build_info.hpp"
-#include "tool/commands.hpp"
-#include "tool/python_plugins.hpp"
-#include "tool/replay_frame.hpp"
-#include "batch/plugins/plugin_registry.hpp"
-#include "sim/scenario/scenario_name.hpp"
 #include "robot/api/input_error.hpp"
-#include "sim/scenario/load.hpp"
+#include "tool/command_scenario.hpp"
+#include "tool/commands.hpp"
+#include "tool/replay_frame.hpp"
 
 namespace ab::cli {
 namespace {
@@ -59,22 +55,8 @@ int replayCommand(const ReplayArgs& args) {
     throw InputError(args.output, 0, "-o", "the file must end in .mp4, .webm or .png");
   if (ext == ".png" && args.at_s < 0)
     throw InputError("--at", 0, "", "a .png output needs --at T (the simulated time to show)");
-  LoadOptions load;
-  for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
-  PluginRegistry registry;
-  enablePythonPlugins(registry);
-  for (const std::string& path : args.plugins) registry.load(path);
-  registry.bind(load);
-  const ScenarioSet set = loadScenario(resolveScenario(args.scenario, scenarioDir()), load);
-  if (args.config >= static_cast<int>(set.configs.size()))
-    throw InputError("--config", 0, "",
-                     "config " + std::to_string(args.config) + " is beyond the scenario's " +
-                         std::to_string(set.configs.size()) + " configurations");
-  const Scenario& s = set.configs[static_cast<std::size_t>(args.config)];
-  if (args.episode >= s.episodes)
-    throw InputError("--episode", 0, "",
-                     "episode " + std::to_string(args.episode) + " is beyond the scenario's " +
-                         std::to_string(s.episodes) + " episodes");
+  const CommandScenario loaded = loadCommandScenario({args.scenario, args.sets, args.plugins});
+  const Scenario& s = pickEpisode(loaded.set, args.config, args.episode);
   TraceOptions trace;
   trace.camera_frames = args.camera_inset;
   if (args.camera_inset && !s.robot.camera.enabled)

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
-#include "tool/render_canvas.hpp"
 #include "analysis/report/replay_json.hpp"
+#include "tool/render_canvas.hpp"
 
 namespace ab::cli {
 namespace {

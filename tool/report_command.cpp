@@ -10,9 +10,6 @@
 #include <memory>
 #include <system_error>
 
-#include "tool/commands.hpp"
-#include "tool/python_plugins.hpp"
-#include "sim/episode/episode.hpp"
 #include "analysis/compare/run_compare.hpp"
 #include "analysis/report/replay_files.hpp"
 #include "analysis/report/replay_json.hpp"
@@ -20,7 +17,10 @@
 #include "analysis/report/report_data.hpp"
 #include "analysis/report/report_page.hpp"
 #include "robot/api/input_error.hpp"
+#include "sim/episode/episode.hpp"
 #include "sim/score/metrics.hpp"
+#include "tool/commands.hpp"
+#include "tool/python_plugins.hpp"
 
 namespace ab::cli {
 namespace {

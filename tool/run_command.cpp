@@ -15,68 +15,35 @@
 #include <system_error>
 
 #include "batch/results/build_info.hpp"
+#include "batch/results/csv_reader.hpp"
+#include "batch/results/file_io.hpp"
+#include "batch/results/manifest.hpp"
+#include "batch/results/result_csv.hpp"
+#include "batch/results/row_journal.hpp"
+#include "batch/results/trace_writer.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "batch/runner/determinism_check.hpp"
+#include "batch/runner/progress.hpp"
+#include "batch/runner/stop_signals.hpp"
+#include "batch/runner/worker_pool.hpp"
+#include "batch/runner/worker_process.hpp"
+#include "robot/api/input_error.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/scenario/load.hpp"
 #include "tool/cli_checks.hpp"
+#include "tool/command_scenario.hpp"
 #include "tool/commands.hpp"
 #include "tool/isolation_setup.hpp"
 #include "tool/ompl_log_collector.hpp"
 #include "tool/python_plugins.hpp"
+#include "tool/row_sink_hook.hpp"
+#include "tool/run_args.hpp"
 #include "tool/run_summary.hpp"
-#include "sim/scenario/scenario_name.hpp"
 #include "tool/webots_run.hpp"
-#include "batch/runner/batch_runner.hpp"
-#include "batch/results/csv_reader.hpp"
-#include "batch/runner/determinism_check.hpp"
-#include "sim/episode/episode.hpp"
-#include "batch/results/file_io.hpp"
-#include "batch/results/manifest.hpp"
-#include "batch/plugins/plugin_registry.hpp"
-#include "batch/runner/progress.hpp"
-#include "batch/results/result_csv.hpp"
-#include "batch/results/row_journal.hpp"
-#include "tests/support/signal_test_hook.hpp"
-#include "batch/runner/stop_signals.hpp"
-#include "batch/results/trace_writer.hpp"
-#include "batch/runner/worker_pool.hpp"
-#include "batch/runner/worker_process.hpp"
-#include "robot/api/input_error.hpp"
-#include "sim/scenario/load.hpp"
 
 namespace ab::cli {
 namespace {
 
-struct RunArgs {
-  std::string scenario;  // empty = the built-in grocery store
-  int episodes = 0;
-  std::string seed;
-  int jobs = 0;
-  std::string shard;
-  std::string output = "results.csv";
-  std::vector<std::string> sets;
-  std::vector<std::string> plugins;
-  std::string trace_dir;
-  std::string ompl_log;
-  int episode = 0;
-  bool resume = false;
-  bool check_determinism = false;
-  std::string controller;  // a Webots controller to run as the robot's program
-  std::vector<std::string> controller_args;
-  double step_wall_limit_s = 0.0;
-  std::string keep_logs;  // where the controllers' logs and displays go
-  bool isolate = false;
-  bool no_isolate = false;
-  double episode_wall_limit_s = 0.0;
-  std::uint64_t worker_memory_mib = 0;
-  std::string isolated_worker;  // hidden: this process is a worker of an isolated batch
-  // Which options were given (CLI11 fills the values only then).
-  CLI::Option* episodes_opt = nullptr;
-  CLI::Option* seed_opt = nullptr;
-  CLI::Option* jobs_opt = nullptr;
-  CLI::Option* shard_opt = nullptr;
-  CLI::Option* episode_opt = nullptr;
-  CLI::Option* step_wall_limit_opt = nullptr;
-  CLI::Option* wall_limit_opt = nullptr;
-  CLI::Option* worker_memory_opt = nullptr;
-};
 
 std::uint64_t parseSeed(const std::string& text) {
   std::uint64_t value = 0;
@@ -138,23 +105,14 @@ int runCommand(const RunArgs& args, const Context& context) {
   if (*args.step_wall_limit_opt)
     load.overrides.push_back(
         {"program.params.step_wall_limit_s", std::to_string(args.step_wall_limit_s)});
-  for (const std::string& set : args.sets) load.overrides.push_back(parseOverride(set));
   if (*args.seed_opt) load.seed = parseSeed(args.seed);
   if (*args.episodes_opt) load.episodes = args.episodes;
   // The registry: the built-ins and what each plugin adds, from --plugin and the scenario's
   // plugins: list (it outlives the scenarios and the batch).
-  PluginRegistry registry;
-  enablePythonPlugins(registry);
-  for (const std::string& path : args.plugins) registry.load(path);
-  registry.bind(load);
-  const std::string scenario =
-      world ? args.scenario : resolveScenario(args.scenario, scenarioDir());
-  if (!scenario.empty() && !world) {
-    // A missing or unreadable file is bad input (exit 2) whatever the loader makes of it.
-    (void)readTextFile(scenario);
-  }
-  ScenarioSet set =
-      world ? loadScenarioText(world_run.yaml, scenario, load) : loadScenario(scenario, load);
+  CommandScenario loaded = loadCommandScenario({args.scenario, args.sets, args.plugins},
+                                               std::move(load), world ? &world_run.yaml : nullptr);
+  PluginRegistry& registry = *loaded.registry;
+  ScenarioSet& set = loaded.set;
   if (!args.keep_logs.empty()) {
     std::filesystem::create_directories(args.keep_logs);
     for (Scenario& config : set.configs)
@@ -257,7 +215,8 @@ int runCommand(const RunArgs& args, const Context& context) {
     const StopOnSignals stop("Resume with: " + resumeCommand(context.command_line) + "\n",
                              isolated ? stopGraceNote(isolation) : kRunningFinishNote);
     options.stop = &stop.flag();
-    options.row_sink = withSignalTestHook(std::move(options.row_sink), stop.flag());
+    if (test_row_sink_wrapper)
+      options.row_sink = test_row_sink_wrapper(std::move(options.row_sink), stop.flag());
     result = runRows(options);
     stop_signal = stop.signal();
   }
@@ -333,97 +292,7 @@ int runCommand(const RunArgs& args, const Context& context) {
 Command addRunCommand(CLI::App& app, const Context& context) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "Run a scenario's seeded episodes and write a CSV");
-  sub->add_option("scenario", args->scenario,
-                  "Scenario YAML file, or a name 'aislebench list scenarios' prints (default: the "
-                  "built-in grocery store)");
-  args->episodes_opt = sub->add_option("-n,--episodes", args->episodes,
-                                       "Episodes per configuration (overrides the file)")
-                           ->check(atLeast(1));
-  args->seed_opt = sub->add_option("--seed", args->seed,
-                                   "Scenario seed (overrides the file); episode seeds derive "
-                                   "from it")
-                       ->type_name("UINT64");
-  args->jobs_opt =
-      sub->add_option(
-             "-j,--jobs", args->jobs,
-             "Workers (threads, or processes when isolated; default: the number of cores); "
-             "results do "
-             "not depend on it")
-          ->check(atLeast(1));
-  args->shard_opt = sub->add_option("--shard", args->shard,
-                                    "Run only shard K of N (rows whose index % N == K-1); "
-                                    "join shards with 'aislebench merge'")
-                        ->type_name("K/N");
-  sub->add_option("-o,--output", args->output,
-                  "Result CSV; beside it the manifest OUT.csv.json and OUT.csv.timing.json")
-      ->capture_default_str();
-  // One value per --set, so a following positional is never taken for another override.
-  sub->add_option("--set", args->sets,
-                  "Override a scenario key, e.g. --set robot.sway.enabled=false ('aislebench list "
-                  "keys' lists every key)")
-      ->type_name("KEY.PATH=VALUE")
-      ->allow_extra_args(false);
-  sub->add_option("--plugin", args->plugins,
-                  "Load a component plugin (a shared library built against aislebench::robot); "
-                  "repeatable. Its components are then named in the scenario like built-ins")
-      ->type_name("LIB.so");
-  sub->add_option("--trace", args->trace_dir,
-                  "Write TUM trajectories (truth, odometry) and events per episode to DIR")
-      ->type_name("DIR");
-  sub->add_option("--ompl-log", args->ompl_log,
-                  "Write every plan of the batch as OMPL benchmark log runs to FILE (for "
-                  "ompl_benchmark_statistics.py and Planner Arena)")
-      ->type_name("FILE");
-  args->episode_opt = sub->add_option("--episode", args->episode,
-                                      "Run only episode K (0-based, as in the CSV) of every "
-                                      "config; its rows equal the full batch's")
-                          ->check(atLeast(0));
-  sub->add_flag("--check-determinism", args->check_determinism,
-                "Run every episode a second time (other workers, reverse order) and exit 1 "
-                "naming the first episode and column that differ");
-  sub->add_option("--controller", args->controller,
-                  "Run this Webots controller (NAME.py, or an executable built against "
-                  "libController) unchanged as the robot's program: one process per episode, in "
-                  "lockstep with it")
-      ->type_name("FILE");
-  sub->add_option("--controller-args", args->controller_args,
-                  "Arguments handed to the controller (the values up to the next option)")
-      ->type_name("ARG...");
-  args->step_wall_limit_opt =
-      sub->add_option("--step-wall-limit", args->step_wall_limit_s,
-                      "Wall seconds a controller may take between two steps before its episode "
-                      "ends with an error (default 60)")
-          ->check(CLI::PositiveNumber);
-  sub->add_option("--keep-logs", args->keep_logs,
-                  "Keep each episode's controller output (c<config>_e<episode>.log) and display "
-                  "image (.png) in DIR")
-      ->type_name("DIR");
-  sub->add_flag("--isolate", args->isolate,
-                "Run the episodes in worker processes, so a crash, hang or memory overrun in "
-                "user code costs its episode an error row, not the batch (the default whenever "
-                "a plugin, a .py file or a Webots controller is loaded)")
-      ->excludes(sub->add_flag("--no-isolate", args->no_isolate,
-                               "Run the episodes in this process's threads even with user code "
-                               "loaded"));
-  args->wall_limit_opt =
-      sub->add_option("--episode-wall-limit", args->episode_wall_limit_s,
-                      "Isolated runs: kill an episode's worker after this many wall-clock "
-                      "seconds, its row an error (default: 60 + sim.max_time_s, i.e. the "
-                      "mission at real time). Without isolation nothing can stop a running "
-                      "call, and no limit applies")
-          ->type_name("SECONDS")
-          ->check(CLI::PositiveNumber);
-  args->worker_memory_opt =
-      sub->add_option("--worker-memory", args->worker_memory_mib,
-                      "Isolated runs: the memory (heap and private mappings) one worker may "
-                      "allocate, in MiB; past it the episode is an error row (default: 80 % of "
-                      "physical memory shared among the workers, at least 512)")
-          ->type_name("MIB")
-          ->check(CLI::PositiveNumber);
-  sub->add_option("--isolated-worker", args->isolated_worker)->group("");
-  sub->add_flag("--resume", args->resume,
-                "Continue an interrupted run of the same command from OUT.csv.journal: only "
-                "the missing rows run, and the CSV equals an uninterrupted run's");
+  addRunOptions(*sub, *args);
   return {sub, [args, &context] { return runCommand(*args, context); }};
 }
 

@@ -4,9 +4,9 @@
 #include <iostream>
 #include <memory>
 
-#include "tool/commands.hpp"
 #include "analysis/compare/run_summary.hpp"
 #include "robot/api/input_error.hpp"
+#include "tool/commands.hpp"
 
 namespace ab::cli {
 

@@ -1,8 +1,6 @@
-# Webots' controller API and the channel it speaks: controller/ is the library a Webots
+# webots/: everything Webots. controller/ (with include/ and python/) is the library a Webots
 # controller links or imports (C libController, the C++ classes, the Python `controller`
-# package), host/ is the episode's side that runs a controller process and serves its channel.
-foreach(part controller host)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+# package); channel/ is the region both sides share; host/ is the episode's side that runs a
+# controller process and serves its channel (robot side: the "webots" robot program);
+# importer/ reads a Webots world file into a scenario.
+ab_subdirectories(controller host importer)

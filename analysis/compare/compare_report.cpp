@@ -4,9 +4,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "batch/results/result_csv.hpp"
 #include "analysis/compare/rliable_report.hpp"
 #include "analysis/compare/text_table.hpp"
+#include "batch/results/result_csv.hpp"
 #include "robot/api/input_error.hpp"
 
 namespace ab {

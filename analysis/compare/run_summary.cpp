@@ -6,9 +6,9 @@
 #include <limits>
 #include <utility>
 
-#include "batch/results/result_csv.hpp"
 #include "analysis/compare/check.hpp"
 #include "analysis/compare/text_table.hpp"
+#include "batch/results/result_csv.hpp"
 #include "robot/api/input_error.hpp"
 
 namespace ab {

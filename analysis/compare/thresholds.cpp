@@ -7,8 +7,8 @@
 #include <cmath>
 #include <optional>
 
-#include "batch/results/file_io.hpp"
 #include "analysis/compare/run_table.hpp"
+#include "batch/results/file_io.hpp"
 #include "robot/api/input_error.hpp"
 #include "sim/score/metrics.hpp"
 

@@ -4,8 +4,8 @@
 #include <regex>
 #include <system_error>
 
-#include "batch/results/file_io.hpp"
 #include "analysis/report/report_page.hpp"
+#include "batch/results/file_io.hpp"
 
 namespace ab {
 

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <tuple>
 
+#include "batch/plugins/plugins.hpp"
 #include "batch/results/file_io.hpp"
 #include "batch/results/manifest.hpp"
-#include "batch/plugins/plugins.hpp"
 #include "robot/api/input_error.hpp"
 #include "sim/scenario/load.hpp"
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "batch/plugins/plugin_registry.hpp"
 #include "analysis/compare/run_table.hpp"
+#include "batch/plugins/plugin_registry.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

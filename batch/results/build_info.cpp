@@ -31,7 +31,7 @@
 #define AB_SCENARIO_DIR "scenarios"
 #endif
 
-namespace ab::cli {
+namespace ab {
 namespace {
 
 std::string dotted(int a, int b, int c) {
@@ -120,4 +120,4 @@ std::string scenarioDir() {
   return AB_SCENARIO_DIR;
 }
 
-}  // namespace ab::cli
+}  // namespace ab

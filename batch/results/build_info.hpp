@@ -6,7 +6,7 @@
 
 #include "batch/results/manifest.hpp"
 
-namespace ab::cli {
+namespace ab {
 
 BuildInfo buildInfo();
 
@@ -14,4 +14,4 @@ BuildInfo buildInfo();
 // Python module, else the source tree's scenarios/ as configured (AB_SCENARIO_DIR).
 std::string scenarioDir();
 
-}  // namespace ab::cli
+}  // namespace ab

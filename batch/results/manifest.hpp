@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "sim/episode/episode_row.hpp"
 #include "batch/plugins/plugins.hpp"
 #include "batch/results/row_plan.hpp"
+#include "sim/episode/episode_row.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

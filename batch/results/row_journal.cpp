@@ -14,9 +14,9 @@
 #include <stdexcept>
 
 #include "batch/results/file_io.hpp"
+#include "robot/api/input_error.hpp"
 #include "sim/scenario/digest.hpp"
 #include "sim/scenario/fields.hpp"
-#include "robot/api/input_error.hpp"
 #include "sim/scenario/walk.hpp"
 #include "sim/score/metrics.hpp"
 

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/episode/episode_row.hpp"
 #include "batch/results/row_plan.hpp"
+#include "sim/episode/episode_row.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/episode/episode.hpp"
 #include "robot/geom/pose2.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace ab {
 

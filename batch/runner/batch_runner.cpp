@@ -20,8 +20,8 @@
 #include <optional>
 #include <string>
 
-#include "robot/rng/rng.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/rng/rng.hpp"
 #include "sim/score/metrics.hpp"
 
 #if defined(__SANITIZE_THREAD__)

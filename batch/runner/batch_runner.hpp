@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "batch/results/row_plan.hpp"
 #include "sim/episode/episode.hpp"
 #include "sim/episode/episode_row.hpp"
-#include "batch/results/row_plan.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

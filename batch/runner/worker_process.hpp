@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "batch/runner/batch_runner.hpp"
 #include "batch/plugins/breadcrumbs.hpp"
+#include "batch/runner/batch_runner.hpp"
 
 namespace ab {
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <string_view>
 
-#include "sim/episode/episode_row.hpp"
 #include "batch/results/row_plan.hpp"
+#include "sim/episode/episode_row.hpp"
 
 namespace ab {
 

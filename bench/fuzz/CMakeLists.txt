@@ -22,7 +22,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DINPUT=${root}/scenarios/grocery.yaml -DOUTPUT=${grocery_cpp}
           -P ${root}/sim/scenario/embed_text.cmake
   DEPENDS ${root}/scenarios/grocery.yaml ${root}/sim/scenario/embed_text.cmake VERBATIM)
-file(GLOB scenario_sources ${root}/sim/scenario/*.cpp)
+file(GLOB scenario_sources ${root}/sim/scenario/*.cpp ${root}/webots/importer/*.cpp)
 add_library(fuzz_scenario_lib STATIC ${scenario_sources} ${grocery_cpp}
             ${root}/batch/results/csv_reader.cpp ${root}/batch/results/file_io.cpp)
 target_include_directories(fuzz_scenario_lib PUBLIC ${root})

@@ -10,11 +10,11 @@
 #include <memory>
 #include <string>
 
+#include "batch/results/result_csv.hpp"
+#include "batch/runner/batch_runner.hpp"
+#include "robot/api/components.hpp"
 #include "robot/arm/arm_model.hpp"
 #include "robot/arm/grasp_machine.hpp"
-#include "batch/runner/batch_runner.hpp"
-#include "batch/results/result_csv.hpp"
-#include "robot/api/components.hpp"
 #include "sim/scenario/load.hpp"
 #include "robot/stack/robot_stack.hpp"  // armHoldCommand: the arm's basket preset while driving
 #include "robot/stack/stack_settings.hpp"

@@ -8,21 +8,21 @@
 #include <memory>
 #include <optional>
 
+#include "batch/plugins/plugin_registry.hpp"
 #include "batch/results/build_info.hpp"
-#include "sim/scenario/scenario_name.hpp"
-#include "batch/runner/batch_runner.hpp"
 #include "batch/results/file_io.hpp"
 #include "batch/results/manifest.hpp"
-#include "batch/plugins/plugin_registry.hpp"
 #include "batch/results/result_csv.hpp"
 #include "batch/results/row_journal.hpp"
-#include "robot/api/input_error.hpp"
-#include "sim/scenario/load.hpp"
-#include "sim/score/metrics.hpp"
+#include "batch/runner/batch_runner.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/loaded_set.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_plugin_file.hpp"
+#include "robot/api/input_error.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/scenario/scenario_name.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace py = pybind11;
 
@@ -71,7 +71,7 @@ LoadedSet loadSet(const Registry& registry, const std::string& path,
   load.seed = seed;
   load.episodes = episodes;
   registry.plugins->bind(load);
-  const std::string file = cli::resolveScenario(path, cli::scenarioDir());
+  const std::string file = resolveScenario(path, scenarioDir());
   if (!file.empty()) (void)readTextFile(file);
   return LoadedSet{registry.plugins, loadScenario(file, load)};
 }
@@ -119,7 +119,7 @@ void writeOutputs(const LoadedSet& s, const std::string& out, const std::vector<
   const std::vector<EpisodeRow> rows = fromTuples(tuples);
   writeFileAtomically(out, resultCsv(s.set, rows));
   RunManifest manifest;
-  manifest.build = cli::buildInfo();
+  manifest.build = buildInfo();
   manifest.command_line = command_line;
   manifest.rows = rows.size();
   manifest.batch_key = batchKey(s.set, manifest.selection, buildId(manifest.build));
@@ -219,7 +219,7 @@ void bindBatch(py::module_& m) {
   m.def("metrics", &metricList, "(name, unit, decimals, definition) of every metric column");
   m.def("default_jobs", &defaultJobs);
   m.def("build_info", [] {
-    const BuildInfo b = cli::buildInfo();
+    const BuildInfo b = buildInfo();
     return py::make_tuple(b.tool_version, b.git_commit, b.compiler);
   });
 }

@@ -1,6 +1,6 @@
 // The `_aislebench` module: every binding in one place, in dependency order.
-#include "sim/camera/llvmpipe_settings.hpp"
 #include "python/src/bindings.hpp"
+#include "sim/camera/llvmpipe_settings.hpp"
 
 namespace ab::python {
 

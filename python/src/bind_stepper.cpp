@@ -6,10 +6,10 @@
 
 #include <memory>
 
-#include "sim/episode/episode_stepper.hpp"
-#include "sim/scenario/scenario.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/loaded_set.hpp"
+#include "sim/episode/episode_stepper.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace py = pybind11;
 

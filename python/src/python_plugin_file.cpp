@@ -3,9 +3,9 @@
 
 #include <pybind11/stl.h>
 
-#include "robot/api/input_error.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_failure.hpp"
+#include "robot/api/input_error.hpp"
 
 namespace py = pybind11;
 

@@ -12,11 +12,11 @@
 #include <string>
 #include <utility>
 
+#include "python/src/python_failure.hpp"
 #include "robot/api/block_detector.hpp"
 #include "robot/api/controller.hpp"
 #include "robot/api/planner.hpp"
 #include "robot/api/robot_program.hpp"
-#include "python/src/python_failure.hpp"
 
 namespace ab::python {
 

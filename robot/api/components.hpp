@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "robot/api/component_params.hpp"
 #include "robot/api/block_detector.hpp"
+#include "robot/api/component_params.hpp"
 #include "robot/api/controller.hpp"
 #include "robot/api/localizer.hpp"
 #include "robot/api/mission.hpp"

@@ -7,11 +7,11 @@
 
 #include <cstdint>
 
+#include "robot/api/component_params.hpp"
+#include "robot/api/readings.hpp"
+#include "robot/api/robot_knowledge.hpp"
 #include "robot/geom/cell_map.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/api/readings.hpp"
-#include "robot/api/component_params.hpp"
-#include "robot/api/robot_knowledge.hpp"
 
 namespace ab {
 

@@ -10,13 +10,13 @@
 #include <utility>
 #include <vector>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/commands.hpp"
-#include "robot/api/sensor_port.hpp"
-#include "robot/rng/random_streams.hpp"
 #include "robot/api/component_params.hpp"
 #include "robot/api/robot_knowledge.hpp"
 #include "robot/api/robot_report.hpp"
+#include "robot/api/sensor_port.hpp"
+#include "robot/geom/pose2.hpp"
+#include "robot/rng/random_streams.hpp"
 
 namespace ab {
 

@@ -2,4 +2,4 @@
 # motion, 3D collision tests against the store plan and the grasp state machine (GraspMachine).
 # The simulated arm and gripper (ArmSim) are the simulator's: sim/world.
 file(GLOB arm_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ab_module(arm SOURCES ${arm_sources} DEPS ab_robot ab_geom ab_io ab_rng Eigen3::Eigen)
+ab_module(arm SOURCES ${arm_sources} DEPS ab_robot ab_geom ab_rng Eigen3::Eigen)

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "robot/api/store_plan.hpp"
 #include "robot/arm/arm_kinematics.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/api/store_plan.hpp"
 
 namespace ab {
 

@@ -5,8 +5,8 @@
 
 #include <Eigen/Geometry>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/camera_params.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

@@ -1,4 +1,2 @@
-# robot/geom: header-only planar geometry.
-add_library(ab_geom INTERFACE)
-target_include_directories(ab_geom INTERFACE ${ab_include_dirs})
-target_link_libraries(ab_geom INTERFACE Eigen3::Eigen)
+# robot/geom: header-only planar geometry (poses, grids), shared by the robot API and the simulator.
+ab_header_module(geom DEPS Eigen3::Eigen)

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "robot/api/store_plan.hpp"
 #include "robot/geom/grid_map.hpp"
 #include "robot/mapping/cell_map.hpp"
-#include "robot/api/store_plan.hpp"
 
 namespace ab {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "robot/geom/grid_map.hpp"
 #include "robot/api/store_plan.hpp"
+#include "robot/geom/grid_map.hpp"
 
 namespace ab {
 

@@ -6,9 +6,9 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 
+#include "robot/api/input_error.hpp"
 #include "robot/planning/ompl_setup.hpp"
 #include "robot/planning/seeded_ompl.hpp"
-#include "robot/api/input_error.hpp"
 
 namespace ab {
 namespace ob = ompl::base;

@@ -2,11 +2,11 @@
 // plan.hpp).
 #include "robot/planning/plan.hpp"
 
+#include "robot/api/input_error.hpp"
 #include "robot/planning/builtin_planners.hpp"
 #include "robot/planning/planner_registry.hpp"
 #include "robot/planning/seeded_ompl.hpp"
 #include "robot/planning/smoothing.hpp"
-#include "robot/api/input_error.hpp"
 
 namespace ab {
 

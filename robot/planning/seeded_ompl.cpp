@@ -14,8 +14,8 @@
 
 #include <string>
 
-#include "robot/planning/seeded_nearest.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/planning/seeded_nearest.hpp"
 
 namespace ab {
 namespace og = ompl::geometric;

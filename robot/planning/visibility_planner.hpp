@@ -3,8 +3,8 @@
 // search counts as one iteration, and it makes no sampled collision checks.
 #pragma once
 
-#include "robot/planning/visibility_graph.hpp"
 #include "robot/api/planner.hpp"
+#include "robot/planning/visibility_graph.hpp"
 
 namespace ab {
 

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "robot/arm/grasp_machine.hpp"
 #include "robot/api/commands.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/api/robot_knowledge.hpp"
+#include "robot/arm/grasp_machine.hpp"
 #include "robot/mapping/explorer.hpp"
 #include "robot/mapping/occupancy_grid.hpp"
-#include "robot/api/robot_knowledge.hpp"
 #include "robot/stack/base_planner.hpp"
 #include "robot/stack/block_perception.hpp"
 #include "robot/stack/block_targets.hpp"

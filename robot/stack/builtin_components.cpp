@@ -1,8 +1,8 @@
 // The built-in components, registered through the same tables a plugin uses; see
 // robot/api/components.hpp.
+#include "robot/api/components.hpp"
 #include "robot/perception/blob_detector.hpp"
 #include "robot/planning/builtin_planners.hpp"
-#include "robot/api/components.hpp"
 #include "robot/stack/bearing_controller.hpp"
 #include "robot/stack/builtin_missions.hpp"
 #include "robot/stack/builtin_program.hpp"

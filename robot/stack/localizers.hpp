@@ -5,8 +5,8 @@
 
 #include <optional>
 
-#include "robot/mapping/particle_filter.hpp"
 #include "robot/api/localizer.hpp"
+#include "robot/mapping/particle_filter.hpp"
 
 namespace ab {
 

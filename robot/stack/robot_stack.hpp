@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "robot/arm/grasp_machine.hpp"
 #include "robot/api/commands.hpp"
-#include "robot/api/sensor_port.hpp"
-#include "robot/rng/random_streams.hpp"
 #include "robot/api/robot_knowledge.hpp"
 #include "robot/api/robot_report.hpp"
+#include "robot/api/sensor_port.hpp"
+#include "robot/arm/grasp_machine.hpp"
+#include "robot/rng/random_streams.hpp"
 #include "robot/stack/autonomous_mission.hpp"
 #include "robot/stack/block_perception.hpp"
 #include "robot/stack/odometry.hpp"

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

@@ -11,10 +11,10 @@
 #include <Eigen/Core>
 #include <functional>
 
-#include "robot/geom/pose2.hpp"
-#include "robot/api/sensor_port.hpp"
-#include "robot/perception/block_map.hpp"
 #include "robot/api/robot_knowledge.hpp"
+#include "robot/api/sensor_port.hpp"
+#include "robot/geom/pose2.hpp"
+#include "robot/perception/block_map.hpp"
 
 namespace ab {
 

@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "robot/api/camera_params.hpp"
+#include "robot/api/store_plan.hpp"
 #include "robot/geom/grid_map.hpp"
 #include "robot/geom/pose2.hpp"
 #include "robot/mapping/cell_map.hpp"
-#include "robot/api/camera_params.hpp"
-#include "robot/api/store_plan.hpp"
 
 namespace ab {
 

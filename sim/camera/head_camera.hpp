@@ -5,11 +5,11 @@
 
 #include <vector>
 
-#include "sim/camera/camera_renderer.hpp"
+#include "robot/api/camera_image.hpp"
 #include "robot/camera/head_kinematics.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/api/camera_image.hpp"
 #include "robot/rng/rng.hpp"
+#include "sim/camera/camera_renderer.hpp"
 #include "sim/scenario/robot_params.hpp"
 #include "sim/score/detection_score.hpp"
 

@@ -13,15 +13,15 @@
 #include <stdexcept>
 
 #include "robot/arm/arm_model.hpp"
-#include "sim/grading/episode_scoring.hpp"
+#include "robot/stack/robot_stack.hpp"
 #include "sim/episode/episode_world.hpp"
+#include "sim/episode/program_port.hpp"
+#include "sim/episode/robot_knowledge_builder.hpp"
+#include "sim/grading/episode_scoring.hpp"
 #include "sim/grading/mission_scoring.hpp"
 #include "sim/grading/plan_grading.hpp"
-#include "sim/episode/program_port.hpp"
 #include "sim/grading/reach_analysis.hpp"
-#include "sim/episode/robot_knowledge_builder.hpp"
 #include "sim/score/metrics.hpp"
-#include "robot/stack/robot_stack.hpp"
 
 namespace ab {
 namespace {

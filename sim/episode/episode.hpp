@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "sim/episode/episode_row.hpp"
-#include "sim/grading/plan_grading.hpp"
-#include "sim/episode/replay_frames.hpp"
-#include "sim/episode/worker_resources.hpp"
 #include "robot/geom/pose2.hpp"
 #include "robot/mapping/cell_map.hpp"
+#include "sim/episode/episode_row.hpp"
+#include "sim/episode/replay_frames.hpp"
+#include "sim/episode/worker_resources.hpp"
+#include "sim/grading/plan_grading.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

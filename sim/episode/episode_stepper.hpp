@@ -14,11 +14,11 @@
 #include <thread>
 #include <vector>
 
-#include "sim/episode/episode_row.hpp"
 #include "robot/api/commands.hpp"
-#include "robot/api/readings.hpp"
 #include "robot/api/components.hpp"
 #include "robot/api/controller.hpp"
+#include "robot/api/readings.hpp"
+#include "sim/episode/episode_row.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
-#include "robot/arm/arm_model.hpp"
-#include "sim/camera/head_camera.hpp"
 #include "robot/api/commands.hpp"
 #include "robot/api/sensor_port.hpp"
+#include "robot/arm/arm_model.hpp"
 #include "robot/rng/rng.hpp"
+#include "sim/camera/head_camera.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/world/arm_sim.hpp"
 #include "sim/world/sim_world.hpp"

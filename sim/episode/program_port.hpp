@@ -3,8 +3,8 @@
 // dynamic_cast of it finds no EpisodeWorld, and no ground truth is reachable through its type).
 #pragma once
 
-#include "sim/episode/episode_world.hpp"
 #include "robot/api/sensor_port.hpp"
+#include "sim/episode/episode_world.hpp"
 
 namespace ab {
 

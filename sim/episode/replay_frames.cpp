@@ -3,8 +3,8 @@
 
 #include <limits>
 
-#include "sim/episode/episode_world.hpp"
 #include "robot/api/robot_program.hpp"
+#include "sim/episode/episode_world.hpp"
 
 namespace ab {
 

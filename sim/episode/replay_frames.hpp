@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/camera_image.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/geom/pose2.hpp"
 #include "robot/mapping/cell_map.hpp"
 
 namespace ab {

@@ -9,8 +9,8 @@
 #include <string>
 #include <utility>
 
-#include "sim/grading/reach_cache.hpp"
 #include "sim/camera/camera_renderer.hpp"
+#include "sim/grading/reach_cache.hpp"
 
 namespace ab {
 

@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "robot/api/robot_report.hpp"
 #include "robot/geom/cell_map.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/api/robot_report.hpp"
 #include "sim/score/detection_score.hpp"
 #include "sim/score/path_quality.hpp"
 #include "sim/world/arm_sim.hpp"

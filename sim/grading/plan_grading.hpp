@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/grading/ompl_benchmark_log.hpp"
-#include "robot/planning/plan.hpp"
 #include "robot/api/robot_knowledge.hpp"
 #include "robot/api/robot_report.hpp"
+#include "robot/planning/plan.hpp"
+#include "sim/grading/ompl_benchmark_log.hpp"
 #include "sim/score/path_quality.hpp"
 #include "robot/stack/stack_settings.hpp"
 

@@ -17,8 +17,6 @@ file(GLOB field_tables CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields_*.cp
 ab_module(scenario
   SOURCES yaml_reader.cpp ${field_tables}
           value_aliases.cpp walk.cpp validate.cpp shelf_slots.cpp episode_setup.cpp digest.cpp load.cpp
-          key_reference.cpp key_meanings.cpp
-          webots_parser.cpp webots_extent.cpp webots_fields.cpp webots_objects.cpp webots_classify.cpp
-          webots_import.cpp webots_yaml.cpp webots_robot_devices.cpp
+          key_reference.cpp key_meanings.cpp scenario_name.cpp
           ${grocery_cpp}
   DEPS ab_robot ab_stack ab_rng ab_geom yaml-cpp)

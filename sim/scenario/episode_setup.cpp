@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "sim/scenario/fields.hpp"
 #include "robot/api/input_error.hpp"
+#include "sim/scenario/fields.hpp"
 #include "sim/scenario/shelf_slots.hpp"
 #include "sim/scenario/validate.hpp"
 

@@ -2,8 +2,8 @@
 // to the nominal values the robot's software believes (robot/api/robot_knowledge.hpp).
 #pragma once
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/camera_params.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

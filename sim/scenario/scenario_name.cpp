@@ -8,7 +8,7 @@
 #include "sim/scenario/value_aliases.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 
-namespace ab::cli {
+namespace ab {
 
 namespace fs = std::filesystem;
 
@@ -52,4 +52,4 @@ std::string resolveScenario(const std::string& argument, const std::string& ship
                        "; shipped: " + list + " ('aislebench list scenarios' shows them)");
 }
 
-}  // namespace ab::cli
+}  // namespace ab

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace ab::cli {
+namespace ab {
 
 // The shipped scenarios' names in `shipped_dir` (the stems of its .yaml files), sorted.
 std::vector<std::string> shippedScenarioNames(const std::string& shipped_dir);
@@ -17,4 +17,4 @@ std::vector<std::string> shippedScenarioNames(const std::string& shipped_dir);
 // `shipped_dir` is where the shipped scenarios live (the tool passes scenarioDir()).
 std::string resolveScenario(const std::string& argument, const std::string& shipped_dir);
 
-}  // namespace ab::cli
+}  // namespace ab

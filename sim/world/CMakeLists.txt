@@ -2,7 +2,7 @@
 # static ray caster and the simulated arm and gripper against the true blocks (ArmSim).
 ab_module(sim
   SOURCES sim_world.cpp arm_sim.cpp drive_ode.cpp traction.cpp load_transfer.cpp static_geometry.cpp ray_caster.cpp lidar_model.cpp
-  DEPS ab_scenario ab_arm ab_io ab_rng box2d::box2d Eigen3::Eigen SUNDIALS::cvode_shared
+  DEPS ab_scenario ab_arm ab_rng box2d::box2d Eigen3::Eigen SUNDIALS::cvode_shared
        SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 # GCC 12.2's SLP vectorizer drops the rounding of (double)(float)x when it pairs x/y lanes (seen
 # in the lidar's float ray end points: -O2 and -O0 differed by float ulps; minimal repro in the

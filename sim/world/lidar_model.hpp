@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/geom/pose2.hpp"
 #include "robot/rng/rng.hpp"
 #include "sim/scenario/robot_params.hpp"
 #include "sim/world/ray_caster.hpp"

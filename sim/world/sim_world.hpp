@@ -6,9 +6,9 @@
 
 #include <memory>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/commands.hpp"
 #include "robot/api/sensor_port.hpp"
+#include "robot/geom/pose2.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace ab {

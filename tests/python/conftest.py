@@ -1,6 +1,6 @@
 """pytest setup for the aislebench Python module: the module comes from the build tree
 (PYTHONPATH=<build>/python, as scripts/test sets it); the tool beside it runs the CLI side of
-the tests (AISLEBENCH_TOOL, default <build>/bench/aislebench)."""
+the tests (AISLEBENCH_TOOL, default <build>/tool/aislebench)."""
 import os
 import pathlib
 

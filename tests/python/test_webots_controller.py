@@ -1,7 +1,7 @@
 """The Python package `controller` (Webots' R2023 API over libController) against the test-only
 fake episode (tests/webots/webots_fake_episode.*, run through the abwb_fake_episode tool): the step's
 end, failures, motor commands, sensors, lidar, camera, display, custom data, Robot() twice.
-The build tree comes from AISLEBENCH_TOOL (<build>/bench/aislebench) or the aislebench module."""
+The build tree comes from AISLEBENCH_TOOL (<build>/tool/aislebench) or the aislebench module."""
 import json
 import math
 import os

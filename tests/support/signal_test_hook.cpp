@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "robot/api/input_error.hpp"
+#include "tool/row_sink_hook.hpp"
 
 namespace ab {
 namespace {
@@ -86,3 +87,8 @@ RowSink withSignalTestHook(RowSink sink, const std::atomic<bool>& stop) {
 }
 
 }  // namespace ab
+
+// The test build of the tool (aislebench_test_hooks) wraps run's row sink with the hook.
+namespace {
+const bool kInstalled = (ab::cli::test_row_sink_wrapper = &ab::withSignalTestHook, true);
+}  // namespace

@@ -1,4 +1,5 @@
-// A hook for the end-to-end signal tests: when AISLEBENCH_TEST_SIGNAL is set, `run` sends
+// A hook for the end-to-end signal tests, built into the tool's test build only
+// (aislebench_test_hooks): when AISLEBENCH_TEST_SIGNAL is set, `run` sends
 // signals to its own process at a point defined by work (right after its N-th journalled row)
 // rather than by time, so a test gets the same verdict on a fast, slow or loaded machine.
 //   AISLEBENCH_TEST_SIGNAL=N:SIG[:SIG]   SIG is INT, TERM or KILL

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "webots/channel/abwb_channel.h"
 #include "webots/camera_recognition_object.h"
+#include "webots/channel/abwb_channel.h"
 #include "webots/lidar.h"
 
 namespace abwb {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "webots/controller/client.hpp"
 #include "webots/compass.h"
+#include "webots/controller/client.hpp"
 #include "webots/gps.h"
 #include "webots/keyboard.h"
 

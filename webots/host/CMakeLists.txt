@@ -7,3 +7,4 @@ target_link_libraries(ab_webots_host PUBLIC ab_robot ab_arm OpenCV::core OpenCV:
                       OpenCV::imgcodecs)
 target_compile_definitions(ab_webots_host PRIVATE
   AB_WEBOTS_BUILD_DIR="${PROJECT_BINARY_DIR}/webots" AB_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+set_property(GLOBAL APPEND PROPERTY AB_MODULES ab_webots_host)

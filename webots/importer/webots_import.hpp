@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "robot/geom/pose2.hpp"
-#include "webots/importer/webots_robot_devices.hpp"
 #include "sim/scenario/world.hpp"
+#include "webots/importer/webots_robot_devices.hpp"
 
 namespace ab {
 
