@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "tool/commands.hpp"
-#include "robot/arm/arm_ik.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/arm/arm_ik.hpp"
 #include "robot/stack/arm_params.hpp"
+#include "tool/commands.hpp"
 
 namespace ab::cli {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <memory>
 
-#include "robot/stack/stack_settings.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/python_components.hpp"
 #include "python/src/python_hold.hpp"
 #include "python/src/python_trampolines.hpp"
+#include "robot/stack/stack_settings.hpp"
 
 namespace py = pybind11;
 

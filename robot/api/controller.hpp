@@ -3,11 +3,11 @@
 // commands, once per control step. Registered by name in Components::controllers.
 #pragma once
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/commands.hpp"
-#include "robot/api/readings.hpp"
 #include "robot/api/component_params.hpp"
+#include "robot/api/readings.hpp"
 #include "robot/api/robot_knowledge.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

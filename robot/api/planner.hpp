@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/geom/grid_map.hpp"
 #include "robot/api/component_params.hpp"
+#include "robot/geom/grid_map.hpp"
 
 namespace ab {
 

@@ -7,10 +7,10 @@
 // (robot/stack/stack_settings.hpp), handed to them through their parameters.
 #pragma once
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/camera_params.hpp"
 #include "robot/api/mission_params.hpp"
 #include "robot/api/store_plan.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "robot/arm/arm_collision.hpp"
-#include "robot/arm/arm_ik.hpp"
 #include "robot/api/arm_io.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/arm/arm_collision.hpp"
+#include "robot/arm/arm_ik.hpp"
 #include "robot/stack/arm_params.hpp"
 
 namespace ab {

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "robot/api/readings.hpp"
 #include "robot/geom/grid_map.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/api/readings.hpp"
 #include "robot/mapping/cell_map.hpp"
 #include "robot/stack/mapping_params.hpp"
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/geom/pose2.hpp"
 #include "robot/mapping/likelihood_field.hpp"
 #include "robot/rng/rng.hpp"
 #include "robot/stack/mapping_params.hpp"

@@ -8,10 +8,10 @@
 #include <optional>
 #include <vector>
 
+#include "robot/api/store_plan.hpp"
 #include "robot/camera/camera_model.hpp"
 #include "robot/camera/head_kinematics.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/api/store_plan.hpp"
 #include "robot/stack/perception_params.hpp"
 
 namespace ab {

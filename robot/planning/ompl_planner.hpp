@@ -3,8 +3,8 @@
 // motion checkers count their checks against the budget.
 #pragma once
 
-#include "robot/planning/planner_registry.hpp"
 #include "robot/api/planner.hpp"
+#include "robot/planning/planner_registry.hpp"
 #include "robot/stack/planner_params.hpp"
 
 namespace ab {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/planning/visibility_graph.hpp"
 #include "robot/api/planner.hpp"
+#include "robot/planning/visibility_graph.hpp"
 #include "robot/stack/planner_params.hpp"
 
 namespace ab {

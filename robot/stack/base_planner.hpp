@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "robot/api/components.hpp"
+#include "robot/api/robot_knowledge.hpp"
+#include "robot/api/robot_report.hpp"
 #include "robot/geom/grid_map.hpp"
 #include "robot/planning/plan.hpp"
 #include "robot/planning/visibility_graph.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/api/components.hpp"
-#include "robot/api/robot_knowledge.hpp"
-#include "robot/api/robot_report.hpp"
 #include "robot/stack/stack_settings.hpp"
 
 namespace ab {

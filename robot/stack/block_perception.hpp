@@ -6,13 +6,13 @@
 #include <memory>
 #include <vector>
 
-#include "robot/camera/head_kinematics.hpp"
 #include "robot/api/camera_image.hpp"
+#include "robot/api/components.hpp"
+#include "robot/api/robot_knowledge.hpp"
+#include "robot/camera/head_kinematics.hpp"
 #include "robot/perception/blob_detector.hpp"
 #include "robot/perception/block_localizer.hpp"
 #include "robot/perception/block_map.hpp"
-#include "robot/api/components.hpp"
-#include "robot/api/robot_knowledge.hpp"
 #include "robot/stack/stack_settings.hpp"
 
 namespace ab {

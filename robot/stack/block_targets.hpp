@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "robot/perception/block_map.hpp"
 #include "robot/api/mission_params.hpp"
+#include "robot/perception/block_map.hpp"
 
 namespace ab {
 

@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "robot/arm/arm_model.hpp"
 #include "robot/api/robot_program.hpp"
+#include "robot/arm/arm_model.hpp"
 #include "robot/stack/robot_stack.hpp"
 
 namespace ab {

@@ -3,10 +3,10 @@
 // compass.
 #pragma once
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/commands.hpp"
 #include "robot/api/readings.hpp"
 #include "robot/api/robot_knowledge.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

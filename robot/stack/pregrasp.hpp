@@ -8,9 +8,9 @@
 #include <functional>
 #include <optional>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/mission_params.hpp"
 #include "robot/api/store_plan.hpp"
+#include "robot/geom/pose2.hpp"
 
 namespace ab {
 

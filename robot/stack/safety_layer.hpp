@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/geom/pose2.hpp"
 #include "robot/api/commands.hpp"
 #include "robot/api/readings.hpp"
+#include "robot/geom/pose2.hpp"
 #include "robot/stack/control_params.hpp"
 #include "robot/stack/safety_sweep.hpp"
 

@@ -9,10 +9,10 @@
 #include <optional>
 #include <string>
 
-#include "robot/api/readings.hpp"
-#include "robot/mapping/occupancy_grid.hpp"
 #include "robot/api/components.hpp"
+#include "robot/api/readings.hpp"
 #include "robot/api/robot_knowledge.hpp"
+#include "robot/mapping/occupancy_grid.hpp"
 #include "robot/stack/stack_settings.hpp"
 
 namespace ab {

@@ -8,8 +8,8 @@
 
 #include "robot/api/component_params.hpp"
 #include "robot/api/robot_knowledge.hpp"
-#include "sim/scenario/scenario.hpp"
 #include "robot/stack/stack_settings.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ab {
 

@@ -11,9 +11,9 @@
 #include "robot/api/robot_knowledge.hpp"
 #include "robot/api/robot_report.hpp"
 #include "robot/planning/plan.hpp"
+#include "robot/stack/stack_settings.hpp"
 #include "sim/grading/ompl_benchmark_log.hpp"
 #include "sim/score/path_quality.hpp"
-#include "robot/stack/stack_settings.hpp"
 
 namespace ab {
 

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "robot/rng/rng.hpp"
 #include "robot/api/components.hpp"
+#include "robot/rng/rng.hpp"
 #include "sim/scenario/arm_physics_params.hpp"
 #include "sim/scenario/robot_params.hpp"
 #include "sim/scenario/world.hpp"

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "robot/api/arm_io.hpp"
 #include "robot/arm/arm_collision.hpp"
 #include "robot/arm/arm_trajectory.hpp"
-#include "robot/api/arm_io.hpp"
+#include "robot/stack/arm_params.hpp"
 #include "sim/scenario/arm_physics_params.hpp"
 #include "sim/scenario/world.hpp"
-#include "robot/stack/arm_params.hpp"
 
 namespace ab {
 
