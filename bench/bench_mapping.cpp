@@ -140,7 +140,7 @@ std::vector<RoutePoint> seedRouteWorld(const Scenario& s) {
 
 void BM_MapUpdate(benchmark::State& state) {
   Scenario s = store();
-  s.mapping.rule = state.range(0) == 0 ? MapRule::HitCount : MapRule::LogOdds;
+  s.mapping.rule = state.range(0) == 0 ? "hit_count" : "logodds";
   const LidarScan scan = firstScan(s);
   OccupancyGrid map(floorGeometry(s.world, s.mapping.resolution_m), s.mapping);
   for (auto _ : state) map.integrate(scan, s.robot.start);
@@ -153,7 +153,7 @@ BENCHMARK(BM_MapUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // predictor, as in an episode.
 void BM_MapUpdateRoute(benchmark::State& state) {
   Scenario s = store();
-  s.mapping.rule = state.range(0) == 0 ? MapRule::HitCount : MapRule::LogOdds;
+  s.mapping.rule = state.range(0) == 0 ? "hit_count" : "logodds";
   Drive d(s, 1, false);
   d.record();
   d.follow(seedRouteWorld(s), 30.0);
@@ -204,10 +204,10 @@ BENCHMARK(BM_FrontierExtraction)->Unit(benchmark::kMillisecond);
 void BM_ExplorationGoal(benchmark::State& state) {
   const CellMap map = partialStoreMap();
   ExplorationParams p = store().exploration;
-  p.strategy =
-      state.range(0) == 0 ? ExplorationKind::NearestFrontier : ExplorationKind::InformationGain;
+  const FrontierGoal rule =
+      state.range(0) == 0 ? FrontierGoal::Nearest : FrontierGoal::InformationGain;
   for (auto _ : state) {
-    Explorer e(p, 1);
+    Explorer e(p, rule, 1);
     benchmark::DoNotOptimize(e.next(map, store().robot.start).path_m);
   }
   state.SetLabel(state.range(0) == 0 ? "nearest (inflate + Dijkstra + frontiers)"
@@ -250,7 +250,7 @@ void report(benchmark::State& state, const Drive& d) {
 // The reference route with encoder odometry at default noise; arg: 0 seed rule, 1 log-odds.
 void BM_StoreRouteMap(benchmark::State& state) {
   Scenario s = store();
-  s.mapping.rule = state.range(0) == 0 ? MapRule::HitCount : MapRule::LogOdds;
+  s.mapping.rule = state.range(0) == 0 ? "hit_count" : "logodds";
   for (auto _ : state) {
     Drive d(s, 1, false);
     d.follow(seedRouteWorld(s), s.sim.max_time_s);
@@ -282,7 +282,7 @@ BENCHMARK(BM_StoreRouteDrift)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kS
 // budget; between goals the robot follows the explorer's taut path.
 void BM_StoreExploration(benchmark::State& state) {
   Scenario s = store();
-  s.exploration.strategy = static_cast<ExplorationKind>(state.range(0));
+  const auto rule = static_cast<FrontierGoal>(state.range(0));  // as FrontierGoal's order
   s.exploration.inflation_radius_m = 0.45;  // footprint 0.272 m + room for the lagging wheel's arcs
   // 1800 s: the reference project's bearing controller with the default wheel lag covers about 5 m
   // per goal in a minute, and the store needs some 25 goals.
@@ -290,7 +290,7 @@ void BM_StoreExploration(benchmark::State& state) {
   const bool mcl = state.range(1) == 1;
   for (auto _ : state) {
     Drive d(s, 1, mcl);
-    Explorer explorer(s.exploration, 3);
+    Explorer explorer(s.exploration, rule, 3);
     int goals = 0;
     bool done = false;
     d.follow({{{s.robot.start.x_m + 0.01, s.robot.start.y_m}, true}}, 1.0);  // first sweep

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "robot/mapping/true_map.hpp"
+#include "robot/planning/builtin_smoothers.hpp"
 #include "robot/planning/cspace.hpp"
 #include "robot/planning/plan.hpp"
 #include "robot/planning/planner_registry.hpp"
@@ -72,7 +73,7 @@ void BM_Plan(benchmark::State& state, std::string name) {
   const Store& s = store();
   ab::PlannerParams p = s.scenario.planner;
   p.name = name;
-  p.smoother = ab::SmootherKind::Shortcut;
+  p.smoother = "shortcut";
   const std::vector<Vector2d> pts = storePoints();
   std::uint64_t k = 0, iterations = 0, checks = 0;
   for (auto _ : state) {
@@ -115,8 +116,7 @@ void BM_ShortestPathQuery(benchmark::State& state) {
 int table(int pairs, const char* ompl_log) {
   const Store& s = store();
   const std::vector<Vector2d> pts = storePoints();
-  const ab::SmootherKind smoothers[] = {ab::SmootherKind::None, ab::SmootherKind::Shortcut,
-                                        ab::SmootherKind::BSpline, ab::SmootherKind::GoalProgress};
+  const char* smoothers[] = {"none", "shortcut", "bspline", "goal_progress"};
   const char* smoother_names[] = {"none", "shortcut", "bspline", "seed"};
   std::string experiment = "aislebench store pairs ";  // appended: GCC 12 -Wrestrict
   experiment += std::to_string(pairs);
@@ -134,7 +134,7 @@ int table(int pairs, const char* ompl_log) {
     if (!info.deterministic) continue;
     ab::PlannerParams p = s.scenario.planner;
     p.name = std::string(info.name);
-    p.smoother = ab::SmootherKind::None;
+    p.smoother = "none";
     // LazyPRM* searches its whole roadmap every iteration (quadratic in the budget): 20000
     // iterations take about a minute per plan here, so the table gives it 2000.
     if (info.name == "lazyprmstar") p.max_iterations = std::min(p.max_iterations, 2000);
@@ -153,10 +153,11 @@ int table(int pairs, const char* ompl_log) {
           acc[m].addFailure(r.iterations, r.collision_checks);
           continue;
         }
-        ab::CheckCounters counters;
         const auto path =
-            ab::smoothPath(s.graph.cspace(), r.raw_path_m, smoothers[m], p,
-                           ab::derivePlanSeeds(std::uint64_t(k)).simplifier, counters);
+            ab::builtinSmoothers()
+                .make("path smoother", smoothers[m], {s.graph.cspace(), ab::partParams(p.smoother_params, p)})
+                ->smooth(r.raw_path_m, ab::derivePlanSeeds(std::uint64_t(k)).simplifier)
+                .path_m;
         const ab::PathQuality q = ab::pathQuality(path, r.optimal.length_m, s.raw, 0.05);
         acc[m].addSolved(q, r.iterations, r.collision_checks);
         max_ratio[m] = std::max(max_ratio[m], q.ratio);

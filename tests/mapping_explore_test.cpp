@@ -17,16 +17,15 @@ struct Outcome {
   bool done = false;
 };
 
-Outcome explore(ExplorationKind kind) {
+Outcome explore(FrontierGoal kind) {
   const StorePlan world = test::roomWorld();
   const GridGeometry g = floorGeometry(world, 0.05);
   const BinaryGrid truth = rasterizeWorld(world, g);
   const auto region = reachableFree(truth, 1.5, 3.5);
   OccupancyGrid map(g, MappingParams{});
   ExplorationParams p;
-  p.strategy = kind;
   p.inflation_radius_m = 0.3;
-  Explorer explorer(p, 11);
+  Explorer explorer(p, kind, 11);
   Pose2 pose{1.5, 3.5, 0.0};
   map.integrate(test::marchScan(truth, pose), pose);
   Outcome out;
@@ -44,7 +43,7 @@ Outcome explore(ExplorationKind kind) {
               d.norm() > 0 ? std::atan2(d.y(), d.x()) : pose.yaw_rad};
       map.integrate(test::marchScan(truth, pose), pose);
     }
-    if (kind == ExplorationKind::RrtWander &&
+    if (kind == FrontierGoal::Wander &&
         scoreMap(truth, map.obstacles(), map.observedMask(), region).coverage >= 0.95)
       break;
   }
@@ -53,20 +52,20 @@ Outcome explore(ExplorationKind kind) {
 }
 
 TEST(MappingExplore, NearestFrontierCoversTheRoom) {
-  const Outcome o = explore(ExplorationKind::NearestFrontier);
+  const Outcome o = explore(FrontierGoal::Nearest);
   EXPECT_TRUE(o.done);
   EXPECT_GE(o.scores.coverage, 0.95);
   EXPECT_GE(o.scores.accuracy, 0.97);  // perfect pose, exact ranges
 }
 
 TEST(MappingExplore, InformationGainCoversTheRoom) {
-  const Outcome o = explore(ExplorationKind::InformationGain);
+  const Outcome o = explore(FrontierGoal::InformationGain);
   EXPECT_TRUE(o.done);
   EXPECT_GE(o.scores.coverage, 0.95);
 }
 
 TEST(MappingExplore, WanderEventuallyCoversTheRoom) {
-  const Outcome o = explore(ExplorationKind::RrtWander);
+  const Outcome o = explore(FrontierGoal::Wander);
   EXPECT_GE(o.scores.coverage, 0.95);
 }
 

@@ -91,15 +91,14 @@ TEST(MappingFrontier, NearestTakesTheCloseRoomInformationGainTheBigOne) {
   p.gain_radius_m = 1.0;
   p.min_goal_distance_m = 0.2;
   const Pose2 robot{0.35, 0.95, 0.0};  // cell (3, 9)
-  p.strategy = ExplorationKind::NearestFrontier;
-  const ExplorationGoal near = Explorer(p, 1).next(twoRooms(), robot);
+  const ExplorationGoal near = Explorer(p, FrontierGoal::Nearest, 1).next(twoRooms(), robot);
   ASSERT_FALSE(near.done);
   EXPECT_EQ(near.frontiers, 2);
   EXPECT_NEAR(near.goal_m.x(), 1.25, 0.11);  // centre of the small room's frontier x 10..14
   // Row 10: the frontier row 11 borders unknown and walls, so it lies within the radius.
   EXPECT_NEAR(near.goal_m.y(), 1.05, 1e-9);
-  p.strategy = ExplorationKind::InformationGain;
-  const ExplorationGoal gain = Explorer(p, 1).next(twoRooms(), robot);
+  const ExplorationGoal gain =
+      Explorer(p, FrontierGoal::InformationGain, 1).next(twoRooms(), robot);
   ASSERT_FALSE(gain.done);
   EXPECT_GT(gain.goal_m.x(), 3.5);
   EXPECT_GT(gain.path_m, near.path_m);
@@ -113,20 +112,20 @@ TEST(MappingFrontier, DoneWhenNoFrontierIsReachable) {
   p.min_frontier_cells = 1;
   CellMap m = filled(20, 20, Cell::Occupied);
   set(m, 1, 1, 8, 8, Cell::Free);
-  EXPECT_TRUE(Explorer(p, 1).next(m, {0.45, 0.45, 0.0}).done);
+  EXPECT_TRUE(Explorer(p, FrontierGoal::Nearest, 1).next(m, {0.45, 0.45, 0.0}).done);
   set(m, 12, 12, 14, 14, Cell::Free);  // a frontier behind walls
   set(m, 13, 15, 13, 15, Cell::Unknown);
-  const ExplorationGoal g = Explorer(p, 1).next(m, {0.45, 0.45, 0.0});
+  const ExplorationGoal g = Explorer(p, FrontierGoal::Nearest, 1).next(m, {0.45, 0.45, 0.0});
   EXPECT_EQ(g.frontiers, 1);
   EXPECT_TRUE(g.done);
 }
 
 TEST(MappingFrontier, WanderGoalsAreReachableAndSeeded) {
   ExplorationParams p;
-  p.strategy = ExplorationKind::RrtWander;
   p.inflation_radius_m = 0.1;
   p.min_frontier_cells = 3;
-  Explorer a(p, 7), b(p, 7), c(p, 8);
+  Explorer a(p, FrontierGoal::Wander, 7), b(p, FrontierGoal::Wander, 7),
+      c(p, FrontierGoal::Wander, 8);
   bool differs = false;
   for (int k = 0; k < 5; ++k) {
     const CellMap m = twoRooms();

@@ -191,7 +191,7 @@ TEST(MappingGridSearch, GridWalkIsTheUnclippedWalkOnTheGrid) {
 
 TEST(MappingGridSearch, SensorOffTheGridMapsTheCellsItsBeamCrosses) {
   MappingParams p;
-  p.rule = MapRule::LogOdds;
+  p.rule = "logodds";
   OccupancyGrid map(geometry(20, 10, 0.1), p);
   LidarScan s;
   s.range_min_m = 0.02;

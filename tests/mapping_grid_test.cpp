@@ -31,7 +31,7 @@ LidarScan oneBeam(double range_m, double range_max_m = 1.5) {
 
 TEST(MappingGrid, LogOddsPassesCellsBeforeTheHitAndHitsTheEndCell) {
   MappingParams p;
-  p.rule = MapRule::LogOdds;
+  p.rule = "logodds";
   OccupancyGrid map(grid20x10(), p);
   map.integrate(oneBeam(1.0), {0.05, 0.55, 0.0});  // end point x = 1.05: cell 10
   for (int ix = 0; ix < 10; ++ix) {
@@ -102,7 +102,7 @@ TEST(MappingGrid, LogOddsClampsAndFreesAgain) {
 
 TEST(MappingGrid, HitCountRuleNeedsMoreThan200HitsAndNeverFrees) {
   MappingParams p;
-  p.rule = MapRule::HitCount;
+  p.rule = "hit_count";
   OccupancyGrid map(grid20x10(), p);
   for (int k = 0; k < 199; ++k) map.integrate(oneBeam(1.0), {0.05, 0.55, 0.0});
   EXPECT_NEAR(map.value(10, 5), 199 * 0.003, 1e-12);

@@ -8,6 +8,7 @@
 
 #include "planning_test_maps.hpp"
 #include "robot/api/input_error.hpp"
+#include "robot/planning/builtin_smoothers.hpp"
 #include "robot/planning/cspace.hpp"
 #include "robot/planning/plan.hpp"
 #include "robot/planning/planner_registry.hpp"
@@ -28,10 +29,10 @@ bool pathFree(const BinaryGrid& cspace, const std::vector<Vector2d>& path) {
   return true;
 }
 
-PlannerParams params(std::string_view name, SmootherKind smoother) {
+PlannerParams params(std::string_view name, std::string_view smoother) {
   PlannerParams p;
   p.name = std::string(name);
-  p.smoother = smoother;
+  p.smoother = std::string(smoother);
   p.max_iterations = 3000;
   p.fmt_samples = 500;
   return p;
@@ -56,7 +57,7 @@ TEST(PlanningPlanners, ValidAndNeverBelowOptimal) {
     for (const PlannerInfo& info : plannerRegistry()) {
       if (!info.deterministic) continue;
       SCOPED_TRACE(info.name);
-      const PlannerParams p = params(info.name, SmootherKind::None);
+      const PlannerParams p = params(info.name, "none");
       const PlanResult r = planPath(graph, p, {c.start, c.goal, 7});
       ASSERT_TRUE(r.optimal.found);
       ASSERT_TRUE(r.solved) << r.status;
@@ -65,12 +66,13 @@ TEST(PlanningPlanners, ValidAndNeverBelowOptimal) {
       EXPECT_EQ(r.raw_path_m.front(), c.start);
       EXPECT_EQ(r.raw_path_m.back(), c.goal);
       EXPECT_EQ(r.smoothed_path_m, r.raw_path_m);  // smoother none
-      for (SmootherKind s : {SmootherKind::None, SmootherKind::Shortcut, SmootherKind::BSpline,
-                             SmootherKind::GoalProgress}) {
-        SCOPED_TRACE(static_cast<int>(s));
-        CheckCounters counters;
+      for (const SmootherTable::Entry& s : builtinSmoothers().entries()) {
+        SCOPED_TRACE(s.name);
         const std::vector<Vector2d> smoothed =
-            smoothPath(cspace, r.raw_path_m, s, p, derivePlanSeeds(7).simplifier, counters);
+            builtinSmoothers()
+                .make("path smoother", s.name, {cspace, partParams(p.smoother_params, p)})
+                ->smooth(r.raw_path_m, derivePlanSeeds(7).simplifier)
+                .path_m;
         EXPECT_TRUE(pathFree(cspace, r.raw_path_m));
         EXPECT_TRUE(pathFree(cspace, smoothed));
         EXPECT_EQ(smoothed.front(), c.start);
@@ -90,12 +92,10 @@ TEST(PlanningPlanners, ValidAndNeverBelowOptimal) {
 
 TEST(PlanningPlanners, RefusedAndUnknownPlanners) {
   const VisibilityGraph graph(test::uTrap());
-  EXPECT_THROW(planPath(graph, params("prmstar", SmootherKind::None), {{1, 1}, {9, 9}, 1}),
-               InputError);
-  EXPECT_THROW(planPath(graph, params("nosuch", SmootherKind::None), {{1, 1}, {9, 9}, 1}),
-               InputError);
-  const PlanResult r =
-      planPath(graph, params("rrtconnect", SmootherKind::None), {{3.25, 3.25}, {9, 9}, 1});
+  EXPECT_THROW(planPath(graph, params("prmstar", "none"), {{1, 1}, {9, 9}, 1}), InputError);
+  EXPECT_THROW(planPath(graph, params("nosuch", "none"), {{1, 1}, {9, 9}, 1}), InputError);
+  EXPECT_THROW(planPath(graph, params("rrtconnect", "nosuch"), {{1, 1}, {9, 9}, 1}), InputError);
+  const PlanResult r = planPath(graph, params("rrtconnect", "none"), {{3.25, 3.25}, {9, 9}, 1});
   EXPECT_FALSE(r.solved);  // start inside the U's bar
   EXPECT_FALSE(r.optimal.found);
 }
@@ -107,7 +107,7 @@ TEST(PlanningPlanners, SameSeedSamePathSeriallyAndInParallel) {
   const std::vector<std::string> names = {"rrt",     "rrtconnect", "rrtstar",     "informedrrtstar",
                                           "bitstar", "fmt",        "lazyprmstar", "rrtsharp"};
   auto run = [&](const std::string& name, std::uint64_t seed) {
-    return planPath(graph, params(name, SmootherKind::Shortcut), {{1.0, 3.0}, {5.0, 5.3}, seed});
+    return planPath(graph, params(name, "shortcut"), {{1.0, 3.0}, {5.0, 5.3}, seed});
   };
   std::vector<PlanResult> serial;
   for (const std::string& n : names) serial.push_back(run(n, 42));
@@ -140,7 +140,7 @@ TEST(PlanningPlanners, SameSeedSameGraphInTheSameOrder) {
   for (const PlannerInfo& info : plannerRegistry()) {
     if (!info.deterministic) continue;
     SCOPED_TRACE(info.name);
-    const PlannerParams p = params(info.name, SmootherKind::None);
+    const PlannerParams p = params(info.name, "none");
     const PlanRequest request{{1.0, 3.0}, {5.0, 5.3}, 42, true};
     const PlanResult a = planPath(graph, p, request);
     const PlanResult b = planPath(graph, p, request);

@@ -2,7 +2,8 @@
 // that rebuilds the built-in bearing controller gives the built-in's bytes and is recorded in
 // the manifest; bad plugins and bad component names or parameters are exit 2 with a message
 // naming the cause; a plugin controller that throws or returns NaN gives error rows (exit 3);
-// --check-determinism passes the built-ins and names the episode a device-entropy plugin changed.
+// --check-determinism passes the built-ins and names the episode a device-entropy plugin changed;
+// a plugin path smoother and exploration strategy run in the built-in stack.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -161,6 +162,61 @@ TEST_F(PluginLoading, AFailingControllerGivesErrorRowsNamingIt) {
               std::string::npos)
         << csv;
   }
+}
+
+// The stack's smaller parts: a plugin smoother that returns the path as it is gives the bytes
+// of planner.smoother: none; a plugin exploration strategy drives the autonomous mission, its
+// parameters checked at load and its failure an error row naming it.
+TEST_F(PluginLoading, APluginSmootherAndExplorationStrategyRunInTheStack) {
+  std::ofstream(dir_ / "queries.yaml")
+      << "base: " AB_SOURCE_DIR "/scenarios/grocery.yaml\n"
+      << "robot: {sensors: {camera: {enabled: false}}}\n"
+      << "mapping: {enabled: false}\n"
+      << "mission: {strategy: plan_queries, queries: {count: 4, min_distance_m: 3.0}}\n"
+      << "planner: {name: rrtconnect, smoother: none}\n";
+  const std::string queries = "run " + out("queries.yaml") + " -n 2 -j 2 ";
+  const Result none = tool(queries + "-o " + out("none.csv"));
+  ASSERT_EQ(none.code, 0) << none.out;
+  const Result mine = tool(queries + "--plugin " + plugin("parts") +
+                           " --set planner.smoother=plugin_unchanged -o " + out("mine.csv"));
+  ASSERT_EQ(mine.code, 0) << mine.out;
+  EXPECT_EQ(slurp(out("none.csv")), slurp(out("mine.csv")));
+  EXPECT_NE(slurp(out("mine.csv.json")).find("path smoother plugin_unchanged"), std::string::npos);
+  const Result shortcut = tool(queries + "--set planner.smoother=shortcut -o " + out("sc.csv"));
+  ASSERT_EQ(shortcut.code, 0) << shortcut.out;
+  EXPECT_NE(slurp(out("none.csv")), slurp(out("sc.csv")));
+
+  const std::string autonomous = "run " AB_SOURCE_DIR "/scenarios/autonomous.yaml -n 1 --plugin " +
+                                 plugin("parts") +
+                                 " --set exploration.strategy=plugin_frontier"
+                                 " --set sim.max_time_s=60 ";
+  const Result explored = tool(autonomous + "-o " + out("explored.csv"));
+  ASSERT_EQ(explored.code, 0) << explored.out;
+  EXPECT_NE(slurp(out("explored.csv.json")).find("exploration strategy plugin_frontier"),
+            std::string::npos);
+  const std::string builtin_run =
+      "run " AB_SOURCE_DIR "/scenarios/autonomous.yaml -n 1 --set sim.max_time_s=60 ";
+  const Result builtin = tool(builtin_run + "-o " + out("builtin.csv"));
+  ASSERT_EQ(builtin.code, 0) << builtin.out;
+  EXPECT_NE(slurp(out("explored.csv")), slurp(out("builtin.csv")));
+  const Result nearer =
+      tool(autonomous + "--set exploration.params.min_distance_m=3 -o " + out("nearer.csv"));
+  ASSERT_EQ(nearer.code, 0) << nearer.out;
+  EXPECT_NE(slurp(out("explored.csv")), slurp(out("nearer.csv")));
+
+  const Result typo = tool(autonomous + "--set exploration.params.min_dist=1 -o " + out("x.csv"));
+  EXPECT_EQ(typo.code, 2) << typo.out;
+  EXPECT_NE(typo.out.find("exploration.params.min_dist: unknown parameter"), std::string::npos)
+      << typo.out;
+  const Result failing = tool(autonomous + "--set exploration.params.fail=1 -o " + out("f.csv"));
+  EXPECT_EQ(failing.code, 3) << failing.out;
+  const std::string failed = slurp(out("f.csv"));
+  EXPECT_NE(failed.find("exploration strategy 'plugin_frontier': the test strategy gave up"),
+            std::string::npos)
+      << failed;
+  const Result listed = tool("list components --plugin " + plugin("parts"));
+  EXPECT_NE(listed.out.find("exploration.params.min_distance_m"), std::string::npos) << listed.out;
+  EXPECT_NE(listed.out.find("path smoother (planner.smoother)"), std::string::npos) << listed.out;
 }
 
 TEST_F(PluginLoading, ListComponentsShowsThePluginsParameters) {

@@ -34,7 +34,7 @@ TEST(ScenarioLoad, BuiltinStoreIsTheSeedsStore) {
   EXPECT_EQ(s.mission.strategy, "autonomous");
   EXPECT_TRUE(s.robot.camera.enabled);
   EXPECT_TRUE(s.mapping.enabled);
-  EXPECT_EQ(s.arm.strategy, ArmStrategy::Ik);
+  EXPECT_EQ(s.arm.strategy, "ik");
   EXPECT_DOUBLE_EQ(s.world.floor_size_m[0], 30.0);
   EXPECT_DOUBLE_EQ(s.world.floor_size_m[1], 16.1);
   EXPECT_DOUBLE_EQ(s.world.tables[0].center_m[0], -13.74);
@@ -127,7 +127,7 @@ TEST(ScenarioLoad, CiIsTheStoreWithCameraMapAndAControlSweep) {
   const int actions[9] = {-1, 1, 0, 1, -1, 0, 1, 0, -1};
   for (int i = 0; i < 9; ++i) EXPECT_EQ(c.mission.waypoints[i].action, actions[i]) << i;
   EXPECT_DOUBLE_EQ(c.mission.waypoints[2].x_m, 6.724);
-  EXPECT_EQ(c.arm.strategy, ArmStrategy::Preset);
+  EXPECT_EQ(c.arm.strategy, "preset");
   EXPECT_EQ(c.world.items.size(), loadScenario("").configs[0].world.items.size());
 }
 

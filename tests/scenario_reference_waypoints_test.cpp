@@ -36,7 +36,7 @@ TEST(ReferenceWaypoints, LoadsWithTheReferenceRouteControllerPresetsAndNoise) {
   EXPECT_EQ(s.mission.waypoints[8].y_m, 1.10);
   EXPECT_EQ(s.control.controller, std::string("bearing"));
   EXPECT_TRUE(s.control.velocity_matching);
-  EXPECT_EQ(s.arm.strategy, ArmStrategy::Preset);
+  EXPECT_EQ(s.arm.strategy, "preset");
   // Seed-like noise: sixfold wheel lag, sway on.
   EXPECT_TRUE(s.robot.noise_enabled);
   EXPECT_TRUE(s.robot.swayActive());

@@ -128,7 +128,7 @@ struct ShelfScene {
     u.board_heights_m = {0.54, 1.04};
     world.shelves.push_back(u);
     world.blocks.push_back({{0.50, 0.575, block_z_m}, 0.07});
-    params.strategy = ArmStrategy::Ik;
+    params.strategy = "ik";
   }
   GraspRequest request() const {
     GraspRequest r;

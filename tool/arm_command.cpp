@@ -11,7 +11,7 @@
 
 #include "robot/api/input_error.hpp"
 #include "robot/arm/arm_ik.hpp"
-#include "robot/stack/arm_params.hpp"
+#include "robot/arm/arm_params.hpp"
 #include "tool/commands.hpp"
 
 namespace ab::cli {

@@ -33,7 +33,7 @@ class BlockDetector {
 
 // What a detector is made from: the camera's intrinsics and its own parameters
 // (perception.params). The built-in stack adds the rest of its perception section to them as
-// settings (robot/stack/perception_params.hpp), which the built-in detectors read.
+// settings (robot/perception/perception_params.hpp), which the built-in detectors read.
 struct BlockDetectorContext {
   const CameraParams& camera;
   const ComponentParams& params;

@@ -141,4 +141,13 @@ std::pair<std::string, std::string> checkParams(
 std::pair<std::string, std::string> checkParams(const std::vector<ParamSpec>& schema,
                                                 const ComponentParams& given);
 
+// The parameters a built-in part is made with: its own (`own`, <section>.params) and its
+// section as settings.
+template <class Section>
+ComponentParams partParams(const ComponentParams& own, const Section& section) {
+  ComponentParams p = own;
+  p.setSettings(section);
+  return p;
+}
+
 }  // namespace ab

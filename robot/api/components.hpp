@@ -1,6 +1,7 @@
 // The component registries: each kind of replaceable part (the mission, the whole robot
-// program, the built-in stack's controller, planner, localiser and block detector) is a table
-// from a name to a factory and the parameter schema the part declares.
+// program, the built-in stack's controller, planner, path smoother, localiser, exploration
+// strategy and block detector) is a table from a name to a factory and the parameter schema the
+// part declares.
 // The built-in parts are registered the same way a plugin registers its own (no dispatch by
 // enum): a scenario names a part by string (`control.controller: my_pid`) and gives it its
 // parameters (`control.params: {kp: 2.0}`). A Components object is built once, before any
@@ -18,8 +19,10 @@
 #include "robot/api/block_detector.hpp"
 #include "robot/api/component_params.hpp"
 #include "robot/api/controller.hpp"
+#include "robot/api/exploration_strategy.hpp"
 #include "robot/api/localizer.hpp"
 #include "robot/api/mission.hpp"
+#include "robot/api/path_smoother.hpp"
 #include "robot/api/planner.hpp"
 #include "robot/api/robot_program.hpp"
 
@@ -88,6 +91,8 @@ using PlannerTable = ComponentTable<Planner, PlannerContext>;
 using LocalizerTable = ComponentTable<Localizer, LocalizerContext>;
 using DetectorTable = ComponentTable<BlockDetector, BlockDetectorContext>;
 using MissionTable = ComponentTable<Mission, MissionContext>;
+using SmootherTable = ComponentTable<PathSmoother, SmootherContext>;
+using ExplorationTable = ComponentTable<ExplorationStrategy, ExplorationContext>;
 
 struct Components {
   MissionTable missions;        // mission.strategy, mission.params: what an episode asks
@@ -96,6 +101,8 @@ struct Components {
   PlannerTable planners;        // planner.name, planner.params (the built-in stack's)
   LocalizerTable localizers;    // localization.method, localization.params (the stack's)
   DetectorTable detectors;      // perception.detector, perception.params (the stack's)
+  SmootherTable smoothers;      // planner.smoother, planner.smoother_params (the stack's)
+  ExplorationTable explorers;   // exploration.strategy, exploration.params (the stack's)
 };
 
 // What each table is called and which scenario keys name a part of it and give its parameters.
@@ -112,7 +119,9 @@ void forEachTable(const Components& c, Fn&& f) {
   f(TableKeys{"robot program", "program.name", "program.params"}, c.programs);
   f(TableKeys{"controller", "control.controller", "control.params"}, c.controllers);
   f(TableKeys{"planner", "planner.name", "planner.params"}, c.planners);
+  f(TableKeys{"path smoother", "planner.smoother", "planner.smoother_params"}, c.smoothers);
   f(TableKeys{"localizer", "localization.method", "localization.params"}, c.localizers);
+  f(TableKeys{"exploration strategy", "exploration.strategy", "exploration.params"}, c.explorers);
   f(TableKeys{"block detector", "perception.detector", "perception.params"}, c.detectors);
 }
 

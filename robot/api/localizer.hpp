@@ -48,7 +48,7 @@ class Localizer {
 // What a localiser is made from: all the robot may know (its start is knowledge.start), its own
 // parameters (localization.params) and the seed of its random stream. The built-in stack adds
 // its localization and mapping sections to the parameters as settings
-// (robot/stack/mapping_params.hpp), which the built-in "mcl" reads.
+// (robot/mapping/mapping_params.hpp), which the built-in "mcl" reads.
 struct LocalizerContext {
   const RobotKnowledge& knowledge;
   const ComponentParams& params;

@@ -51,7 +51,7 @@ struct PlanBudget {
 // What a planner is made from, once per episode: the space it plans in (it outlives the
 // planner), its own parameters (planner.params) and the work budget of each plan. The built-in
 // stack adds the rest of its planner section to the parameters as settings
-// (robot/stack/planner_params.hpp), which the built-in planners read.
+// (robot/planning/planner_params.hpp), which the built-in planners read.
 struct PlannerContext {
   const BinaryGrid& cspace;
   const ComponentParams& params;

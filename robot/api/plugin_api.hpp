@@ -34,6 +34,10 @@ class PluginRegistrar {
   void addPlanner(PlannerTable::Entry e) { add(components_.planners, std::move(e)); }
   void addLocalizer(LocalizerTable::Entry e) { add(components_.localizers, std::move(e)); }
   void addDetector(DetectorTable::Entry e) { add(components_.detectors, std::move(e)); }
+  void addSmoother(SmootherTable::Entry e) { add(components_.smoothers, std::move(e)); }
+  void addExplorationStrategy(ExplorationTable::Entry e) {
+    add(components_.explorers, std::move(e));
+  }
 
  private:
   template <class Table>

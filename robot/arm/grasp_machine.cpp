@@ -2,7 +2,9 @@
 #include "robot/arm/grasp_machine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "robot/rng/rng.hpp"
 
@@ -36,9 +38,60 @@ const char* graspStateName(GraspState s) {
   return "?";
 }
 
+std::span<const ArmStrategyInfo> armStrategies() {
+  static constexpr std::array<ArmStrategyInfo, 2> kStrategies{{
+      {"preset", "the reference project's joint presets (arm.presets.*), grab_high or grab_low",
+       &GraspMachine::reachByPreset, &GraspMachine::leaveToBasket},
+      {"ik",
+       "inverse kinematics to the seen block: pre-grasp, straight approach, lift and retreat "
+       "(arm.pre_grasp_offset_m, arm.approach_steps, arm.lift_m, arm.ik_restarts)",
+       &GraspMachine::reachByIk, &GraspMachine::leaveByRetreat},
+  }};
+  return kStrategies;
+}
+
+const ArmStrategyInfo* findArmStrategy(std::string_view name) {
+  for (const ArmStrategyInfo& s : armStrategies())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
 GraspMachine::GraspMachine(const ArmModel& model, const ArmParams& params, const ArmCommand& hold,
                            std::uint64_t ik_seed)
-    : model_(model), params_(params), ik_seed_(ik_seed), cmd_(hold) {}
+    : model_(model),
+      params_(params),
+      strategy_(findArmStrategy(params.strategy)),
+      ik_seed_(ik_seed),
+      cmd_(hold) {
+  if (!strategy_) throw std::invalid_argument("unknown arm strategy '" + params.strategy + "'");
+}
+
+void GraspMachine::reachByPreset(double t_s) {
+  const bool high = request_.level == ShelfLevel::High;
+  target(high ? params_.grab_high : params_.grab_low);
+  enter(high ? GraspState::ArmUp : GraspState::ArmDown, t_s);
+}
+
+void GraspMachine::reachByIk(double t_s) {
+  if (!planIk(t_s)) {
+    abort(t_s, "unreachable");
+    return;
+  }
+  path_index_ = 0;
+  targetJoints(path_[0]);
+  enter(GraspState::PreGrasp, t_s);
+}
+
+void GraspMachine::leaveToBasket(double t_s) {
+  target(params_.basket);
+  enter(GraspState::ArmToBasket, t_s);
+}
+
+void GraspMachine::leaveByRetreat(double t_s) {
+  path_index_ = 0;
+  targetJoints(retreat_[0]);
+  enter(GraspState::Retreat, t_s);
+}
 
 void GraspMachine::enter(GraspState s, double t_s) {
   state_ = s;
@@ -186,18 +239,7 @@ ArmCommand GraspMachine::step(const EncoderReading& enc, const ArmReading& arm) 
       break;
     }
     case GraspState::ArmOut:
-      if (!reached(arm)) break;
-      if (params_.strategy == ArmStrategy::Preset) {
-        const bool high = request_.level == ShelfLevel::High;
-        target(high ? params_.grab_high : params_.grab_low);
-        enter(high ? GraspState::ArmUp : GraspState::ArmDown, t);
-      } else if (planIk(t)) {
-        path_index_ = 0;
-        targetJoints(path_[0]);
-        enter(GraspState::PreGrasp, t);
-      } else {
-        abort(t, "unreachable");
-      }
+      if (reached(arm)) (this->*strategy_->reach)(t);
       break;
     case GraspState::PreGrasp:
     case GraspState::Approach:
@@ -217,14 +259,7 @@ ArmCommand GraspMachine::step(const EncoderReading& enc, const ArmReading& arm) 
       if (arm.gripper_stalled || arm.finger_m <= 1e-4 || elapsed > params_.gripper_timeout_s) {
         last_believed_ = arm.gripper_stalled;
         believed_ += last_believed_ ? 1 : 0;
-        if (params_.strategy == ArmStrategy::Ik) {
-          path_index_ = 0;
-          targetJoints(retreat_[0]);
-          enter(GraspState::Retreat, t);
-        } else {
-          target(params_.basket);
-          enter(GraspState::ArmToBasket, t);
-        }
+        (this->*strategy_->leave)(t);
       }
       break;
     case GraspState::Retreat:

@@ -6,14 +6,16 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "robot/api/arm_io.hpp"
 #include "robot/api/readings.hpp"
 #include "robot/arm/arm_collision.hpp"
 #include "robot/arm/arm_ik.hpp"
-#include "robot/stack/arm_params.hpp"
+#include "robot/arm/arm_params.hpp"
 
 namespace ab {
 
@@ -55,6 +57,23 @@ struct GraspEvent {
   std::string state;
 };
 
+class GraspMachine;
+
+// One way of grasping (arm.strategy): its scenario spelling, what it does in one line, and the
+// two steps of the machine it decides: on reaching arm_out, towards the block; once the gripper
+// has closed, towards the basket.
+struct ArmStrategyInfo {
+  std::string_view name;
+  std::string_view meaning;
+  void (GraspMachine::*reach)(double t_s);
+  void (GraspMachine::*leave)(double t_s);
+};
+
+// The strategies in the order the key reference lists them; the strategy `name`, nullptr when
+// none.
+std::span<const ArmStrategyInfo> armStrategies();
+const ArmStrategyInfo* findArmStrategy(std::string_view name);
+
 class GraspMachine {
  public:
   // IK solutions tried for a plan clear of GraspRequest::obstacles_base.
@@ -64,6 +83,7 @@ class GraspMachine {
 
   // `hold` is the arm command in force while the base moves (e.g. the basket preset);
   // `ik_seed` seeds the IK restarts (the stack derives it from the episode's Stack stream).
+  // Throws std::invalid_argument when params.strategy is not a strategy of armStrategies().
   GraspMachine(const ArmModel& model, const ArmParams& params, const ArmCommand& hold,
                std::uint64_t ik_seed);
 
@@ -81,6 +101,13 @@ class GraspMachine {
   bool lastGraspBelieved() const { return last_believed_; }
 
  private:
+  friend std::span<const ArmStrategyInfo> armStrategies();
+  // The strategies' steps: preset grab_high/grab_low or the IK plan's pre-grasp; straight to
+  // the basket or back out along the approach first.
+  void reachByPreset(double t_s);
+  void reachByIk(double t_s);
+  void leaveToBasket(double t_s);
+  void leaveByRetreat(double t_s);
   void enter(GraspState s, double t_s);
   void target(const ArmPreset& arm);
   void targetJoints(const JointVector& q);
@@ -94,6 +121,7 @@ class GraspMachine {
 
   const ArmModel& model_;
   ArmParams params_;
+  const ArmStrategyInfo* strategy_;
   std::uint64_t ik_seed_;
   GraspRequest request_;
   GraspState state_ = GraspState::Move;

@@ -49,8 +49,8 @@ std::vector<Eigen::Vector2d> taut(const BinaryGrid& blocked,
 
 }  // namespace
 
-Explorer::Explorer(const ExplorationParams& params, std::uint64_t seed)
-    : params_(params), rng_(seed) {}
+Explorer::Explorer(const ExplorationParams& params, FrontierGoal rule, std::uint64_t seed)
+    : params_(params), rule_(rule), rng_(seed) {}
 
 ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
   const GridGeometry& g = map.geometry;
@@ -126,7 +126,7 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
   }
   // Path distances: nearest frontier needs them only up to the nearest chosen cell (every
   // farther cell scores lower); the other strategies everywhere.
-  if (params_.strategy == ExplorationKind::NearestFrontier) {
+  if (rule_ == FrontierGoal::Nearest) {
     if (target_.size() != g.cells()) target_.assign(g.cells(), 0);
     for (std::int64_t c : chosen_) target_[static_cast<std::size_t>(c)] = 1;
     search_.runToNearest(blocked, sx, sy, target_, field_);
@@ -138,7 +138,7 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
   for (std::int64_t cell : chosen_) {
     const double path_m = field.distance_m[static_cast<std::size_t>(cell)];
     double score = -path_m;
-    if (params_.strategy == ExplorationKind::InformationGain) {
+    if (rule_ == FrontierGoal::InformationGain) {
       const Eigen::Vector2d p = centre(g, static_cast<std::size_t>(cell));
       score = unknownWithin(map, p.x(), p.y(), params_.gain_radius_m) / (1.0 + path_m);
     }
@@ -151,7 +151,7 @@ ExplorationGoal Explorer::next(const CellMap& map, const Pose2& pose) {
     out.done = true;
     return out;
   }
-  if (params_.strategy == ExplorationKind::RrtWander) {
+  if (rule_ == FrontierGoal::Wander) {
     // The reference project's aimless RRT: extend from the reachable set towards a uniform random
     // sample.
     const double x = rng_.uniform(g.origin_x_m, g.origin_x_m + g.width * g.resolution_m);

@@ -1,6 +1,7 @@
-// Exploration's goal choice (exploration.strategy): the nearest frontier by path distance, the
-// frontier with the best information gain per metre, or the reference project's goalless RRT wander
-// (random goals in reachable free space). Stopping on coverage or time is the episode's business
+// The built-in exploration strategies (exploration.strategy; robot/stack/builtin_components.cpp
+// registers them): the nearest frontier by path distance, the frontier with the best information
+// gain per metre, or the reference project's goalless RRT wander (random goals in reachable free
+// space). Stopping on coverage or time is the episode's business
 // (it alone knows the true free space and the clock); the explorer says done when no frontier it
 // can reach is left.
 #pragma once
@@ -9,29 +10,26 @@
 #include <cstdint>
 #include <vector>
 
+#include "robot/api/exploration_strategy.hpp"
 #include "robot/geom/pose2.hpp"
 #include "robot/mapping/cell_map.hpp"
 #include "robot/mapping/grid_search.hpp"
+#include "robot/mapping/mapping_params.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/stack/mapping_params.hpp"
 
 namespace ab {
 
-struct ExplorationGoal {
-  bool done = false;                  // no reachable frontier remains
-  Eigen::Vector2d goal_m{0.0, 0.0};   // a reachable free cell's centre
-  std::vector<Eigen::Vector2d> path;  // 8-connected cell path from the robot to the goal
-  // The path pulled taut: each point is the farthest later path point whose straight segment
-  // from the previous one crosses only reachable cells; ends at the goal.
-  std::vector<Eigen::Vector2d> waypoints;
-  double path_m = 0.0;
-  int frontiers = 0;  // clusters found (before reachability)
+// The built-ins' goal rules (each registered as an exploration strategy of its own).
+enum class FrontierGoal {
+  Nearest,          // nearest_frontier: least path distance
+  InformationGain,  // information_gain: most unknown cells per metre
+  Wander,           // rrt_wander: the reference project's random goals
 };
 
-class Explorer {
+class Explorer final : public ExplorationStrategy {
  public:
   // `seed` drives the wander baseline's random goals.
-  Explorer(const ExplorationParams& params, std::uint64_t seed);
+  Explorer(const ExplorationParams& params, FrontierGoal rule, std::uint64_t seed);
 
   // The next goal from the map and the believed pose. Reachable space: known free cells farther
   // than inflation_radius_m from every occupied or unknown cell (the robot drives only where it
@@ -43,10 +41,11 @@ class Explorer {
   // did not clear its frontier). Nearest: least path distance. Information gain: most unknown
   // cells within gain_radius_m per (1 m + path distance). Wander: the reachable cell nearest to
   // a uniform random point of the grid, while any frontier is reachable.
-  ExplorationGoal next(const CellMap& map, const Pose2& pose);
+  ExplorationGoal next(const CellMap& map, const Pose2& pose) override;
 
  private:
   ExplorationParams params_;
+  FrontierGoal rule_;
   Rng rng_;
   std::vector<Eigen::Vector2d> earlier_goals_;
   // Buffers reused from call to call (they hold no state between calls).

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "robot/geom/pose2.hpp"
+#include "robot/mapping/mapping_params.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/stack/mapping_params.hpp"
 
 namespace ab {
 

@@ -2,18 +2,15 @@
 #include "robot/mapping/occupancy_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "robot/mapping/ray_traversal.hpp"
 
 namespace ab {
-
-OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const MappingParams& params)
-    : geometry_(geometry),
-      params_(params),
-      value_(geometry.cells(), 0.0),
-      observed_(geometry.cells(), 0) {}
 
 namespace {
 
@@ -45,10 +42,58 @@ void traceSweep(const GridGeometry& g, const LidarScan& scan, const Pose2& base_
   }
 }
 
+std::uint64_t hitCountSweep(const GridGeometry& g, const LidarScan& scan, const Pose2& base_pose,
+                            const BeamDirections& beams, const MappingParams& params, double* value,
+                            std::uint8_t* observed) {
+  const HitCountRuleParams p = params.hit_count;
+  std::uint64_t touched = 0;
+  traceSweep(g, scan, base_pose, beams, [=, &touched](std::size_t i, bool hit) {
+    ++touched;
+    observed[i] = 1;  // passed cells keep their value
+    if (hit) value[i] = std::min(p.cap, value[i] + p.increment);
+  });
+  return touched;
+}
+
+std::uint64_t logOddsSweep(const GridGeometry& g, const LidarScan& scan, const Pose2& base_pose,
+                           const BeamDirections& beams, const MappingParams& params, double* value,
+                           std::uint8_t* observed) {
+  const LogOddsParams p = params.logodds;
+  std::uint64_t touched = 0;
+  traceSweep(g, scan, base_pose, beams, [=, &touched](std::size_t i, bool hit) {
+    ++touched;
+    observed[i] = 1;
+    value[i] = hit ? std::min(p.max, value[i] + p.occ) : std::max(p.min, value[i] + p.free);
+  });
+  return touched;
+}
+
+constexpr std::array<MapRuleInfo, 2> kRules{{
+    {"hit_count",
+     "the reference project's: every hit adds mapping.hit_count.increment to its cell, capped; "
+     "no free-space update",
+     [](const MappingParams& p) { return p.hit_count.threshold; }, &hitCountSweep},
+    {"logodds", "log-odds: hits add mapping.logodds.occ, cells a beam passes add free, clamped",
+     [](const MappingParams& p) { return p.logodds.threshold; }, &logOddsSweep},
+}};
+
 }  // namespace
 
-double OccupancyGrid::threshold() const {
-  return params_.rule == MapRule::HitCount ? params_.hit_count.threshold : params_.logodds.threshold;
+std::span<const MapRuleInfo> mapRules() { return kRules; }
+
+const MapRuleInfo* findMapRule(std::string_view name) {
+  for (const MapRuleInfo& r : kRules)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+OccupancyGrid::OccupancyGrid(const GridGeometry& geometry, const MappingParams& params)
+    : geometry_(geometry),
+      params_(params),
+      rule_(findMapRule(params.rule)),
+      value_(geometry.cells(), 0.0),
+      observed_(geometry.cells(), 0) {
+  if (!rule_) throw std::invalid_argument("unknown mapping rule '" + params.rule + "'");
 }
 
 const BeamDirections& BeamDirections::of(const LidarScan& scan) {
@@ -69,26 +114,8 @@ const BeamDirections& BeamDirections::of(const LidarScan& scan) {
 
 void OccupancyGrid::integrate(const LidarScan& scan, const Pose2& base_pose) {
   const BeamDirections& beams = beams_.of(scan);
-  // One loop per rule, so the per-cell update does not test the rule.
-  double* value = value_.data();
-  std::uint8_t* observed = observed_.data();
-  std::uint64_t touched = 0;
-  if (params_.rule == MapRule::HitCount) {
-    const HitCountRuleParams p = params_.hit_count;
-    traceSweep(geometry_, scan, base_pose, beams, [=, &touched](std::size_t i, bool hit) {
-      ++touched;
-      observed[i] = 1;  // passed cells keep their value
-      if (hit) value[i] = std::min(p.cap, value[i] + p.increment);
-    });
-  } else {
-    const LogOddsParams p = params_.logodds;
-    traceSweep(geometry_, scan, base_pose, beams, [=, &touched](std::size_t i, bool hit) {
-      ++touched;
-      observed[i] = 1;
-      value[i] = hit ? std::min(p.max, value[i] + p.occ) : std::max(p.min, value[i] + p.free);
-    });
-  }
-  cells_touched_ += touched;
+  cells_touched_ +=
+      rule_->integrate(geometry_, scan, base_pose, beams, params_, value_.data(), observed_.data());
 }
 
 CellMap OccupancyGrid::cellMap() const {

@@ -1,15 +1,18 @@
-// The occupancy grid the robot builds from lidar sweeps and its pose belief, with the reference
-// project's hit-counting rule or log-odds with ray-traced free space (mapping.rule).
+// The occupancy grid the robot builds from lidar sweeps and its pose belief, with one of the
+// update rules of the table mapRules() (mapping.rule): the reference project's hit counting or
+// log-odds with ray-traced free space.
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "robot/api/readings.hpp"
 #include "robot/geom/grid_map.hpp"
 #include "robot/geom/pose2.hpp"
 #include "robot/mapping/cell_map.hpp"
-#include "robot/stack/mapping_params.hpp"
+#include "robot/mapping/mapping_params.hpp"
 
 namespace ab {
 
@@ -21,8 +24,26 @@ struct BeamDirections {
   const BeamDirections& of(const LidarScan& scan);  // remade when the beams differ
 };
 
+// One update rule (mapping.rule): its scenario spelling, what it does in one line, its obstacle
+// threshold and its sweep update (one loop per rule, so the per-cell update tests no rule).
+struct MapRuleInfo {
+  std::string_view name;
+  std::string_view meaning;
+  double (*threshold)(const MappingParams& params);  // a cell above it is an obstacle
+  // Adds the sweep taken at `base_pose` to the cells (one value and one observed flag each);
+  // returns the cells updated.
+  std::uint64_t (*integrate)(const GridGeometry& geometry, const LidarScan& scan,
+                             const Pose2& base_pose, const BeamDirections& beams,
+                             const MappingParams& params, double* value, std::uint8_t* observed);
+};
+
+// The rules in the order the key reference lists them; the rule `name`, nullptr when none.
+std::span<const MapRuleInfo> mapRules();
+const MapRuleInfo* findMapRule(std::string_view name);
+
 class OccupancyGrid {
  public:
+  // Throws std::invalid_argument when params.rule is not a rule of mapRules().
   OccupancyGrid(const GridGeometry& geometry, const MappingParams& params);
 
   // Adds one sweep taken at `base_pose` (the believed pose of the base in the grid's frame).
@@ -53,10 +74,11 @@ class OccupancyGrid {
 
  private:
   bool isOccupied(std::size_t i) const { return value_[i] > threshold(); }
-  double threshold() const;  // the rule's: seed.threshold or logodds.threshold
+  double threshold() const { return rule_->threshold(params_); }
 
   GridGeometry geometry_;
   MappingParams params_;
+  const MapRuleInfo* rule_;
   std::vector<double> value_;
   std::vector<std::uint8_t> observed_;
   std::uint64_t cells_touched_ = 0;

@@ -13,8 +13,8 @@
 #include "robot/api/readings.hpp"
 #include "robot/geom/pose2.hpp"
 #include "robot/mapping/likelihood_field.hpp"
+#include "robot/mapping/mapping_params.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/stack/mapping_params.hpp"
 
 namespace ab {
 

@@ -8,7 +8,7 @@
 
 #include "robot/api/camera_image.hpp"
 #include "robot/api/components.hpp"
-#include "robot/stack/perception_params.hpp"
+#include "robot/perception/perception_params.hpp"
 
 namespace ab {
 

@@ -12,7 +12,7 @@
 #include "robot/camera/camera_model.hpp"
 #include "robot/camera/head_kinematics.hpp"
 #include "robot/geom/pose2.hpp"
-#include "robot/stack/perception_params.hpp"
+#include "robot/perception/perception_params.hpp"
 
 namespace ab {
 

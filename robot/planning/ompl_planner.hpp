@@ -4,8 +4,8 @@
 #pragma once
 
 #include "robot/api/planner.hpp"
+#include "robot/planning/planner_params.hpp"
 #include "robot/planning/planner_registry.hpp"
-#include "robot/stack/planner_params.hpp"
 
 namespace ab {
 

@@ -2,16 +2,18 @@
 // plan.hpp).
 #include "robot/planning/plan.hpp"
 
+#include <stdexcept>
+
 #include "robot/api/input_error.hpp"
 #include "robot/planning/builtin_planners.hpp"
+#include "robot/planning/builtin_smoothers.hpp"
 #include "robot/planning/planner_registry.hpp"
 #include "robot/planning/seeded_ompl.hpp"
-#include "robot/planning/smoothing.hpp"
 
 namespace ab {
 
-PlanResult planPath(const VisibilityGraph& space, Planner& planner, const PlannerParams& params,
-                    const PlanRequest& request) {
+PlanResult planPath(const VisibilityGraph& space, Planner& planner, PathSmoother& smoother,
+                    const PlannerParams& params, const PlanRequest& request) {
   PlanResult result;
   if (request.exact_reference) result.optimal = space.shortestPath(request.start_m, request.goal_m);
   PlanAttempt a = planner.plan({request.start_m, request.goal_m, request.seed,
@@ -24,10 +26,15 @@ PlanResult planPath(const VisibilityGraph& space, Planner& planner, const Planne
   if (a.solved) result.raw_path_m = std::move(a.path_m);
   result.graph_edges_m = std::move(a.graph_edges_m);
 
-  CheckCounters smoothing;
-  result.smoothed_path_m = smoothPath(space.cspace(), result.raw_path_m, params.smoother, params,
-                                      derivePlanSeeds(request.seed).simplifier, smoothing);
-  result.smoothing_checks = smoothing.total();
+  if (!a.solved) return result;  // nothing to smooth: both paths stay empty
+  SmoothedPath smoothed;
+  try {
+    smoothed = smoother.smooth(result.raw_path_m, derivePlanSeeds(request.seed).simplifier);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("path smoother '" + params.smoother + "': " + e.what());
+  }
+  result.smoothed_path_m = std::move(smoothed.path_m);
+  result.smoothing_checks = smoothed.collision_checks;
   return result;
 }
 
@@ -44,10 +51,21 @@ std::unique_ptr<Planner> makeBuiltinPlanner(const BinaryGrid& cspace, const Plan
   return entry->make({cspace, part, planBudget(params)});
 }
 
+std::unique_ptr<PathSmoother> makeBuiltinSmoother(const BinaryGrid& cspace,
+                                                  const PlannerParams& params) {
+  const SmootherTable& table = builtinSmoothers();
+  if (!table.find(params.smoother))
+    throw InputError("", 0, "planner.smoother",
+                     "unknown path smoother '" + params.smoother + "'; built in: " + table.names());
+  const ComponentParams part = partParams(params.smoother_params, params);
+  return table.make("path smoother", params.smoother, {cspace, part});
+}
+
 PlanResult planPath(const VisibilityGraph& space, const PlannerParams& params,
                     const PlanRequest& request) {
   const std::unique_ptr<Planner> planner = makeBuiltinPlanner(space.cspace(), params);
-  return planPath(space, *planner, params, request);
+  const std::unique_ptr<PathSmoother> smoother = makeBuiltinSmoother(space.cspace(), params);
+  return planPath(space, *planner, *smoother, params, request);
 }
 
 }  // namespace ab

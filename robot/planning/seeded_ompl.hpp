@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <memory>
 
+#include "robot/planning/planner_params.hpp"
 #include "robot/planning/planner_registry.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/stack/planner_params.hpp"
 
 namespace ab {
 

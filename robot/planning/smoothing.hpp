@@ -1,5 +1,6 @@
-// Path smoothing, selectable (planner.smoother): none, OMPL's shortcutting, OMPL's B-spline and
-// the reference project's idea. Every smoother keeps the path valid in the configuration space.
+// Path smoothing, the built-in smoothers' methods (planner.smoother; builtin_smoothers.hpp
+// registers them): OMPL's shortcutting, OMPL's B-spline and the reference project's idea. Every
+// method keeps the path valid in the configuration space.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,7 +10,7 @@
 
 #include "robot/geom/grid_map.hpp"
 #include "robot/planning/grid_validity.hpp"
-#include "robot/stack/planner_params.hpp"
+#include "robot/planning/planner_params.hpp"
 
 namespace ab {
 
@@ -21,14 +22,23 @@ std::vector<Eigen::Vector2d> goalProgressSmooth(
     const std::vector<Eigen::Vector2d>& path,
     const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& segment_free);
 
-// Smooths `path` (world metres) on `cspace` with `params.smoother`:
+// The methods on `cspace` (world metres); a path of fewer than three points is returned as it
+// is. Randomness only from `simplifier_seed`; checks are added to `counters`.
 //   shortcut: PathSimplifier::reduceVertices then shortcutPath (params.smoother_steps, 0 = auto);
 //   bspline:  PathSimplifier::smoothBSpline (params.bspline_steps passes);
-//   goal_progress: goalProgressSmooth above.
-// Randomness only from `simplifier_seed`; checks are added to `counters`.
-std::vector<Eigen::Vector2d> smoothPath(const BinaryGrid& cspace,
-                                        const std::vector<Eigen::Vector2d>& path, SmootherKind kind,
-                                        const PlannerParams& params, std::uint32_t simplifier_seed,
-                                        CheckCounters& counters);
+//   goal_progress: goalProgressSmooth above, its segments checked exactly.
+std::vector<Eigen::Vector2d> shortcutSmooth(const BinaryGrid& cspace,
+                                            const std::vector<Eigen::Vector2d>& path,
+                                            const PlannerParams& params,
+                                            std::uint32_t simplifier_seed, CheckCounters& counters);
+std::vector<Eigen::Vector2d> bsplineSmooth(const BinaryGrid& cspace,
+                                           const std::vector<Eigen::Vector2d>& path,
+                                           const PlannerParams& params,
+                                           std::uint32_t simplifier_seed, CheckCounters& counters);
+std::vector<Eigen::Vector2d> goalProgressSmooth(const BinaryGrid& cspace,
+                                                const std::vector<Eigen::Vector2d>& path,
+                                                const PlannerParams& params,
+                                                std::uint32_t simplifier_seed,
+                                                CheckCounters& counters);
 
 }  // namespace ab

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "robot/mapping/true_map.hpp"
 #include "robot/stack/arm_obstacles.hpp"
@@ -59,7 +60,9 @@ AutonomousMission::AutonomousMission(const RobotKnowledge& knowledge, const Stac
       rest_head_{knowledge.robot.camera.head_pan_rad, knowledge.robot.camera.head_tilt_rad},
       solids_(worldSolids(plan_, kBoardThickness_m)),
       planner_(knowledge, settings, plan_seed, keep_plans, components),
-      explorer_(settings.exploration, explore_seed),
+      explorer_params_(partParams(settings.exploration.params, settings.exploration)),
+      explorer_(components.explorers.make("exploration strategy", settings.exploration.strategy,
+                                          {knowledge, explorer_params_, explore_seed})),
       follower_(settings.control, knowledge.robot.odometry, components),
       targets_(params_),
       view_(plan_, floorGeometry(plan_, settings.mapping.resolution_m), knowledge.robot.camera,
@@ -165,6 +168,15 @@ bool AutonomousMission::goForBlock(const MissionView& view, std::vector<std::str
   return true;
 }
 
+ExplorationGoal AutonomousMission::nextGoal(const CellMap& map, const Pose2& pose) {
+  try {
+    return explorer_->next(map, pose);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("exploration strategy '" + settings_.exploration.strategy +
+                             "': " + e.what());
+  }
+}
+
 bool AutonomousMission::explore(const MissionView& view, std::vector<std::string>& events) {
   if (!exploring_) return false;
   // Covered when both the lidar map and the camera's view of the shelf fronts reach the goal.
@@ -173,7 +185,7 @@ bool AutonomousMission::explore(const MissionView& view, std::vector<std::string
   const bool covered = cov >= ep.coverage_goal && seen >= ep.coverage_goal;
   ExplorationGoal g;
   if (!covered && view.t_s - start_s_ < ep.budget_s)
-    g = explorer_.next(view_.explorationMap(view.map->cellMap()), view.pose);
+    g = nextGoal(view_.explorationMap(view.map->cellMap()), view.pose);
   const Eigen::Vector2d here(view.pose.x_m, view.pose.y_m);
   // Frontiers left but none reachable from here (the explorer's reachable space is narrower
   // than the planner's: seen cells only, the wider exploration inflation): back to an earlier

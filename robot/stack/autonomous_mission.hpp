@@ -8,15 +8,16 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "robot/api/commands.hpp"
+#include "robot/api/exploration_strategy.hpp"
 #include "robot/api/readings.hpp"
 #include "robot/api/robot_knowledge.hpp"
 #include "robot/arm/grasp_machine.hpp"
-#include "robot/mapping/explorer.hpp"
 #include "robot/mapping/occupancy_grid.hpp"
 #include "robot/stack/base_planner.hpp"
 #include "robot/stack/block_perception.hpp"
@@ -48,9 +49,10 @@ struct MissionOutput {
 class AutonomousMission {
  public:
   // `base_height_m`: base_link above the floor (block heights are world z). The seeds drive the
-  // planner's and the explorer's draws. `keep_plans`: keep every plan for pictures. The
-  // controller is control.controller from `components`.
-  // `settings` (the built-in stack's sections) must outlive the mission, as `knowledge`.
+  // planner's and the exploration strategy's draws. `keep_plans`: keep every plan for pictures.
+  // The controller (control.controller), the path smoother (planner.smoother) and the
+  // exploration strategy (exploration.strategy) come from `components`. `settings` (the built-in
+  // stack's sections) must outlive the mission, as `knowledge`.
   AutonomousMission(const RobotKnowledge& knowledge, const StackSettings& settings,
                     double base_height_m, std::uint64_t plan_seed, std::uint64_t explore_seed,
                     bool keep_plans, const Components& components = builtinComponents());
@@ -81,6 +83,8 @@ class AutonomousMission {
   void decide(const MissionView& view, std::vector<std::string>& events);
   bool goForBlock(const MissionView& view, std::vector<std::string>& events);
   bool explore(const MissionView& view, std::vector<std::string>& events);
+  // The strategy's next goal; what it throws names it.
+  ExplorationGoal nextGoal(const CellMap& map, const Pose2& pose);
   // A path to a pre-grasp pose whose last segment runs along the shelf front (through the
   // approach point, autonomy.approach_m), or nullopt.
   std::optional<std::vector<Eigen::Vector2d>> planToPregrasp(const MissionView& view,
@@ -107,7 +111,8 @@ class AutonomousMission {
   double stow_start_s_ = 0.0;
   std::optional<Pose2> repose_;  // after the stow: drive here for the next attempt
   BasePlanner planner_;
-  Explorer explorer_;
+  ComponentParams explorer_params_;  // exploration.params, the section as settings
+  std::unique_ptr<ExplorationStrategy> explorer_;
   RouteFollower follower_;
   BlockTargets targets_;
   ViewCoverage view_;

@@ -21,10 +21,13 @@ BasePlanner::BasePlanner(const RobotKnowledge& knowledge, const StackSettings& s
                          std::uint64_t seed, bool keep_plans, const Components& components)
     : params_(settings.planner),
       planner_params_(plannerPartParams(params_)),
+      smoother_params_(partParams(params_.smoother_params, params_)),
       raw_(planGrid(knowledge.store, settings.mapping)),
       graph_(inflateGrid(raw_, knowledge.robot.footprint_radius_m + params_.margin_m)),
       planner_(components.planners.make("planner", params_.name,
                                         {graph_.cspace(), planner_params_, planBudget(params_)})),
+      smoother_(components.smoothers.make("path smoother", params_.smoother,
+                                          {graph_.cspace(), smoother_params_})),
       rng_(seed, Stream::Stack),
       collect_graph_(keep_plans && params_.name != "bitstar" && params_.name != "abitstar") {}
 
@@ -72,12 +75,11 @@ std::optional<std::vector<Eigen::Vector2d>> BasePlanner::plan(const Eigen::Vecto
   request.exact_reference = false;
   PlanResult r;
   try {
-    r = planPath(graph_, *planner_, params_, request);
+    r = planPath(graph_, *planner_, *smoother_, params_, request);
   } catch (const std::exception& e) {
     const std::string what = e.what();
-    throw std::runtime_error(what.rfind("planner '", 0) == 0
-                                 ? what
-                                 : "planner '" + params_.name + "': " + what);
+    const bool named = what.rfind("planner '", 0) == 0 || what.rfind("path smoother '", 0) == 0;
+    throw std::runtime_error(named ? what : "planner '" + params_.name + "': " + what);
   }
   PlanReport report;
   report.t_s = t_s;

@@ -28,8 +28,9 @@ class BasePlanner {
   // `seed` drives every plan (plan k gets the k-th draw of its stream); `keep_plans` keeps each
   // plan's tree or roadmap too, except for bitstar/abitstar (OMPL 1.5.2's
   // BITstar::getPlannerData fills a function-local static set: not safe beside other workers).
-  // `components` gives the planner (planner.name, checked when the scenario was loaded), made
-  // with the planner section of `settings` as its settings; the grid's resolution is mapping's.
+  // `components` gives the planner (planner.name) and the path smoother (planner.smoother), both
+  // checked when the scenario was loaded and made with the planner section of `settings` as
+  // their settings; the grid's resolution is mapping's.
   BasePlanner(const RobotKnowledge& knowledge, const StackSettings& settings, std::uint64_t seed,
               bool keep_plans, const Components& components);
 
@@ -54,10 +55,12 @@ class BasePlanner {
  private:
   PlannerParams params_;
   ComponentParams planner_params_;  // planner.params, the section as settings: the planner's
+  ComponentParams smoother_params_;  // planner.smoother_params, the section as settings
   BinaryGrid raw_;
   VisibilityGraph graph_;
-  std::unique_ptr<Planner> planner_;  // made once per episode, for graph_'s space
-  Rng rng_;                           // one draw per plan
+  std::unique_ptr<Planner> planner_;        // made once per episode, for graph_'s space
+  std::unique_ptr<PathSmoother> smoother_;  // the same
+  Rng rng_;                                 // one draw per plan
   bool collect_graph_;
   std::vector<PlanReport> plans_;
 };

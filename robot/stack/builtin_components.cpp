@@ -1,8 +1,10 @@
 // The built-in components, registered through the same tables a plugin uses; see
 // robot/api/components.hpp.
 #include "robot/api/components.hpp"
+#include "robot/mapping/explorer.hpp"
 #include "robot/perception/blob_detector.hpp"
 #include "robot/planning/builtin_planners.hpp"
+#include "robot/planning/builtin_smoothers.hpp"
 #include "robot/stack/bearing_controller.hpp"
 #include "robot/stack/builtin_missions.hpp"
 #include "robot/stack/builtin_program.hpp"
@@ -11,6 +13,17 @@
 #include "webots/host/webots_component.hpp"
 
 namespace ab {
+namespace {
+
+// The frontier explorer with one of its goal rules, on the exploration section's settings.
+ExplorationTable::Entry explorer(const char* name, const char* summary, FrontierGoal rule) {
+  return {name, summary, {}, [rule](const ExplorationContext& k) {
+            return std::make_unique<Explorer>(k.params.settingsOrDefaults<ExplorationParams>(), rule,
+                                              k.seed);
+          }};
+}
+
+}  // namespace
 
 Components componentsWithBuiltins() {
   Components c;
@@ -38,6 +51,7 @@ Components componentsWithBuiltins() {
                            k.params.settingsOrDefaults<ControlParams>(), k.odometry);
                      }});
   addBuiltinPlanners(c.planners);
+  addBuiltinSmoothers(c.smoothers);
   addBuiltinDetectors(c.detectors);
   c.localizers.add(
       {"odometry",
@@ -49,6 +63,18 @@ Components componentsWithBuiltins() {
                     "the map it builds (localization.map, localization.*)",
                     {},
                     [](const LocalizerContext& k) { return std::make_unique<MclLocalizer>(k); }});
+  c.explorers.add(explorer("nearest_frontier",
+                           "the frontier nearest by path through the space seen free "
+                           "(exploration.inflation_radius_m, min_frontier_cells, ...)",
+                           FrontierGoal::Nearest));
+  c.explorers.add(explorer("information_gain",
+                           "the frontier with the most unknown cells within "
+                           "exploration.gain_radius_m per metre of path",
+                           FrontierGoal::InformationGain));
+  c.explorers.add(explorer("rrt_wander",
+                           "the reference project's goalless RRT wander: the reachable cell "
+                           "nearest to a random point, while a frontier is reachable",
+                           FrontierGoal::Wander));
   return c;
 }
 

@@ -7,11 +7,11 @@
 // LocalizationParams and MappingParams).
 #pragma once
 
-#include "robot/stack/arm_params.hpp"
+#include "robot/arm/arm_params.hpp"
+#include "robot/mapping/mapping_params.hpp"
+#include "robot/perception/perception_params.hpp"
+#include "robot/planning/planner_params.hpp"
 #include "robot/stack/control_params.hpp"
-#include "robot/stack/mapping_params.hpp"
-#include "robot/stack/perception_params.hpp"
-#include "robot/stack/planner_params.hpp"
 
 namespace ab {
 
@@ -24,14 +24,5 @@ struct StackSettings {
   PerceptionParams perception;
   ArmParams arm;
 };
-
-// The parameters a built-in part is made with: its own (`own`, <section>.params) and its
-// section as settings.
-template <class Section>
-ComponentParams partParams(const ComponentParams& own, const Section& section) {
-  ComponentParams p = own;
-  p.setSettings(section);
-  return p;
-}
 
 }  // namespace ab

@@ -10,8 +10,8 @@
 
 #include "robot/arm/arm_collision.hpp"
 #include "robot/arm/arm_ik.hpp"
+#include "robot/arm/arm_params.hpp"
 #include "robot/rng/rng.hpp"
-#include "robot/stack/arm_params.hpp"
 
 namespace ab {
 namespace {

@@ -1,6 +1,6 @@
 // The simulator's side of the arm (arm.physics.*): the rules the true world applies to a grasp,
 // the shelf board geometry the arm collides with, joint accelerations and the basket. The
-// robot's software never sees these (robot/stack/arm_params.hpp holds what it knows).
+// robot's software never sees these (robot/arm/arm_params.hpp holds what it knows).
 #pragma once
 
 #include <array>

@@ -36,10 +36,15 @@ Field seedField(std::string key, std::uint64_t& ref);
 Field textField(std::string key, std::string& ref);
 Field realsField(std::string key, std::vector<double>& ref, Check check);  // non-empty list
 // A component's parameters, {name: number, ...}: stored as written (each name's line recorded
-// under key.name) and checked against the component's schema after parsing.
+// under key.name) and checked against the component's schema after parsing. Its Field::type is
+// kComponentParamsType (how the loader knows key.name is one parameter).
+inline constexpr const char* kComponentParamsType = "map of name: number";
 Field componentParamsField(std::string key, ComponentParams& ref);
 template <std::size_t N>
 Field arrayField(std::string key, std::array<double, N>& ref, Check check);
+// A name from one of the robot software's tables (mapping.rule, arm.strategy): the text, which
+// must be one of `names`; an unknown one is an error listing them.
+Field nameField(std::string key, std::string& ref, std::vector<std::string> names);
 // An enum spelled as text.
 template <class E>
 Field enumField(std::string key, E& ref, std::vector<std::pair<std::string, E>> names);

@@ -1,15 +1,24 @@
 // The arm section of the schema (ArmParams): the arm software's keys arm.* and the simulated
 // world's arm rules arm.physics.*.
+#include "robot/arm/grasp_machine.hpp"
 #include "sim/scenario/fields.hpp"
 
 namespace ab {
+namespace {
+
+std::vector<std::string> strategyNames() {
+  std::vector<std::string> names;
+  for (const ArmStrategyInfo& s : armStrategies()) names.emplace_back(s.name);
+  return names;
+}
+
+}  // namespace
 
 Table armFields(ArmParams& a, ArmPhysicsParams& physics) {
   const Check joint = closed(-3.5, 3.5);  // wider than every URDF limit; the arm clamps
   ArmPhysicsParams& p = physics;
   return {
-      enumField("arm.strategy", a.strategy,
-                {{"preset", ArmStrategy::Preset}, {"ik", ArmStrategy::Ik}}),
+      nameField("arm.strategy", a.strategy, strategyNames()),
       realField("arm.torso_m", a.torso_m, closed(0.0, 0.35)),
       realField("arm.finger_open_m", a.finger_open_m, closed(0.0, 0.045)),
       arrayField("arm.presets.arm_out", a.arm_out, joint),

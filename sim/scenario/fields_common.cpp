@@ -116,6 +116,28 @@ Field textField(std::string key, std::string& ref) {
   return f;
 }
 
+Field nameField(std::string key, std::string& ref, std::vector<std::string> names) {
+  Field f;
+  f.key = key;
+  f.type = "name";
+  for (const std::string& name : names) f.choices += (f.choices.empty() ? "" : " | ") + name;
+  f.read = [&ref, key, names](const YAML::Node& n, const Reader& r) {
+    const std::string s = r.text(n, key);
+    if (std::find(names.begin(), names.end(), s) != names.end()) {
+      ref = s;
+      return;
+    }
+    std::string allowed;
+    for (const std::string& name : names) allowed += (allowed.empty() ? "" : ", ") + name;
+    const std::string old = aliasesOf(key);
+    r.fail(n, key,
+           "unknown value '" + s + "'; allowed: " + allowed +
+               (old.empty() ? std::string() : " (old spellings: " + old + ")"));
+  };
+  f.text = [&ref] { return ref; };
+  return f;
+}
+
 Field realsField(std::string key, std::vector<double>& ref, Check check) {
   Field f;
   f.key = key;
@@ -135,7 +157,7 @@ Field realsField(std::string key, std::vector<double>& ref, Check check) {
 Field componentParamsField(std::string key, ComponentParams& ref) {
   Field f;
   f.key = key;
-  f.type = "map of name: number";
+  f.type = kComponentParamsType;
   f.read = [&ref, key](const YAML::Node& n, const Reader& r) {
     std::vector<std::pair<std::string, double>> given;
     std::vector<std::pair<std::string, std::vector<std::string>>> texts;

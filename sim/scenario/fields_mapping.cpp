@@ -1,4 +1,5 @@
 // The mapping, localization and exploration sections of the schema.
+#include "robot/mapping/occupancy_grid.hpp"
 #include "sim/scenario/fields.hpp"
 
 namespace ab {
@@ -6,13 +7,18 @@ namespace {
 
 Check negative() { return {-1e300, 0.0, false, true}; }  // < 0
 
+std::vector<std::string> ruleNames() {
+  std::vector<std::string> names;
+  for (const MapRuleInfo& r : mapRules()) names.emplace_back(r.name);
+  return names;
+}
+
 }  // namespace
 
 Table mappingFields(MappingParams& m, LocalizationParams& l, ExplorationParams& e) {
   return {
       boolField("mapping.enabled", m.enabled),
-      enumField("mapping.rule", m.rule,
-                {{"hit_count", MapRule::HitCount}, {"logodds", MapRule::LogOdds}}),
+      nameField("mapping.rule", m.rule, ruleNames()),
       realField("mapping.resolution_m", m.resolution_m, closed(0.005, 1.0)),
       realField("mapping.update_min_d_m", m.update_min_d_m, nonNegative()),
       realField("mapping.update_min_a_rad", m.update_min_a_rad, nonNegative()),
@@ -50,10 +56,8 @@ Table mappingFields(MappingParams& m, LocalizationParams& l, ExplorationParams& 
       realField("localization.recovery_std_yaw_rad", l.recovery_std_yaw_rad, nonNegative()),
       intField("localization.map_refresh_updates", l.map_refresh_updates, closed(1, 1000000)),
 
-      enumField("exploration.strategy", e.strategy,
-                {{"nearest_frontier", ExplorationKind::NearestFrontier},
-                 {"information_gain", ExplorationKind::InformationGain},
-                 {"rrt_wander", ExplorationKind::RrtWander}}),
+      textField("exploration.strategy", e.strategy),  // a registered name, checked after parsing
+      componentParamsField("exploration.params", e.params),
       realField("exploration.coverage_goal", e.coverage_goal, {0.0, 1.0, true, true}),
       realField("exploration.budget_s", e.budget_s, positive()),
       realField("exploration.inflation_radius_m", e.inflation_radius_m, nonNegative()),

@@ -1,5 +1,6 @@
-// The planner section of the schema (PlannerParams). Planner names and their own parameters
-// are checked against the component registry after parsing (validate.cpp); here they are text.
+// The planner section of the schema (PlannerParams). Planner and smoother names and their own
+// parameters are checked against the component registry after parsing (validate.cpp); here they
+// are text.
 #include "sim/scenario/fields.hpp"
 
 namespace ab {
@@ -8,11 +9,8 @@ Table plannerFields(PlannerParams& p) {
   return {
       textField("planner.name", p.name),
       componentParamsField("planner.params", p.params),
-      enumField("planner.smoother", p.smoother,
-                {{"none", SmootherKind::None},
-                 {"shortcut", SmootherKind::Shortcut},
-                 {"bspline", SmootherKind::BSpline},
-                 {"goal_progress", SmootherKind::GoalProgress}}),
+      textField("planner.smoother", p.smoother),
+      componentParamsField("planner.smoother_params", p.smoother_params),
       intField("planner.max_iterations", p.max_iterations, closed(1, 100000000)),
       intField("planner.max_collision_checks", p.max_collision_checks, closed(1, 2000000000)),
       realField("planner.margin_m", p.margin_m, nonNegative()),

@@ -3,6 +3,7 @@
 
 #include <array>
 
+#include "robot/api/components.hpp"
 #include "sim/scenario/fields.hpp"
 
 namespace ab {
@@ -36,13 +37,33 @@ bool under(const std::string& key, const std::string& prefix) {
           (key[prefix.size()] == '.' || key[prefix.size()] == '['));
 }
 
+// A key that names a registered component: "name", with the built-ins' names when they are few
+// (the planners are many: `list components` has them all, a plugin's too).
+std::string componentChoices(const std::string& key) {
+  constexpr std::size_t kMaxListed = 6;
+  std::string choices;
+  forEachTable(builtinComponents(), [&](const TableKeys& keys, const auto& table) {
+    if (key != keys.name_key) return;
+    if (table.entries().size() > kMaxListed) {
+      choices = "a registered name (list components)";
+      return;
+    }
+    for (const auto& e : table.entries()) choices += (choices.empty() ? "" : " | ") + e.name;
+  });
+  return choices;
+}
+
 KeyInfo infoOf(const Field& f) {
   KeyInfo info;
   info.key = f.key;
   info.type = f.type;
   info.unit = unitOfKey(f.key);
   info.default_text = shortened(f.text());
-  if (!f.choices.empty()) {
+  const std::string registered = componentChoices(f.key);
+  if (!registered.empty()) {
+    info.type = "name";
+    info.range = registered;
+  } else if (!f.choices.empty()) {
     info.range = f.choices;
   } else if (f.type.find("number") != std::string::npos) {
     const std::string range = f.check.describe();

@@ -33,10 +33,12 @@ bool knownKey(const std::string& key) {
   Scenario probe;
   const Table table = scenarioFields(probe);
   if (findField(table, key) || isGroup(table, key)) return true;
-  // One parameter of a component (control.params.kp): its schema checks the name after parsing.
+  // One parameter of a component (control.params.kp, planner.smoother_params.k): its schema
+  // checks the name after parsing.
   const std::size_t dot = key.rfind('.');
-  return dot != std::string::npos && dot >= 7 && key.compare(dot - 7, 7, ".params") == 0 &&
-         findField(table, key.substr(0, dot)) != nullptr;
+  if (dot == std::string::npos) return false;
+  const Field* params = findField(table, key.substr(0, dot));
+  return params && params->type == kComponentParamsType;
 }
 
 std::string unknownKeyMessage(const std::string& key) {

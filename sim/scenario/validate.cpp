@@ -6,6 +6,7 @@
 
 #include "robot/api/input_error.hpp"
 #include "sim/scenario/shelf_slots.hpp"
+#include "sim/scenario/value_aliases.hpp"
 
 namespace ab {
 
@@ -82,8 +83,7 @@ void validateScenario(const Scenario& s, const ParseState& state) {
     fail("robot.sensors.lidar.enabled", "must be true" + need);
   if (protocol.needs_lidar_map && !s.mapping.enabled)
     fail("mapping.enabled", "must be true" + need);
-  if (protocol.needs_ik_arm && s.arm.strategy != ArmStrategy::Ik)
-    fail("arm.strategy", "must be ik" + need);
+  if (protocol.needs_ik_arm && s.arm.strategy != "ik") fail("arm.strategy", "must be ik" + need);
   if (protocol.runs < 1)
     fail("mission.strategy", "mission '" + s.mission.strategy + "' has no runs");
 
@@ -117,7 +117,10 @@ void resolveComponents(Scenario& s, const ParseState& state) {
                                        const std::string& name_key, const std::string& name,
                                        const std::string& params_key, ComponentParams& params) {
     const auto* entry = table.find(name);
-    if (!entry) fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names());
+    const std::string old = aliasesOf(name_key);
+    if (!entry)
+      fail(name_key, "unknown " + kind + " '" + name + "'; registered: " + table.names() +
+                         (old.empty() ? std::string() : " (old spellings: " + old + ")"));
     const auto [param, problem] = checkParams(entry->params, params);
     if (!problem.empty())
       fail(params_key + "." + param, problem + " (" + kind + " '" + entry->name + "')");
@@ -144,8 +147,12 @@ void resolveComponents(Scenario& s, const ParseState& state) {
           "control.params", s.control.params);
   resolve(s.components->planners, "planner", "planner.name", s.planner.name, "planner.params",
           s.planner.params);
+  resolve(s.components->smoothers, "path smoother", "planner.smoother", s.planner.smoother,
+          "planner.smoother_params", s.planner.smoother_params);
   resolve(s.components->localizers, "localizer", "localization.method", s.localization.method,
           "localization.params", s.localization.params);
+  resolve(s.components->explorers, "exploration strategy", "exploration.strategy",
+          s.exploration.strategy, "exploration.params", s.exploration.params);
   resolve(s.components->detectors, "block detector", "perception.detector", s.perception.detector,
           "perception.params", s.perception.params);
 }

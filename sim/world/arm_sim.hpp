@@ -8,8 +8,8 @@
 
 #include "robot/api/arm_io.hpp"
 #include "robot/arm/arm_collision.hpp"
+#include "robot/arm/arm_params.hpp"
 #include "robot/arm/arm_trajectory.hpp"
-#include "robot/stack/arm_params.hpp"
 #include "sim/scenario/arm_physics_params.hpp"
 #include "sim/scenario/world.hpp"
 

@@ -1,6 +1,6 @@
 // The built-in stack's path planning settings (planner.*; part of StackSettings): which planner
-// (a registered name, with its own parameters planner.params), its budget, the smoother and the
-// configuration-space inflation.
+// (a registered name, with its own parameters planner.params), its budget, the smoother (a
+// registered name too, with planner.smoother_params) and the configuration-space inflation.
 #pragma once
 
 #include <string>
@@ -10,12 +10,12 @@
 
 namespace ab {
 
-enum class SmootherKind { None, Shortcut, BSpline, GoalProgress };
-
 struct PlannerParams {
   std::string name = "rrtconnect";  // a registered planner (`aislebench list components`)
   ComponentParams params;           // its own parameters, resolved against its schema at load
-  SmootherKind smoother = SmootherKind::Shortcut;
+  // The registered path smoother and its own parameters (resolved like params).
+  std::string smoother = "shortcut";
+  ComponentParams smoother_params;
   // Budgets count work, never seconds; a plan stops at whichever is reached first.
   int max_iterations = 20000;          // planner loop iterations (termination-condition checks)
   int max_collision_checks = 2000000;  // state + motion checks
@@ -36,10 +36,6 @@ inline PlanBudget planBudget(const PlannerParams& p) {
 
 // The parameters a planner made from these settings is given: its own (planner.params) and the
 // section as settings, which the built-in planners read.
-inline ComponentParams plannerPartParams(const PlannerParams& p) {
-  ComponentParams out = p.params;
-  out.setSettings(p);
-  return out;
-}
+inline ComponentParams plannerPartParams(const PlannerParams& p) { return partParams(p.params, p); }
 
 }  // namespace ab

@@ -5,16 +5,16 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 namespace ab {
-
-enum class ArmStrategy { Preset, Ik };
 
 // Joint angles for arm_1..arm_7 (rad).
 using ArmPreset = std::array<double, 7>;
 
 struct ArmParams {
-  ArmStrategy strategy = ArmStrategy::Preset;
+  // How it grasps: a strategy of the grasp machine's table (armStrategies, robot/arm).
+  std::string strategy = "preset";
   double torso_m = 0.35;         // the reference project kept the torso fully lifted
   double finger_open_m = 0.045;  // the reference project's open gripper (per finger)
   // The reference project's presets, from its controller code.

@@ -9,9 +9,7 @@
 
 namespace ab {
 
-enum class MapRule { HitCount, LogOdds };
 enum class LocalizationMap { Known, Built };  // MCL's likelihood field: true map or built map
-enum class ExplorationKind { NearestFrontier, InformationGain, RrtWander };
 
 // The reference project's rule: every lidar hit adds `increment` to its cell, capped at `cap`;
 // a cell is an obstacle above `threshold`. No free-space update.
@@ -37,7 +35,7 @@ struct MappingParams {
   // that plan on the built map need it; the reference project's waypoint run does not, so it is off
   // there.
   bool enabled = false;
-  MapRule rule = MapRule::LogOdds;
+  std::string rule = "logodds";  // a rule of the occupancy grid's table (mapRules, robot/mapping)
   double resolution_m = 0.05;
   // A sweep is added only after the believed pose has moved this far or turned this much since
   // the last sweep added (gmapping's linearUpdate / angularUpdate; 0 and 0 = every sweep). At
@@ -97,7 +95,9 @@ struct LocalizationParams {
 };
 
 struct ExplorationParams {
-  ExplorationKind strategy = ExplorationKind::NearestFrontier;
+  // The registered exploration strategy and its own parameters (exploration.params).
+  std::string strategy = "nearest_frontier";
+  ComponentParams params;
   double coverage_goal = 0.95;       // stop exploring when this share of free space is observed
   double budget_s = 600.0;           // or when this much simulated time has passed
   double inflation_radius_m = 0.35;  // footprint radius + margin for frontier reachability
