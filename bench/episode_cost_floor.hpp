@@ -142,8 +142,9 @@ inline EpisodeCosts measureEpisodeCosts(const Scenario& scenario, int episode,
   const auto settings = std::make_shared<const StackSettings>(stackSettings(scenario));
   const ComponentParams params = programParams(scenario, settings);
   const RandomStreams random(setup.seed);
-  const std::unique_ptr<RobotProgram> program = components.programs.make(
-      "robot program", scenario.program.name, {knowledge, params, components, random, false});
+  const std::unique_ptr<RobotProgram> program =
+      components.programs.make("robot program", scenario.program.name,
+                               {knowledge, params, components, random, false, {}, {}});
   const double overhead_s = clockOverhead_s();
   TimedPort port(world, c, overhead_s);
   CommandSink sink;

@@ -26,7 +26,8 @@ class Chaos final : public ab::RobotProgram {
       : settings_(k.params.settingsOnly()),
         inner_(k.components.programs.make(
             "robot program", "builtin_stack",
-            {k.knowledge, settings_, k.components, k.random, k.keep_trace})),
+            {k.knowledge, settings_, k.components, k.random, k.keep_trace, k.log_dir,
+             k.episode_label})),
         after_steps_(static_cast<long>(k.params.get("after_steps"))) {
     const double low = static_cast<double>(k.random.episodeSeed() & 0xffffffffu);
     for (const char* fault : kFaults)
@@ -50,8 +51,8 @@ class Chaos final : public ab::RobotProgram {
     } else if (fault_ == "nan") {
       commands.setWheels({std::nan(""), 1.0});
     } else if (fault_ == "loop") {
-      for (volatile std::uint64_t spin = 0;; spin = spin + 1) {
-      }
+      volatile std::uint64_t spin = 0;
+      for (;;) spin = spin + 1;  // volatile: the loop is not optimised away
     } else if (fault_ == "alloc") {
       for (;;) leak_.push_back(new char[64u << 20]);  // address space, not touched pages
     } else if (fault_ == "exit") {
